@@ -1,0 +1,1 @@
+"""tiprub pipeline: Hydra configs -> solver calls -> Parquet tables and Rerun recordings."""

@@ -1,0 +1,199 @@
+"""Validation of a composed config before any work: every error names the key, the value and
+the rule. Hydra itself rejects unknown keys (struct mode) and unknown group options."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from omegaconf import DictConfig, ListConfig, OmegaConf
+
+from solvers.bases import ROOT_SLOPES, SHAFT_BASES
+
+STAGES = ("modal",)
+
+
+class ConfigError(ValueError):
+    """A config value that breaks a rule; the message names key, value and rule."""
+
+
+@dataclass(frozen=True)
+class Number:
+    """A finite real number with optional bounds; ``integer`` asks for a whole number."""
+
+    unit: str
+    gt: float | None = None
+    ge: float | None = None
+    le: float | None = None
+    lt: float | None = None
+    integer: bool = False
+
+    def check(self, key: str, value: Any) -> None:
+        kind = "an integer" if self.integer else "a number"
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ConfigError(f"{key} = {value!r}: must be {kind} [{self.unit}]")
+        if self.integer and not float(value).is_integer():
+            raise ConfigError(f"{key} = {value!r}: must be an integer [{self.unit}]")
+        if not math.isfinite(value):
+            raise ConfigError(f"{key} = {value!r}: must be finite [{self.unit}]")
+        for bound, op, text in ((self.gt, float.__gt__, ">"), (self.ge, float.__ge__, ">="),
+                                (self.lt, float.__lt__, "<"), (self.le, float.__le__, "<=")):
+            if bound is not None and not op(float(value), float(bound)):
+                raise ConfigError(f"{key} = {value!r}: must be {text} {bound:g} [{self.unit}]")
+
+
+@dataclass(frozen=True)
+class Choice:
+    options: tuple[str, ...]
+
+    def check(self, key: str, value: Any) -> None:
+        if value not in self.options:
+            raise ConfigError(f"{key} = {value!r}: unknown option; allowed: {', '.join(self.options)}")
+
+
+@dataclass(frozen=True)
+class Flag:
+    def check(self, key: str, value: Any) -> None:
+        if not isinstance(value, bool):
+            raise ConfigError(f"{key} = {value!r}: must be true or false")
+
+
+@dataclass(frozen=True)
+class ListOf:
+    item: Number | Choice
+    min_len: int = 1
+
+    def check(self, key: str, value: Any) -> None:
+        if not isinstance(value, (list, tuple)) or len(value) < self.min_len:
+            raise ConfigError(f"{key} = {value!r}: must be a list of at least {self.min_len} items")
+        for i, v in enumerate(value):
+            self.item.check(f"{key}[{i}]", v)
+
+
+POS_M = Number("m", gt=0)
+NONNEG = Number("-", ge=0)
+
+RULES: dict[str, Any] = {
+    "clearance": Number("cm", ge=0),
+    "fit_bearings": Flag(),
+    "model.shaft_modes": Number("-", ge=1, le=60, integer=True),
+    "model.blade_modes": Number("-", ge=1, le=20, integer=True),
+    "model.shaft_basis": Choice(SHAFT_BASES),
+    "model.root_slope": Choice(ROOT_SLOPES),
+    "model.shaft_rotary_inertia": Flag(),
+    "rotor.speed_rpm": Number("rpm", ge=0),
+    "rotor.shaft.length": POS_M,
+    "rotor.shaft.outer_radius": POS_M,
+    "rotor.shaft.inner_radius": Number("m", ge=0),
+    "rotor.shaft.density": Number("kg/m^3", gt=0),
+    "rotor.shaft.youngs_modulus": Number("Pa", gt=0),
+    "rotor.shaft.internal_damping_ratio": Number("-", ge=0, lt=1),
+    "rotor.shaft.axial_load": Number("N"),
+    "rotor.shaft.torque": Number("N m"),
+    "rotor.disk.mass": Number("kg", ge=0),
+    "rotor.disk.axial_length": Number("m", ge=0),
+    "rotor.disk.outer_radius": POS_M,
+    "rotor.disk.diametral_inertia": Number("kg m^2", ge=0),
+    "rotor.disk.polar_inertia": Number("kg m^2", ge=0),
+    "rotor.blades.count": Number("-", ge=1, le=400, integer=True),
+    "rotor.blades.mass": Number("kg", gt=0),
+    "rotor.blades.area": Number("m^2", gt=0),
+    "rotor.blades.second_moment": Number("m^4", gt=0),
+    "rotor.blades.youngs_modulus": Number("Pa", gt=0),
+    "rotor.blades.length": POS_M,
+    "rotor.blades.tip_radius": POS_M,
+    "rotor.blades.stagger_deg": Number("deg", ge=-90, le=90),
+    "rotor.blades.damping_ratio": Number("-", ge=0, lt=1),
+    "rotor.blades.chord": POS_M,
+    "rotor.unbalance.moment": Number("kg m", ge=0),
+    "rotor.unbalance.phase_deg": Number("deg"),
+    "rotor.unbalance.axial_offset": Number("m"),
+    "rub.filler_stiffness": Number("N/m", ge=0),
+    "rub.full_circumference": Flag(),
+    "rub.friction_static": Number("-", ge=0),
+    "rub.friction_dynamic": Number("-", ge=0),
+    "modal.table2_mass_ratios": ListOf(Number("-", ge=0)),
+    "modal.table3_mass_ratio": Number("-", ge=0),
+    "modal.table3_inertia_ratios": ListOf(Number("-", ge=0)),
+    "modal.convergence_mode_counts": ListOf(Number("-", ge=1, le=60, integer=True)),
+    "modal.campbell_max_rpm": Number("rpm", gt=0),
+    "modal.campbell_points": Number("-", ge=2, integer=True),
+    "modal.campbell_modes": Number("-", ge=1, le=10, integer=True),
+    "modal.unbalance_max_rpm": Number("rpm", gt=0),
+    "modal.unbalance_points": Number("-", ge=2, integer=True),
+    "modal.mode_shape_count": Number("-", ge=1, le=20, integer=True),
+    "modal.fit_targets_hz": ListOf(Number("Hz", gt=0), min_len=2),
+}
+
+BEARING_RULES: dict[str, Number] = {
+    "position": Number("m", ge=0),
+    **{f"k{a}": Number("N/m") for a in ("xx", "xy", "yx", "yy")},
+    **{f"c{a}": Number("N s/m") for a in ("xx", "xy", "yx", "yy")},
+    "bxx": Number("N m/rad", ge=0),
+    "byy": Number("N m/rad", ge=0),
+    "capacity": Number("N", gt=0),
+}
+
+
+def _get(cfg: DictConfig, key: str) -> Any:
+    node = OmegaConf.select(cfg, key, throw_on_missing=False, default="__absent__")
+    if isinstance(node, str) and node == "__absent__":
+        raise ConfigError(f"{key}: missing from the config")
+    return OmegaConf.to_object(node) if isinstance(node, (DictConfig, ListConfig)) else node
+
+
+def bearing_entries(cfg: DictConfig) -> dict[str, Mapping[str, Any]]:
+    """Bearing stations of the ``bearing`` group: every mapping entry, keyed by name."""
+    out = {k: v for k, v in OmegaConf.to_container(cfg.bearing, resolve=True).items() if isinstance(v, dict)}
+    if not out:
+        raise ConfigError("bearing: no bearing stations (entries like b1: {position: ..., kxx: ...})")
+    return out
+
+
+def _check(cond: bool, msg: str) -> None:
+    if not cond:
+        raise ConfigError(msg)
+
+
+def validate(cfg: DictConfig) -> None:
+    """Raise ConfigError on the first broken rule (checked in a fixed order)."""
+    for key, rule in RULES.items():
+        rule.check(key, _get(cfg, key))
+    stage = _get(cfg, "stage")
+    stages = [stage] if isinstance(stage, str) else stage
+    _check(isinstance(stages, list) and len(stages) > 0, f"stage = {stage!r}: must be a stage name or a list of them")
+    for s in stages:
+        Choice(STAGES).check("stage", s)
+
+    r = cfg.rotor
+    _check(r.shaft.inner_radius < r.shaft.outer_radius,
+           f"rotor.shaft.inner_radius = {r.shaft.inner_radius!r}: must be < rotor.shaft.outer_radius "
+           f"= {r.shaft.outer_radius!r} [m]")
+    tip = r.disk.outer_radius + r.blades.length
+    _check(abs(r.blades.tip_radius - tip) <= 1e-9 * max(1.0, tip),
+           f"rotor.blades.tip_radius = {r.blades.tip_radius!r}: must equal rotor.disk.outer_radius + "
+           f"rotor.blades.length = {tip!r} [m] (R = r + L)")
+    _check(cfg.rub.friction_dynamic <= cfg.rub.friction_static,
+           f"rub.friction_dynamic = {cfg.rub.friction_dynamic!r}: must be <= rub.friction_static "
+           f"= {cfg.rub.friction_static!r} [-]")
+
+    ell = r.shaft.length
+    bearings = bearing_entries(cfg)
+    for name, b in bearings.items():
+        unknown = sorted(set(b) - set(BEARING_RULES))
+        _check(not unknown, f"bearing.{name}: unknown keys {unknown}; allowed: {', '.join(BEARING_RULES)}")
+        for key, rule in BEARING_RULES.items():
+            _check(key in b, f"bearing.{name}.{key}: missing")
+            rule.check(f"bearing.{name}.{key}", b[key])
+        _check(b["position"] <= ell,
+               f"bearing.{name}.position = {b['position']!r}: must lie on the shaft, 0 <= z <= "
+               f"rotor.shaft.length = {ell!r} [m]")
+    for key in ("modal.unbalance_station",):
+        st = _get(cfg, key)
+        Choice(tuple(bearings)).check(key, st)
+    free = _get(cfg, "modal.fit_free")
+    ListOf(Choice(tuple(bearings))).check("modal.fit_free", free)
+    _check(len(free) <= len(_get(cfg, "modal.fit_targets_hz")),
+           f"modal.fit_free = {free!r}: at most as many free bearings as modal.fit_targets_hz")

@@ -1,0 +1,1 @@
+"""Pipeline stages: each turns a validated config into solver calls and tables."""

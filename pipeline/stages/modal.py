@@ -1,0 +1,275 @@
+"""Modal-check stage: Tables 2-3, system modes, Campbell diagram (Fig. 7), unbalance response
+(Fig. 6) and mode shapes (Fig. 5), written as Parquet tables and one ``modal.rrd``."""
+
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+import pandas as pd
+import rerun as rr
+import rerun.blueprint as rrb
+
+from solvers import modal
+from solvers.beam_exact import cantilever_tip_body_xi
+from solvers.cantilever import tip_body_xi
+from solvers.fit import fit_bearing_stiffness
+from solvers.params import Rotor
+from solvers.system import LinearModel, assemble_shaft_disk
+
+from .. import paper_values
+from ..build import RPM, Discretisation, discretisation_from, rotor_from
+from ..context import Job
+from ..io.recording import recording, send_series
+
+log = logging.getLogger(__name__)
+MODES = 6
+
+
+def assemble(rotor: Rotor, disc: Discretisation) -> LinearModel:
+    """The shaft-disk-bearing model of this issue: blades lumped rigidly into the disk."""
+    basis = disc.shaft_basis_for(rotor.shaft.length)
+    return assemble_shaft_disk(rotor, basis, rigid_blades=True, shaft_rotary_inertia=disc.shaft_rotary_inertia)
+
+
+def _nearest_row(value: float, mode: int, exact: dict[float, np.ndarray]) -> float:
+    """The mass ratio whose exact xi of this mode is nearest a printed value."""
+    keys = list(exact)
+    errs = [abs(exact[k][mode - 1] / value - 1.0) for k in keys]
+    return keys[int(np.argmin(errs))]
+
+
+def table2(job: Job, rotor: Rotor, disc: Discretisation) -> pd.DataFrame:
+    """Table 2: cantilever shaft with a point tip mass, ours vs exact vs printed."""
+    cfg = job.cfg.modal
+    ratios = sorted(set(float(a) for a in cfg.table2_mass_ratios) | set(paper_values.TABLE2))
+    exact = {a: cantilever_tip_body_xi(a, 0.0, MODES) for a in ratios}
+    rows = []
+    for a in ratios:
+        ours = tip_body_xi(rotor.shaft, a, 0.0, basis=disc.shaft_basis, modes=disc.shaft_modes, count=MODES)
+        printed = paper_values.TABLE2.get(a, (np.nan,) * MODES)
+        for k in range(MODES):
+            p = printed[k]
+            rows.append({
+                "mass_ratio": a, "mode": k + 1, "xi_model": ours[k], "xi_exact": exact[a][k],
+                "rel_error_model": ours[k] / exact[a][k] - 1.0, "xi_paper": p,
+                "rel_error_paper": p / exact[a][k] - 1.0,
+                "paper_value_matches_ratio": _nearest_row(p, k + 1, exact) if np.isfinite(p) else np.nan,
+            })
+    df = pd.DataFrame(rows)
+    job.table("table2", df, units={
+        "mass_ratio": "-", "mode": "-", "xi_model": "-", "xi_exact": "-", "rel_error_model": "-",
+        "xi_paper": "-", "rel_error_paper": "-", "paper_value_matches_ratio": "-"},
+        description="Table 2: xi = omega l^2 sqrt(rhoA/EI) of a clamped shaft with a tip mass M_D = "
+                    "mass_ratio * M_s; model = Rayleigh-Ritz with the configured basis and mode count; "
+                    "exact = clamped-free Euler-Bernoulli frequency equation; paper = printed value in the "
+                    "row labelled mass_ratio; paper_value_matches_ratio = the mass ratio whose exact value "
+                    "is nearest the printed one (row-label check).",
+        extra={"basis": disc.shaft_basis, "shaft_modes": disc.shaft_modes})
+    return df
+
+
+def table3(job: Job, rotor: Rotor, disc: Discretisation) -> pd.DataFrame:
+    """Table 3: tip mass and rotary inertia; the paper's basis next to the Legendre basis."""
+    cfg = job.cfg.modal
+    a = float(cfg.table3_mass_ratio)
+    ratios = sorted(set(float(b) for b in cfg.table3_inertia_ratios) | set(paper_values.TABLE3))
+    rows = []
+    for b in ratios:
+        exact = cantilever_tip_body_xi(a, b, MODES)
+        paper_basis = tip_body_xi(rotor.shaft, a, b, basis="paper", modes=disc.shaft_modes, count=MODES)
+        legendre = tip_body_xi(rotor.shaft, a, b, basis="legendre", modes=disc.shaft_modes, count=MODES)
+        printed = paper_values.TABLE3.get(b, (np.nan,) * MODES) if a == 15.0 else (np.nan,) * MODES
+        for k in range(MODES):
+            rows.append({
+                "inertia_ratio": b, "mode": k + 1, "xi_exact": exact[k],
+                "xi_paper_basis": paper_basis[k], "rel_error_paper_basis": paper_basis[k] / exact[k] - 1.0,
+                "xi_legendre_basis": legendre[k], "rel_error_legendre_basis": legendre[k] / exact[k] - 1.0,
+                "xi_paper": printed[k], "rel_error_paper": printed[k] / exact[k] - 1.0,
+            })
+    df = pd.DataFrame(rows)
+    job.table("table3", df, units={c: "-" for c in df.columns},
+              description=f"Table 3: xi of a clamped shaft with a tip body M_D = {a:g} M_s and J_D = "
+                          "inertia_ratio * (rho A l^3)_s. The paper's basis has W''(l) = 0 for every function "
+                          "and cannot carry the tip moment (slow convergence); the Legendre basis can.",
+              extra={"mass_ratio": a, "shaft_modes": disc.shaft_modes})
+    return df
+
+
+def convergence(job: Job, rotor: Rotor) -> pd.DataFrame:
+    """Error of xi against exact as the shaft mode count grows, both bases, for the Table 2 row
+    M_D/M_s = 1 and the Table 3 row J_D = 0.5 at M_D/M_s = 15."""
+    cases = [("table2", 1.0, 0.0), ("table3", float(job.cfg.modal.table3_mass_ratio), 0.5)]
+    rows = []
+    for name, a, b in cases:
+        exact = cantilever_tip_body_xi(a, b, MODES)
+        for basis in ("paper", "legendre"):
+            for m in job.cfg.modal.convergence_mode_counts:
+                xi = tip_body_xi(rotor.shaft, a, b, basis=basis, modes=int(m), count=MODES)
+                for k in range(MODES):
+                    rows.append({"case": name, "mass_ratio": a, "inertia_ratio": b, "basis": basis,
+                                 "shaft_modes": int(m), "mode": k + 1, "xi": xi[k], "xi_exact": exact[k],
+                                 "rel_error": xi[k] / exact[k] - 1.0})
+    df = pd.DataFrame(rows)
+    job.table("convergence", df, units={c: "-" for c in df.columns},
+              description="Convergence of xi with the shaft mode count m for both bases (NaN: mode "
+                          "beyond the m functions).")
+    return df
+
+
+def system_modes(job: Job, model: LinearModel, operating: float) -> pd.DataFrame:
+    rows = []
+    for speed in (0.0, operating):
+        ms = modal.modes(model, speed)
+        for i in range(min(12, len(ms.frequency))):
+            rows.append({"speed_rpm": speed / RPM, "mode": i + 1, "frequency_hz": ms.frequency[i],
+                         "whirl": ms.whirl[i], "family": "forward" if ms.whirl[i] >= 0 else "backward",
+                         "log_decrement": ms.log_decrement[i], "damping_ratio": ms.damping_ratio[i]})
+    df = pd.DataFrame(rows)
+    job.table("system_modes", df, units={"speed_rpm": "rpm", "mode": "-", "frequency_hz": "Hz", "whirl": "-",
+                                         "family": "-", "log_decrement": "-", "damping_ratio": "-"},
+              description="Complex modes of the shaft-disk-bearing model (blades rigid, lumped in the disk) "
+                          "at rest and at the operating speed; whirl = forward minus backward share of the "
+                          "shaft kinetic energy (+1 forward circular, -1 backward).")
+    return df
+
+
+def campbell(job: Job, model: LinearModel) -> tuple[pd.DataFrame, pd.DataFrame]:
+    cfg = job.cfg.modal
+    top = float(cfg.campbell_max_rpm) * RPM
+    speeds = np.linspace(0.0, top, int(cfg.campbell_points))
+    c = modal.campbell(model, speeds, int(cfg.campbell_modes))
+    df = pd.DataFrame({"speed_rpm": c["speed"] / RPM, "family": c["family"], "mode": c["mode"],
+                       "frequency_hz": c["frequency"], "log_decrement": c["log_decrement"], "whirl": c["whirl"]})
+    job.table("campbell", df, units={"speed_rpm": "rpm", "family": "-", "mode": "-", "frequency_hz": "Hz",
+                                     "log_decrement": "-", "whirl": "-"},
+              description="Campbell diagram (Fig. 7): whirl frequencies of the first forward and backward modes.")
+    crit = []
+    for fam in ("forward", "backward"):
+        for mode, w in modal.critical_speeds(model, top, fam, int(cfg.campbell_modes)):
+            crit.append({"family": fam, "mode": mode, "speed_rpm": w / RPM, "frequency_hz": w / (2 * np.pi)})
+    cdf = pd.DataFrame(crit, columns=["family", "mode", "speed_rpm", "frequency_hz"])
+    job.table("critical_speeds", cdf, units={"family": "-", "mode": "-", "speed_rpm": "rpm", "frequency_hz": "Hz"},
+              description="Speeds where a whirl frequency crosses the 1X line, root-found (Brent) between "
+                          "Campbell grid points, within the Campbell speed range.")
+    return df, cdf
+
+
+def unbalance(job: Job, model: LinearModel, rotor: Rotor) -> pd.DataFrame:
+    cfg = job.cfg.modal
+    speeds = np.linspace(0.0, float(cfg.unbalance_max_rpm) * RPM, int(cfg.unbalance_points))[1:]
+    station = next(b for b in rotor.bearings if b.name == cfg.unbalance_station)
+    ub = rotor.unbalance
+    f = modal.unbalance_response(model, speeds, ub.moment, ub.phase, ub.axial_offset)
+    uv = f @ model.station(station.position).T
+    disk = f @ model.station(rotor.shaft.length).T
+    df = pd.DataFrame({
+        "speed_rpm": speeds / RPM, "station": station.name, "z": station.position,
+        "u_amplitude": np.abs(uv[:, 0]), "u_phase_deg": np.degrees(np.angle(uv[:, 0])) - np.degrees(ub.phase),
+        "v_amplitude": np.abs(uv[:, 1]), "v_phase_deg": np.degrees(np.angle(uv[:, 1])) - np.degrees(ub.phase),
+        "disk_u_amplitude": np.abs(disk[:, 0]), "disk_v_amplitude": np.abs(disk[:, 1]),
+        "unbalance_force": ub.moment * speeds**2,
+    })
+    job.table("unbalance_response", df, units={
+        "speed_rpm": "rpm", "station": "-", "z": "m", "u_amplitude": "m", "u_phase_deg": "deg",
+        "v_amplitude": "m", "v_phase_deg": "deg", "disk_u_amplitude": "m", "disk_v_amplitude": "m",
+        "unbalance_force": "N"},
+        description="Steady unbalance response (Eq. 47, Fig. 6): u = Re(A e^{i(Omega t + phase)}) at the "
+                    "station for F = m_r Omega^2 at the disk; phase relative to the unbalance direction.")
+    return df
+
+
+def fit(job: Job, rotor: Rotor, disc: Discretisation) -> tuple[Rotor, pd.DataFrame]:
+    cfg = job.cfg.modal
+    res = fit_bearing_stiffness(rotor, lambda r: assemble(r, disc), list(cfg.fit_free), list(cfg.fit_targets_hz))
+    before = {b.name: b.stiffness[0, 0] for b in rotor.bearings}
+    rows = [{"bearing": b.name, "position": b.position, "stiffness_before": before[b.name],
+             "stiffness_after": b.stiffness[0, 0], "free": b.name in cfg.fit_free} for b in res.bearings]
+    df = pd.DataFrame(rows)
+    job.table("bearing_fit", df, units={"bearing": "-", "position": "m", "stiffness_before": "N/m",
+                                        "stiffness_after": "N/m", "free": "-"},
+              description="Least-squares fit (log10 k) of the free bearings' isotropic stiffness to the "
+                          "target system modes at rest.",
+              extra={"targets_hz": list(res.targets_hz), "achieved_hz": list(res.achieved_hz),
+                     "success": res.success, "message": res.message})
+    log.info("bearing fit: %s -> %s Hz (targets %s)", {r["bearing"]: f"{r['stiffness_after']:.6g}" for r in rows},
+             np.round(res.achieved_hz, 4), list(res.targets_hz))
+    return rotor.with_bearings(res.bearings), df
+
+
+def blueprint() -> rrb.Blueprint:
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Vertical(
+                rrb.TimeSeriesView(origin="/campbell", name="Campbell diagram [Hz] vs speed [rpm]"),
+                rrb.TimeSeriesView(origin="/unbalance", name="Unbalance response at the station [m]"),
+            ),
+            rrb.Spatial3DView(origin="/modes", name="Mode shapes (Fig. 5)"),
+            column_shares=[1, 1],
+        ),
+        collapse_panels=True,
+    )
+
+
+def record(job: Job, model: LinearModel, rotor: Rotor, camp: pd.DataFrame, unb: pd.DataFrame) -> None:
+    """Curves on the 'speed_rpm' timeline and mode shapes as 3D line strips, one .rrd."""
+    path = job.out_dir / "modal.rrd"
+    with recording(path, "tiprub", job.recording_id, blueprint()) as rec:
+        for (fam, mode), g in camp.groupby(["family", "mode"]):
+            send_series(rec, f"campbell/{fam}_{mode}", "speed_rpm", g.speed_rpm.round().to_numpy(),
+                        g.frequency_hz.to_numpy(), sequence=True)
+        rpm = np.unique(camp.speed_rpm.round().to_numpy())
+        send_series(rec, "campbell/1X", "speed_rpm", rpm, rpm / 60.0, sequence=True)
+        for col in ("u_amplitude", "v_amplitude"):
+            send_series(rec, f"unbalance/{col}", "speed_rpm", unb.speed_rpm.round().to_numpy(),
+                        unb[col].to_numpy(), sequence=True)
+        log_mode_shapes(rec, model, rotor, int(job.cfg.modal.mode_shape_count))
+    job.written.append(path)
+
+
+def log_mode_shapes(rec: rr.RecordingStream, model: LinearModel, rotor: Rotor, count: int) -> None:
+    """Shaft line (deflection scaled to 0.3 m), disk rim and the disk-centre orbit of each mode at rest."""
+    ms = modal.modes(model, 0.0)
+    z = np.linspace(0.0, rotor.shaft.length, 60)
+    ops = np.stack([model.station(zz) for zz in z])  # (nz, 2, n)
+    rim = np.linspace(0, 2 * np.pi, 49)
+    for i in range(min(count, len(ms.frequency))):
+        shape = ms.shapes[:, i]
+        uv = np.einsum("zkn,n->zk", ops, shape)
+        scale = 0.3 / max(np.abs(uv).max(), 1e-30)
+        uv = uv * scale
+        line = np.column_stack([uv.real, z])
+        base = f"modes/mode_{i + 1}"
+        label = f"mode {i + 1}: {ms.frequency[i]:.3f} Hz, whirl {ms.whirl[i]:+.2f}"
+        rec.log(f"{base}/undeformed", rr.LineStrips3D([np.column_stack([0 * z, 0 * z, z])], colors=[[128, 128, 128]]),
+                static=True)
+        rec.log(f"{base}/shaft", rr.LineStrips3D([line], labels=[label], colors=[[30, 144, 255]]), static=True)
+        c = uv[-1]
+        orbit = [(c * np.exp(1j * t)).real for t in rim]
+        rec.log(f"{base}/disk_orbit", rr.LineStrips3D([[(o[0], o[1], rotor.shaft.length) for o in orbit]],
+                                                      colors=[[255, 140, 0]]), static=True)
+        r = rotor.disk.outer_radius
+        rec.log(f"{base}/disk", rr.LineStrips3D([[(c.real[0] + r * np.cos(t), c.real[1] + r * np.sin(t),
+                                                  rotor.shaft.length) for t in rim]], colors=[[200, 200, 50]]),
+                static=True)
+        pts = [(0.0, 0.0, b.position) for b in rotor.bearings]
+        rec.log(f"{base}/bearings", rr.Points3D(pts, radii=0.03, labels=[b.name for b in rotor.bearings]),
+                static=True)
+
+
+def run(job: Job) -> None:
+    """The modal-check stage."""
+    cfg = job.cfg
+    rotor = rotor_from(cfg)
+    disc = discretisation_from(cfg)
+    if cfg.fit_bearings:
+        rotor, _ = fit(job, rotor, disc)
+    table2(job, rotor, disc)
+    table3(job, rotor, disc)
+    convergence(job, rotor)
+    model = assemble(rotor, disc)
+    system_modes(job, model, float(cfg.rotor.speed_rpm) * RPM)
+    camp, _ = campbell(job, model)
+    unb = unbalance(job, model, rotor)
+    record(job, model, rotor, camp, unb)
+

@@ -1,0 +1,39 @@
+"""The cantilever shaft with a rigid tip body (Section 7.1, Tables 2-3), through the full assembly."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import modal
+from .bases import ShaftBasis
+from .params import Blades, Disk, Rotor, Shaft, Unbalance
+from .system import assemble_shaft_disk
+
+_NO_BLADES = Blades(count=1, mass=1.0, area=1.0, second_moment=1.0, youngs_modulus=1.0, length=1.0,
+                    root_radius=1.0, stagger=0.0)
+
+
+def frequency_scale(shaft: Shaft) -> float:
+    """omega per unit xi: sqrt(EI / rho A) / l^2 [rad/s]."""
+    return np.sqrt(shaft.bending_stiffness / shaft.mass_per_length) / shaft.length**2
+
+
+def tip_body_xi(shaft: Shaft, mass_ratio: float, inertia_ratio: float = 0.0, *, basis: str = "paper",
+                modes: int = 6, count: int = 6) -> np.ndarray:
+    """Frequency parameters xi = omega l^2 sqrt(rho A / EI) of a clamped Euler-Bernoulli shaft with
+    a tip body of mass M_D = a (rho A l)_s and diametral inertia J_D = b (rho A l^3)_s.
+
+    Uses the same assembly as the rotor (shaft, disk terms) with the translation W_0 removed
+    (clamped root) and no bearings; returns the first ``count`` (<= modes) values."""
+    disk = Disk(mass=mass_ratio * shaft.mass, diametral_inertia=inertia_ratio * shaft.mass_per_length * shaft.length**3,
+                polar_inertia=0.0, axial_length=0.0, outer_radius=1.0)
+    rotor = Rotor(shaft=shaft, disk=disk, blades=_NO_BLADES, bearings=(), unbalance=Unbalance(0.0))
+    b = ShaftBasis(basis, shaft.length, modes, include_translation=False)
+    model = assemble_shaft_disk(rotor, b, rigid_blades=False, with_bearings=False, shaft_rotary_inertia=False)
+    n = model.basis.size
+    w, _ = modal.undamped_frequencies(model.mass[::2, ::2], model.stiffness[::2, ::2])
+    assert w.shape[0] == n
+    xi = w / frequency_scale(shaft)
+    out = np.full(count, np.nan)
+    out[: min(count, n)] = xi[:count]
+    return out

@@ -1,0 +1,174 @@
+"""Eigenproblems of the linear rotor: natural frequencies, complex modes with whirl direction,
+Campbell diagram, critical speeds and the steady unbalance response (Eq. 47)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg as sla
+from scipy.optimize import brentq
+
+from .system import LinearModel
+
+TWO_PI = 2.0 * np.pi
+
+
+def undamped_frequencies(mass: np.ndarray, stiffness: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """omega [rad/s] ascending and mass-normalised modes of K phi = omega^2 M phi (symmetric)."""
+    w2, phi = sla.eigh(0.5 * (stiffness + stiffness.T), 0.5 * (mass + mass.T))
+    return np.sqrt(np.clip(w2, 0.0, None)), phi
+
+
+def state_matrix(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray) -> np.ndarray:
+    """First-order form x' = A x, x = (f, f'): A = [[0, I], [-M^-1 K, -M^-1 C]] (Eq. 43)."""
+    n = mass.shape[0]
+    lu = sla.lu_factor(mass)
+    a = np.zeros((2 * n, 2 * n))
+    a[:n, n:] = np.eye(n)
+    a[n:, :n] = -sla.lu_solve(lu, stiffness)
+    a[n:, n:] = -sla.lu_solve(lu, damping)
+    return a
+
+
+@dataclass(frozen=True)
+class ModeSet:
+    """Oscillatory modes at one operating point, ascending in damped frequency.
+
+    eigenvalues lambda [1/s] (Im > 0), frequency [Hz] = Im(lambda)/2pi,
+    log_decrement delta = -2 pi Re/|Im| (Eq. 44), damping_ratio = -Re/|lambda|,
+    whirl in [-1, 1] (+1 pure forward, -1 pure backward circular whirl),
+    shapes (n, modes) complex displacement eigenvectors."""
+
+    eigenvalues: np.ndarray
+    frequency: np.ndarray
+    log_decrement: np.ndarray
+    damping_ratio: np.ndarray
+    whirl: np.ndarray
+    shapes: np.ndarray
+
+
+def whirl_measure(model: LinearModel, shapes: np.ndarray) -> np.ndarray:
+    """Forward-minus-backward share of each mode's shaft kinetic energy, in [-1, 1].
+
+    With U, V the complex amplitudes over the shaft basis, q+ = (U + iV)/2 rotates with the
+    spin (forward) and q- = (U - iV)/2 against it; energies q^H M_plane q."""
+    nb = model.basis.size
+    mp = model.mass[: 2 * nb : 2, : 2 * nb : 2]
+    u, v = shapes[0 : 2 * nb : 2], shapes[1 : 2 * nb : 2]
+    qp, qm = 0.5 * (u + 1j * v), 0.5 * (u - 1j * v)
+    ep = np.real(np.einsum("im,ij,jm->m", qp.conj(), mp, qp))
+    em = np.real(np.einsum("im,ij,jm->m", qm.conj(), mp, qm))
+    tot = ep + em
+    return np.where(tot > 0, (ep - em) / np.where(tot > 0, tot, 1.0), 0.0)
+
+
+def _circularise(model: LinearModel, lam: np.ndarray, vec: np.ndarray, tol: float = 1e-7) -> np.ndarray:
+    """Within each (near-)degenerate pair, rotate the eigenvectors into the most forward and
+    the most backward combinations, so that doublets at rest split cleanly into whirl senses."""
+    vec = vec.copy()
+    nb = model.basis.size
+    mp = model.mass[: 2 * nb : 2, : 2 * nb : 2]
+    i = 0
+    while i < len(lam) - 1:
+        if abs(lam[i + 1] - lam[i]) <= tol * max(abs(lam[i]), 1.0):
+            pair = vec[:, i : i + 2]
+            u, v = pair[0 : 2 * nb : 2], pair[1 : 2 * nb : 2]
+            qp, qm = 0.5 * (u + 1j * v), 0.5 * (u - 1j * v)
+            hp = qp.conj().T @ mp @ qp
+            hm = qm.conj().T @ mp @ qm
+            mu, x = sla.eigh(hp, hp + hm)
+            vec[:, i : i + 2] = pair @ x[:, ::-1]
+            i += 2
+        else:
+            i += 1
+    return vec
+
+
+def modes(model: LinearModel, speed: float, torque: float | None = None,
+          axial_load: float = 0.0) -> ModeSet:
+    """Complex modes at spin speed Omega [rad/s] (Eqs. 42-44)."""
+    m, c, k = model.matrices(speed, torque, axial_load)
+    lam, vec = sla.eig(state_matrix(m, c, k))
+    keep = lam.imag > 1e-9 * np.maximum(np.abs(lam), 1.0)
+    lam, vec = lam[keep], vec[: m.shape[0], keep]
+    order = np.argsort(lam.imag)
+    lam, vec = lam[order], vec[:, order]
+    vec = _circularise(model, lam, vec)
+    whirl = whirl_measure(model, vec)
+    return ModeSet(
+        eigenvalues=lam,
+        frequency=lam.imag / TWO_PI,
+        log_decrement=-TWO_PI * lam.real / np.abs(lam.imag),
+        damping_ratio=-lam.real / np.abs(lam),
+        whirl=whirl,
+        shapes=vec,
+    )
+
+
+def whirl_family(ms: ModeSet, family: str) -> np.ndarray:
+    """Indices of the forward (whirl >= 0) or backward (whirl < 0) modes, ascending."""
+    if family == "forward":
+        return np.flatnonzero(ms.whirl >= 0.0)
+    if family == "backward":
+        return np.flatnonzero(ms.whirl < 0.0)
+    raise ValueError(f"whirl family {family!r} unknown; allowed: forward, backward")
+
+
+def campbell(model: LinearModel, speeds: np.ndarray, count: int = 2) -> dict[str, np.ndarray]:
+    """Whirl frequencies [Hz] of the first ``count`` forward and backward modes at each speed
+    [rad/s]. Returns arrays keyed 'speed', 'family', 'mode', 'frequency', 'log_decrement', 'whirl'."""
+    rows: dict[str, list] = {k: [] for k in ("speed", "family", "mode", "frequency", "log_decrement", "whirl")}
+    for w in np.asarray(speeds, dtype=float):
+        ms = modes(model, w)
+        for fam in ("forward", "backward"):
+            idx = whirl_family(ms, fam)[:count]
+            for j, i in enumerate(idx):
+                rows["speed"].append(w)
+                rows["family"].append(fam)
+                rows["mode"].append(j + 1)
+                rows["frequency"].append(ms.frequency[i])
+                rows["log_decrement"].append(ms.log_decrement[i])
+                rows["whirl"].append(ms.whirl[i])
+    return {k: np.array(v) for k, v in rows.items()}
+
+
+def family_frequency(model: LinearModel, speed: float, family: str, mode: int) -> float:
+    """Frequency [Hz] of the ``mode``-th (1-based) mode of a whirl family at speed [rad/s]."""
+    ms = modes(model, speed)
+    idx = whirl_family(ms, family)
+    return float(ms.frequency[idx[mode - 1]]) if len(idx) >= mode else np.nan
+
+
+def critical_speeds(model: LinearModel, max_speed: float, family: str = "forward", count: int = 2,
+                    order: float = 1.0, grid: int = 61) -> list[tuple[int, float]]:
+    """Speeds [rad/s] where the ``mode``-th whirl frequency of a family crosses the
+    ``order`` x spin line, located by Brent's method between grid points; list of (mode, speed)."""
+    out = []
+    speeds = np.linspace(0.0, max_speed, grid)
+    for mode in range(1, count + 1):
+        def g(w: float, mode: int = mode) -> float:
+            return TWO_PI * family_frequency(model, w, family, mode) - order * w
+
+        vals = np.array([g(w) for w in speeds])
+        for a, b, fa, fb in zip(speeds[:-1], speeds[1:], vals[:-1], vals[1:]):
+            if np.isfinite(fa) and np.isfinite(fb) and fa * fb < 0:
+                out.append((mode, brentq(g, a, b, xtol=1e-10, rtol=1e-12)))
+    return out
+
+
+def unbalance_response(model: LinearModel, speeds: np.ndarray, moment: float, phase: float = 0.0,
+                       axial_offset: float = 0.0) -> np.ndarray:
+    """Steady response to a rotating unbalance m_r Omega^2 at the disk (Eq. 47).
+
+    Force F_x = m_r Omega^2 cos(Omega t + phi), F_y = m_r Omega^2 sin(Omega t + phi), i.e.
+    complex amplitude m_r Omega^2 e^{i phi} (e_x - i e_y); solves
+    (K - Omega^2 M + i Omega C) f = F. Returns complex f (len(speeds), n) [m]:
+    each coordinate is Re(f e^{i Omega t})."""
+    load = model.disk_load(axial_offset)
+    out = []
+    for w in np.asarray(speeds, dtype=float):
+        m, c, k = model.matrices(w)
+        f = moment * w**2 * np.exp(1j * phase) * (load[0] - 1j * load[1])
+        out.append(np.linalg.solve(k - w**2 * m + 1j * w * c, f))
+    return np.array(out)

@@ -1,0 +1,84 @@
+"""Shaft contributions from energy, one plane at a time (Eqs. 20-21, 29-32).
+
+Each function returns a scalar matrix over the shaft basis; ``solvers.xy`` turns it into
+the x-y pair. Derived from Lagrange's equations, so that mass and conservative stiffness
+come out symmetric (the paper's printed Galerkin forms are not, see docs/paper-notes.md).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .bases import Quadrature, ShaftBasis
+from .params import Shaft
+
+
+def _values(basis: ShaftBasis, quad: Quadrature) -> list[np.ndarray]:
+    return [basis.evaluate(quad.nodes, d) for d in range(4)]
+
+
+def translational_mass(basis: ShaftBasis, shaft: Shaft, quad: Quadrature) -> np.ndarray:
+    """int (rho A)_s W_m W_n dz [kg], from T = 1/2 int rho A (u_t^2 + v_t^2) dz."""
+    w = basis.evaluate(quad.nodes, 0)
+    return shaft.mass_per_length * quad.integrate(w, w)
+
+
+def rotary_mass(basis: ShaftBasis, shaft: Shaft, quad: Quadrature) -> np.ndarray:
+    """int I_d W_m' W_n' dz [kg], from T = 1/2 int I_d (u_zt^2 + v_zt^2) dz.
+
+    The paper prints -I_d int W_m'' W_n dz, which differs by the boundary term
+    I_d W_m'(l) W_n(l) and is not symmetric."""
+    w1 = basis.evaluate(quad.nodes, 1)
+    return shaft.diametral_inertia_per_length * quad.integrate(w1, w1)
+
+
+def gyroscopic(basis: ShaftBasis, shaft: Shaft, quad: Quadrature) -> np.ndarray:
+    """int I_p W_m' W_n' dz [kg m^2/m * m = kg m], per unit spin speed.
+
+    From T_gyro = -I_p Omega int v_zt u_z dz: the u equation gets +I_p Omega int W'W' V_t
+    (paper: -2 I_d Omega int W_m'' W_n, the same up to the boundary term)."""
+    w1 = basis.evaluate(quad.nodes, 1)
+    return shaft.polar_inertia_per_length * quad.integrate(w1, w1)
+
+
+def curvature(basis: ShaftBasis, quad: Quadrature) -> np.ndarray:
+    """int W_m'' W_n'' dz [1/m^3]: bending (times EI) and internal damping (times 2 zeta H)."""
+    w2 = basis.evaluate(quad.nodes, 2)
+    return quad.integrate(w2, w2)
+
+
+def bending_stiffness(basis: ShaftBasis, shaft: Shaft, quad: Quadrature) -> np.ndarray:
+    """(EI)_s int W_m'' W_n'' dz [N/m], from U = 1/2 int EI (u_zz^2 + v_zz^2) dz.
+
+    Equals the paper's EI [int W_m'''' W_n - W_m'''(l) W_n(l) + W_m''(l) W_n'(l)] after
+    integration by parts, for every function with W(0) = W'(0) = 0."""
+    return shaft.bending_stiffness * curvature(basis, quad)
+
+
+def internal_damping(basis: ShaftBasis, shaft: Shaft, quad: Quadrature) -> np.ndarray:
+    """2 zeta H int W_m'' W_n'' dz [N s/m] (Eqs. 19-20).
+
+    In the fixed frame it is a symmetric damping on u and v, and Omega times it is the
+    circulatory (skew) stiffness coupling u and v (+ in the u equation on V)."""
+    return 2.0 * shaft.internal_damping_ratio * shaft.critical_damping * curvature(basis, quad)
+
+
+def axial_load_stiffness(basis: ShaftBasis, quad: Quadrature) -> np.ndarray:
+    """int W_m' W_n' dz [1/m], per unit axial load P (tension positive, Eq. 24).
+
+    From U = 1/2 int P (u_z^2 + v_z^2) dz; equals the paper's
+    -P int W_m'' W_n + P W_m'(l) W_n(l) (Eq. 29) when W_m'(0) = 0."""
+    w1 = basis.evaluate(quad.nodes, 1)
+    return quad.integrate(w1, w1)
+
+
+def torque_operator(basis: ShaftBasis, quad: Quadrature) -> np.ndarray:
+    """A[n, m] = int W_n W_m''' dz - W_n'(l) W_m'(l) [1/m^2], per unit torque T (Eqs. 29-30).
+
+    An axial torque is not conservative, so it has no potential; its generalized force is
+    the Galerkin projection of the T v_zzz term of Eq. (20) with the paper's end term. The
+    u equation gets +T A V, the v equation -T A U."""
+    w = basis.evaluate(quad.nodes, 0)
+    w3 = basis.evaluate(quad.nodes, 3)
+    end = basis.evaluate(basis.length, 1)[:, 0]
+    return quad.integrate(w, w3) - np.outer(end, end)

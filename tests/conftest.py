@@ -1,0 +1,34 @@
+"""Shared fixtures: the composed default config and the physical rotor it describes."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from hydra import compose, initialize_config_dir
+
+from pipeline.build import discretisation_from, rotor_from
+
+ROOT = Path(__file__).resolve().parents[1]
+CONF = ROOT / "conf"
+
+
+def compose_config(overrides: list[str] | None = None):
+    """The project's config, composed as ``python -m pipeline`` would (without Hydra's run dir)."""
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        return compose(config_name="config", overrides=overrides or [])
+
+
+@pytest.fixture(scope="session")
+def cfg():
+    return compose_config()
+
+
+@pytest.fixture(scope="session")
+def rotor(cfg):
+    return rotor_from(cfg)
+
+
+@pytest.fixture(scope="session")
+def disc(cfg):
+    return discretisation_from(cfg)

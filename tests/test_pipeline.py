@@ -1,0 +1,109 @@
+"""The modal stage end to end: tables with units and provenance, a readable .rrd, overrides."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from pipeline.__main__ import run_job
+from pipeline.io.tables import read_metadata, read_units
+from tests.conftest import ROOT, compose_config
+
+MODAL_TABLES = ("table2", "table3", "convergence", "system_modes", "campbell", "critical_speeds",
+                "unbalance_response")
+
+
+@pytest.fixture(scope="module")
+def modal_job(tmp_path_factory):
+    out = tmp_path_factory.mktemp("modal")
+    run_job(compose_config(["stage=modal"]), out)
+    return out
+
+
+def test_modal_stage_writes_tables_with_units_and_provenance(modal_job):
+    for name in MODAL_TABLES:
+        path = modal_job / f"{name}.parquet"
+        assert path.exists(), name
+        units = read_units(path)
+        assert all(units.values()), f"{name}: a column without unit: {units}"
+        meta = read_metadata(path)
+        assert meta["table"] == name
+        assert "rotor:" in meta["config"] and len(meta["config_hash"]) == 64
+        assert "numpy" in meta["libraries"]
+    assert read_units(modal_job / "unbalance_response.parquet")["u_amplitude"] == "m"
+    assert read_units(modal_job / "campbell.parquet")["frequency_hz"] == "Hz"
+
+
+def test_modal_stage_system_modes_are_the_papers(modal_job):
+    df = pd.read_parquet(modal_job / "system_modes.parquet")
+    rest = df[df.speed_rpm == 0].frequency_hz.to_numpy()
+    np.testing.assert_allclose(rest[[0, 2]], [14.86, 44.49], rtol=5e-3)
+
+
+def test_critical_speed_is_on_the_campbell_curve(modal_job):
+    crit = pd.read_parquet(modal_job / "critical_speeds.parquet")
+    camp = pd.read_parquet(modal_job / "campbell.parquet")
+    fw = crit[(crit.family == "forward") & (crit["mode"] == 1)].iloc[0]
+    curve = camp[(camp.family == "forward") & (camp["mode"] == 1)]
+    f_at = np.interp(fw.speed_rpm, curve.speed_rpm, curve.frequency_hz)
+    assert f_at == pytest.approx(fw.speed_rpm / 60.0, rel=2e-3)
+
+
+@pytest.mark.skipif(shutil.which("rerun") is None, reason="rerun CLI not installed")
+def test_recording_is_readable_by_the_rerun_cli(modal_job):
+    rrd = modal_job / "modal.rrd"
+    out = subprocess.run(["rerun", "rrd", "verify", str(rrd)], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    stats = subprocess.run(["rerun", "rrd", "stats", str(rrd)], capture_output=True, text=True, timeout=60)
+    assert stats.returncode == 0
+
+
+def test_recording_has_blueprint_and_mode_shapes(modal_job):
+    from rerun.chunk import RrdReader
+
+    reader = RrdReader(str(modal_job / "modal.rrd"))
+    assert len(reader.recordings()) == 1
+    assert len(reader.blueprints()) >= 1
+    paths = {c.entity_path for c in reader.stream().to_chunks()}
+    assert any(str(p).startswith("/modes/mode_1") for p in paths)
+    assert any(str(p).startswith("/campbell/forward_1") for p in paths)
+
+
+def test_override_changes_results(tmp_path):
+    short = tmp_path / "short"
+    run_job(compose_config(["rotor.shaft.length=3.4"]), short)
+    base = compose_config([])
+    run_job(base, tmp_path / "base")
+    a = pd.read_parquet(short / "system_modes.parquet").frequency_hz.iloc[0]
+    b = pd.read_parquet(tmp_path / "base" / "system_modes.parquet").frequency_hz.iloc[0]
+    assert a != pytest.approx(b, rel=1e-3)
+    assert read_metadata(short / "table2.parquet")["config_hash"] != read_metadata(
+        tmp_path / "base" / "table2.parquet")["config_hash"]
+
+
+def test_cli_runs_the_default_job(tmp_path):
+    run_dir = tmp_path / "run"
+    out = subprocess.run([sys.executable, "-m", "pipeline", f"hydra.run.dir={run_dir}"], cwd=ROOT,
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert (run_dir / "modal.rrd").exists() and (run_dir / "table2.parquet").exists()
+    assert not list(run_dir.glob(".tmp-*")), "no temporary files left behind"
+
+
+def test_bearing_fit_reaches_the_papers_modes(tmp_path):
+    cfg = compose_config(["fit_bearings=true", "bearing.b2.kxx=1e7", "bearing.b2.kyy=1e7",
+                          "bearing.b3.kxx=1e7", "bearing.b3.kyy=1e7"])
+    run_job(cfg, tmp_path)
+    meta = read_metadata(tmp_path / "bearing_fit.parquet")
+    import json
+
+    np.testing.assert_allclose(json.loads(meta["achieved_hz"]), [14.86, 44.49], rtol=1e-4)
+    fit = pd.read_parquet(tmp_path / "bearing_fit.parquet").set_index("bearing")
+    shipped = compose_config([]).bearing
+    for name in ("b2", "b3"):
+        assert fit.stiffness_after[name] == pytest.approx(shipped[name].kxx, rel=1e-4)
