@@ -7,7 +7,8 @@ from dataclasses import dataclass
 import numpy as np
 from omegaconf import DictConfig
 
-from solvers.bases import ShaftBasis
+from solvers.bases import BladeBasis, ShaftBasis
+from solvers.system import BladedRotor, LinearModel, assemble_bladed_rotor, assemble_shaft_disk
 from solvers.params import Bearing, Blades, Disk, Rotor, Shaft, Unbalance
 
 from .schema import bearing_entries
@@ -25,12 +26,37 @@ class Discretisation:
     shaft_basis: str
     root_slope: str
     shaft_rotary_inertia: bool
+    blades: str = "flexible"
+    blade_basis: str = "geometric"
+    blade_angles: str = "frozen"
+    spin_softening: bool = False
 
     def shaft_basis_for(self, length: float, *, include_translation: bool = True,
                         kind: str | None = None, modes: int | None = None) -> ShaftBasis:
         return ShaftBasis(kind or self.shaft_basis, length, modes or self.shaft_modes,
                           root_slope=self.root_slope if include_translation else "clamped",
                           include_translation=include_translation)
+
+
+def blade_basis_for(disc: Discretisation, rotor: Rotor, tip_force: float = 0.0) -> BladeBasis:
+    """The blade basis of the discretisation (F_a-dependent for ``tip_load``) [tip_force N, tension +]."""
+    return BladeBasis(disc.blade_basis, rotor.blades.length, disc.blade_modes, rotor.blades.bending_stiffness,
+                      tip_force)
+
+
+def linear_model(rotor: Rotor, disc: Discretisation) -> LinearModel:
+    """The time-invariant model for eigen-analysis: blades rigid (lumped) or flexible
+    (frozen angles or multi-blade coordinates)."""
+    basis = disc.shaft_basis_for(rotor.shaft.length)
+    if disc.blades == "rigid":
+        return assemble_shaft_disk(rotor, basis, rigid_blades=True, shaft_rotary_inertia=disc.shaft_rotary_inertia)
+    return bladed_rotor(rotor, disc).linear_model(disc.blade_angles)
+
+
+def bladed_rotor(rotor: Rotor, disc: Discretisation) -> BladedRotor:
+    """The fixed-frame (time-periodic) bladed rotor."""
+    return assemble_bladed_rotor(rotor, disc.shaft_basis_for(rotor.shaft.length), blade_basis_for(disc, rotor),
+                                 spin_softening=disc.spin_softening, shaft_rotary_inertia=disc.shaft_rotary_inertia)
 
 
 def bearings_from(cfg: DictConfig) -> tuple[Bearing, ...]:
@@ -71,4 +97,6 @@ def discretisation_from(cfg: DictConfig) -> Discretisation:
     m = cfg.model
     return Discretisation(shaft_modes=int(m.shaft_modes), blade_modes=int(m.blade_modes),
                           shaft_basis=m.shaft_basis, root_slope=m.root_slope,
-                          shaft_rotary_inertia=bool(m.shaft_rotary_inertia))
+                          shaft_rotary_inertia=bool(m.shaft_rotary_inertia), blades=m.blades,
+                          blade_basis=m.blade_basis, blade_angles=m.blade_angles,
+                          spin_softening=bool(m.spin_softening))

@@ -40,3 +40,14 @@ TABLE3 = {
 
 #: The two system modes of the bladed rotor reported in Section 7.1 [Hz].
 SYSTEM_MODES_HZ = (14.86, 44.49)
+
+#: Table 4: per blade mode (xi stationary, Hz stationary, xi at 3000 rpm, Hz at 3000 rpm,
+#: critical compressive tip load stationary [MN], at 3000 rpm [MN]).
+TABLE4 = {
+    1: (3.5160, 42.927, 6.7116, 81.942, 0.1446, 0.4892),
+    2: (22.0351, 269.028, 25.8109, 315.127, 1.3011, 1.8937),
+    3: (61.7052, 753.362, 65.6918, 802.034, 3.6142, 4.2267),
+    4: (120.9317, 1476.460, 125.1833, 1528.369, 7.0834, 7.7416),
+    5: (199.9649, 2441.380, 204.5480, 2497.336, 11.7098, 12.3959),
+    6: (298.7559, 3647.524, 302.7786, 3696.637, 17.4925, 18.2613),
+}

@@ -10,7 +10,8 @@ from typing import Any
 
 from omegaconf import DictConfig, ListConfig, OmegaConf
 
-from solvers.bases import ROOT_SLOPES, SHAFT_BASES
+from solvers.bases import BLADE_BASES, ROOT_SLOPES, SHAFT_BASES
+from solvers.system import BLADE_ANGLE_TREATMENTS
 
 STAGES = ("modal",)
 
@@ -83,6 +84,10 @@ RULES: dict[str, Any] = {
     "model.shaft_basis": Choice(SHAFT_BASES),
     "model.root_slope": Choice(ROOT_SLOPES),
     "model.shaft_rotary_inertia": Flag(),
+    "model.blades": Choice(("flexible", "rigid")),
+    "model.blade_basis": Choice(BLADE_BASES),
+    "model.blade_angles": Choice(BLADE_ANGLE_TREATMENTS),
+    "model.spin_softening": Flag(),
     "rotor.speed_rpm": Number("rpm", ge=0),
     "rotor.shaft.length": POS_M,
     "rotor.shaft.outer_radius": POS_M,
@@ -125,6 +130,10 @@ RULES: dict[str, Any] = {
     "modal.unbalance_points": Number("-", ge=2, integer=True),
     "modal.mode_shape_count": Number("-", ge=1, le=20, integer=True),
     "modal.fit_targets_hz": ListOf(Number("Hz", gt=0), min_len=2),
+    "modal.table4_speed_rpm": Number("rpm", ge=0),
+    "modal.reference_points": Number("-", ge=16, le=48, integer=True),
+    "modal.min_shaft_share": Number("-", gt=0, le=1),
+    "modal.campbell_max_hz": Number("Hz", gt=0),
 }
 
 BEARING_RULES: dict[str, Number] = {
@@ -195,5 +204,7 @@ def validate(cfg: DictConfig) -> None:
         Choice(tuple(bearings)).check(key, st)
     free = _get(cfg, "modal.fit_free")
     ListOf(Choice(tuple(bearings))).check("modal.fit_free", free)
+    _check(not (cfg.model.blade_angles == "coleman" and cfg.model.blades == "flexible" and r.blades.count < 3),
+           f"model.blade_angles = 'coleman': needs rotor.blades.count >= 3, got {r.blades.count!r}")
     _check(len(free) <= len(_get(cfg, "modal.fit_targets_hz")),
            f"modal.fit_free = {free!r}: at most as many free bearings as modal.fit_targets_hz")

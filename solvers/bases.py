@@ -108,3 +108,66 @@ class ShaftBasis:
         """A Gauss rule on [0, l] exact for products of these functions (machine precision)."""
         n = points or max(48, 3 * self.flex_count + 32)
         return Quadrature.gauss(0.0, self.length, n)
+
+
+BLADE_BASES = ("geometric", "tip_load")
+
+
+@dataclass(frozen=True)
+class BladeBasis:
+    """Blade shape functions Y_n(s) on [0, L] (Eq. 13), s from the root:
+
+        Y_n = a_1n s^3 + a_2n s^2 + a_3n s + sin(beta_n s),  beta_n = (2n - 1) pi / (2L)
+
+    ``geometric``: a_1n = 0, a_2n = beta_n^2 sin(beta_n L)/2, a_3n = -beta_n (Y(0) = Y'(0) = 0,
+    and also Y''(L) = 0). ``tip_load``: the full form, whose a_1n, a_2n also satisfy the tip
+    shear condition EI Y'''(L) - F_a Y'(L) = 0 for the signed tip force ``tip_force`` F_a [N]
+    (tension +, compression -); at F_a = 0 both forms coincide.
+    """
+
+    kind: str
+    length: float
+    count: int
+    bending_stiffness: float = 1.0
+    tip_force: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.kind not in BLADE_BASES:
+            raise ValueError(f"blade basis {self.kind!r} unknown; allowed: {BLADE_BASES}")
+        if self.count < 1:
+            raise ValueError(f"blade mode count must be >= 1, got {self.count}")
+
+    def coefficients(self) -> np.ndarray:
+        """(count, 4) array of (a_1n, a_2n, a_3n, beta_n)."""
+        ell, ei, fa = self.length, self.bending_stiffness, self.tip_force
+        out = []
+        for n in range(1, self.count + 1):
+            b = (2 * n - 1) * np.pi / (2 * ell)
+            sn = np.sin(b * ell)
+            a1 = 0.0
+            if self.kind == "tip_load" and fa != 0.0:
+                den = 6.0 * ei + 3.0 * fa * ell**2
+                if abs(den) < 1e-12 * ei:
+                    raise ValueError(f"tip_load basis singular at F_a = {fa:g} N (6 EI + 3 F_a L^2 = 0)")
+                a1 = b * fa * (ell * b * sn - 1.0) / den
+            a2 = -3.0 * a1 * ell + 0.5 * b**2 * sn
+            out.append((a1, a2, -b, b))
+        return np.array(out)
+
+    def evaluate(self, s: np.ndarray | float, derivative: int = 0) -> np.ndarray:
+        """Array (count, len(s)) of the ``derivative``-th derivative of every Y_n at s [m]."""
+        s = np.atleast_1d(np.asarray(s, dtype=float))
+        rows = []
+        for a1, a2, a3, b in self.coefficients():
+            poly = np.polynomial.Polynomial([0.0, a3, a2, a1]).deriv(derivative)
+            trig = [np.sin(b * s), b * np.cos(b * s), -(b**2) * np.sin(b * s), -(b**3) * np.cos(b * s),
+                    b**4 * np.sin(b * s)][derivative]
+            rows.append(poly(s) + trig)
+        return np.array(rows)
+
+    @property
+    def size(self) -> int:
+        return self.count
+
+    def quadrature(self, points: int | None = None) -> Quadrature:
+        return Quadrature.gauss(0.0, self.length, points or max(48, 3 * self.count + 32))

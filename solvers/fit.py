@@ -24,11 +24,12 @@ class BearingFit:
     message: str
 
 
-def rest_frequencies(model: LinearModel, count: int) -> np.ndarray:
-    """First ``count`` distinct natural frequencies [Hz] at rest (doublets counted once when the
-    model is isotropic: modes of the damped state form at Omega = 0)."""
+def rest_frequencies(model: LinearModel, count: int, min_shaft_share: float = 0.5) -> np.ndarray:
+    """First ``count`` distinct natural frequencies [Hz] at rest of the shaft-dominated modes
+    (shaft share of the kinetic energy >= ``min_shaft_share``; doublets counted once)."""
     ms = modal.modes(model, 0.0)
-    f = np.sort(ms.frequency)
+    share = modal.shaft_share(model, ms.shapes)
+    f = np.sort(ms.frequency[share >= min_shaft_share])
     distinct = [f[0]]
     for x in f[1:]:
         if abs(x - distinct[-1]) > 1e-6 * x:
@@ -37,10 +38,11 @@ def rest_frequencies(model: LinearModel, count: int) -> np.ndarray:
 
 
 def fit_bearing_stiffness(rotor: Rotor, assemble: Callable[[Rotor], LinearModel], free: Sequence[str],
-                          targets_hz: Sequence[float]) -> BearingFit:
+                          targets_hz: Sequence[float], min_shaft_share: float = 0.5) -> BearingFit:
     """Scale the isotropic stiffness (kxx = kyy, cross terms kept) of the ``free`` bearings
     so that the first natural frequencies at rest match ``targets_hz``, least squares in
-    log10(k) on the relative frequency error, starting from the current values."""
+    log10(k) on the relative frequency error, starting from the current values. Only
+    shaft-dominated modes count (see ``rest_frequencies``)."""
     targets = np.asarray(targets_hz, dtype=float)
     names = [b.name for b in rotor.bearings]
     idx = [names.index(n) for n in free]
@@ -54,11 +56,11 @@ def fit_bearing_stiffness(rotor: Rotor, assemble: Callable[[Rotor], LinearModel]
         return rotor.with_bearings(tuple(brs))
 
     def residual(logk: np.ndarray) -> np.ndarray:
-        return rest_frequencies(assemble(with_k(logk)), len(targets)) / targets - 1.0
+        return rest_frequencies(assemble(with_k(logk)), len(targets), min_shaft_share) / targets - 1.0
 
     x0 = np.log10([max(rotor.bearings[i].stiffness[0, 0], 1.0) for i in idx])
     sol = least_squares(residual, x0, bounds=(np.full(len(idx), 3.0), np.full(len(idx), 12.0)),
                         xtol=1e-12, ftol=1e-12, gtol=1e-12)
     fitted = with_k(sol.x)
-    return BearingFit(bearings=fitted.bearings, achieved_hz=rest_frequencies(assemble(fitted), len(targets)),
+    return BearingFit(bearings=fitted.bearings, achieved_hz=rest_frequencies(assemble(fitted), len(targets), min_shaft_share),
                       targets_hz=targets, success=bool(sol.success), message=str(sol.message))

@@ -46,6 +46,8 @@ class ModeSet:
     damping_ratio: np.ndarray
     whirl: np.ndarray
     shapes: np.ndarray
+    shaft_share: np.ndarray
+    min_shaft_share: float = 0.5
 
 
 def whirl_measure(model: LinearModel, shapes: np.ndarray) -> np.ndarray:
@@ -61,6 +63,32 @@ def whirl_measure(model: LinearModel, shapes: np.ndarray) -> np.ndarray:
     em = np.real(np.einsum("im,ij,jm->m", qm.conj(), mp, qm))
     tot = ep + em
     return np.where(tot > 0, (ep - em) / np.where(tot > 0, tot, 1.0), 0.0)
+
+
+def shaft_share(model: LinearModel, shapes: np.ndarray) -> np.ndarray:
+    """Share of each mode's kinetic energy phi^H M phi carried by the shaft coordinates, in [0, 1]
+    (the rest is in the blades' own coordinates)."""
+    ns = 2 * model.basis.size
+    mphi = model.mass @ shapes
+    total = np.real(np.einsum("im,im->m", shapes.conj(), mphi))
+    shaft = np.real(np.einsum("im,im->m", shapes[:ns].conj(), mphi[:ns]))
+    return np.clip(shaft / np.where(total > 0, total, 1.0), 0.0, 1.0)
+
+
+def nodal_diameter(model: LinearModel, shapes: np.ndarray) -> np.ndarray:
+    """Dominant nodal diameter of each mode's blade motion (DFT of the blade amplitudes over the
+    blade index, energy of harmonics k and N-k pooled); -1 where the model has no flexible blades."""
+    if model.blade_count == 0:
+        return np.full(shapes.shape[1], -1)
+    x = model.physical_blades(shapes)  # (N, n, modes)
+    n = model.blade_count
+    spec = np.abs(np.fft.fft(x, axis=0)) ** 2  # (k, n, modes)
+    energy = spec.sum(axis=1)
+    k = np.arange(n)
+    nd = np.minimum(k, n - k)
+    pooled = np.zeros((n // 2 + 1, energy.shape[1]))
+    np.add.at(pooled, nd, energy)
+    return np.argmax(pooled, axis=0)
 
 
 def _circularise(model: LinearModel, lam: np.ndarray, vec: np.ndarray, tol: float = 1e-7) -> np.ndarray:
@@ -86,8 +114,9 @@ def _circularise(model: LinearModel, lam: np.ndarray, vec: np.ndarray, tol: floa
 
 
 def modes(model: LinearModel, speed: float, torque: float | None = None,
-          axial_load: float = 0.0) -> ModeSet:
-    """Complex modes at spin speed Omega [rad/s] (Eqs. 42-44)."""
+          axial_load: float = 0.0, min_shaft_share: float = 0.5) -> ModeSet:
+    """Complex modes at spin speed Omega [rad/s] (Eqs. 42-44); a mode counts as shaft-dominated
+    (and gets a whirl family) when its shaft share is at least ``min_shaft_share``."""
     m, c, k = model.matrices(speed, torque, axial_load)
     lam, vec = sla.eig(state_matrix(m, c, k))
     keep = lam.imag > 1e-9 * np.maximum(np.abs(lam), 1.0)
@@ -103,24 +132,29 @@ def modes(model: LinearModel, speed: float, torque: float | None = None,
         damping_ratio=-lam.real / np.abs(lam),
         whirl=whirl,
         shapes=vec,
+        shaft_share=shaft_share(model, vec),
+        min_shaft_share=min_shaft_share,
     )
 
 
 def whirl_family(ms: ModeSet, family: str) -> np.ndarray:
-    """Indices of the forward (whirl >= 0) or backward (whirl < 0) modes, ascending."""
+    """Indices of the shaft-dominated forward (whirl >= 0) or backward (whirl < 0) modes, ascending
+    (modes whose shaft share is below the set's ``min_shaft_share`` belong to neither)."""
+    shaft = ms.shaft_share >= ms.min_shaft_share
     if family == "forward":
-        return np.flatnonzero(ms.whirl >= 0.0)
+        return np.flatnonzero(shaft & (ms.whirl >= 0.0))
     if family == "backward":
-        return np.flatnonzero(ms.whirl < 0.0)
+        return np.flatnonzero(shaft & (ms.whirl < 0.0))
     raise ValueError(f"whirl family {family!r} unknown; allowed: forward, backward")
 
 
-def campbell(model: LinearModel, speeds: np.ndarray, count: int = 2) -> dict[str, np.ndarray]:
+def campbell(model: LinearModel, speeds: np.ndarray, count: int = 2,
+             min_shaft_share: float = 0.5) -> dict[str, np.ndarray]:
     """Whirl frequencies [Hz] of the first ``count`` forward and backward modes at each speed
     [rad/s]. Returns arrays keyed 'speed', 'family', 'mode', 'frequency', 'log_decrement', 'whirl'."""
     rows: dict[str, list] = {k: [] for k in ("speed", "family", "mode", "frequency", "log_decrement", "whirl")}
     for w in np.asarray(speeds, dtype=float):
-        ms = modes(model, w)
+        ms = modes(model, w, min_shaft_share=min_shaft_share)
         for fam in ("forward", "backward"):
             idx = whirl_family(ms, fam)[:count]
             for j, i in enumerate(idx):
@@ -133,27 +167,31 @@ def campbell(model: LinearModel, speeds: np.ndarray, count: int = 2) -> dict[str
     return {k: np.array(v) for k, v in rows.items()}
 
 
-def family_frequency(model: LinearModel, speed: float, family: str, mode: int) -> float:
-    """Frequency [Hz] of the ``mode``-th (1-based) mode of a whirl family at speed [rad/s]."""
-    ms = modes(model, speed)
+def family_frequency(model: LinearModel, speed: float, family: str, mode: int,
+                     min_shaft_share: float = 0.5) -> float:
+    """Frequency [Hz] of the ``mode``-th (1-based) shaft-dominated mode of a whirl family at speed [rad/s]."""
+    ms = modes(model, speed, min_shaft_share=min_shaft_share)
     idx = whirl_family(ms, family)
     return float(ms.frequency[idx[mode - 1]]) if len(idx) >= mode else np.nan
 
 
 def critical_speeds(model: LinearModel, max_speed: float, family: str = "forward", count: int = 2,
-                    order: float = 1.0, grid: int = 61) -> list[tuple[int, float]]:
+                    order: float = 1.0, grid: int = 61, min_shaft_share: float = 0.5) -> list[tuple[int, float]]:
     """Speeds [rad/s] where the ``mode``-th whirl frequency of a family crosses the
     ``order`` x spin line, located by Brent's method between grid points; list of (mode, speed)."""
     out = []
     speeds = np.linspace(0.0, max_speed, grid)
     for mode in range(1, count + 1):
         def g(w: float, mode: int = mode) -> float:
-            return TWO_PI * family_frequency(model, w, family, mode) - order * w
+            return TWO_PI * family_frequency(model, w, family, mode, min_shaft_share) - order * w
 
         vals = np.array([g(w) for w in speeds])
         for a, b, fa, fb in zip(speeds[:-1], speeds[1:], vals[:-1], vals[1:]):
             if np.isfinite(fa) and np.isfinite(fb) and fa * fb < 0:
-                out.append((mode, brentq(g, a, b, xtol=1e-10, rtol=1e-12)))
+                root = brentq(g, a, b, xtol=1e-10, rtol=1e-12)
+                # a branch that jumps (the k-th shaft-dominated mode changing as modes veer) is no crossing
+                if abs(g(root)) <= 1e-6 * max(root, 1.0):
+                    out.append((mode, root))
     return out
 
 

@@ -38,6 +38,16 @@ class LinearModel:
     basis: ShaftBasis
     torque: float = 0.0
     parts: dict[str, np.ndarray] = field(default_factory=dict)
+    blade_count: int = 0
+    blade_modes: int = 0
+    to_physical: np.ndarray | None = None
+
+    def physical_blades(self, shapes: np.ndarray) -> np.ndarray:
+        """Blade deflection coordinates X (N, n, modes) of each mode in the physical (per-blade)
+        coordinates, undoing the multi-blade transform if there is one."""
+        phys = shapes if self.to_physical is None else self.to_physical @ shapes
+        ns = 2 * self.basis.size
+        return phys[ns:].reshape(self.blade_count, self.blade_modes, -1)
 
     @property
     def size(self) -> int:
@@ -119,3 +129,150 @@ def assemble_shaft_disk(rotor: Rotor, basis: ShaftBasis, *, rigid_blades: bool =
         torque=s.torque,
         parts=parts,
     )
+
+
+# --------------------------------------------------------------------------------------------
+# The bladed rotor: shaft, disk and N flexible blades (Sections 2 and 5)
+# --------------------------------------------------------------------------------------------
+
+BLADE_ANGLE_TREATMENTS = ("frozen", "coleman")
+
+
+def blade_coordinate_names(count: int, per_blade: int) -> list[str]:
+    """Blade by blade, as the paper's f: X<mode>_<blade>, e.g. X1_1, X2_1, ..., X1_2, ..."""
+    return [f"X{k}_{j}" for j in range(1, count + 1) for k in range(1, per_blade + 1)]
+
+
+@dataclass(frozen=True)
+class BladedRotor:
+    """Shaft-disk-bearing model plus N flexible blades in the fixed frame (time-periodic).
+
+    ``base`` holds the shaft, the disk's own M_D, J_D, J_pD and the bearings over the shaft
+    coordinates; the blades add their mass, coupling, spin and strain terms from
+    ``coupling.periodic_blade_terms`` at each rotor angle."""
+
+    base: LinearModel
+    ops: "DiskOperators"
+    forms: "BladeForms"
+    index: "BladeIndex"
+    spin_softening: bool = False
+    present: tuple[bool, ...] | None = None
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return self.base.names + tuple(blade_coordinate_names(self.index.count, self.index.per_blade))
+
+    def _embed(self, a: np.ndarray) -> np.ndarray:
+        out = np.zeros((self.index.size, self.index.size))
+        out[: self.index.shaft, : self.index.shaft] = a
+        return out
+
+    def _blade_constant(self, matrix: np.ndarray) -> np.ndarray:
+        """The same per-blade matrix on every (present) blade's diagonal block."""
+        out = np.zeros((self.index.size, self.index.size))
+        for j in range(self.index.count):
+            if self.present is None or self.present[j]:
+                s = self.index.blade(j)
+                out[s, s] = matrix
+        return out
+
+    def parts(self, theta: float) -> dict[str, np.ndarray]:
+        """Named parts of Eq. (38) in the fixed frame at rotor angle theta [rad]. The full
+        time-periodic equations at constant speed are
+        M f'' + (C_D + Omega (C_G + dM/dtheta)) f' + (K_S + Omega^2 (K_Omega + dN/dtheta) + Omega K_I) f = 0
+        with 'mass_rate' = dM/dtheta and 'gyro_rate' = dN1/dtheta."""
+        from .coupling import periodic_blade_terms
+
+        pb = periodic_blade_terms(self.ops, self.forms, self.index, theta,
+                                  None if self.present is None else np.array(self.present))
+        soft = -np.cos(self.forms.stagger) ** 2 * self.forms.mass if self.spin_softening else 0 * self.forms.mass
+        return {
+            "mass": self._embed(self.base.mass) + pb.mass,
+            "damping": self._embed(self.base.damping) + self._blade_constant(self.forms.damping),
+            "gyroscopic": self._embed(self.base.gyroscopic) + pb.gyroscopic,
+            "mass_rate": pb.mass_rate,
+            "stiffness": self._embed(self.base.stiffness) + self._blade_constant(self.forms.bending),
+            "spin_stiffness": pb.spin_stiffness + self._blade_constant(soft),
+            "gyro_rate": pb.gyro_rate,
+            "circulatory": self._embed(self.base.circulatory),
+            "torque_stiffness": self._embed(self.base.torque_stiffness),
+            "axial_stiffness": self._embed(self.base.axial_stiffness),
+            "tip_geometric": self._blade_constant(self.forms.geometric),
+            "accel_stiffness": pb.accel_stiffness,
+            "spin_load": pb.spin_load,
+            "accel_load": pb.accel_load,
+        }
+
+    def linear_model(self, angles: str = "frozen", theta: float = 0.0) -> LinearModel:
+        """Time-invariant model for eigen-analysis: the fixed-frame equations frozen at rotor angle
+        ``theta`` (the paper's way: the blade angles are parameters, so the dM/dt and dN/dt terms of
+        their motion are dropped and the model stays conservative), or exact in multi-blade
+        coordinates (``coleman``, N >= 3), which keeps every term."""
+        if angles not in BLADE_ANGLE_TREATMENTS:
+            raise ValueError(f"blade angle treatment {angles!r} unknown; allowed: {BLADE_ANGLE_TREATMENTS}")
+        from .multiblade import transform
+
+        p = self.parts(theta)
+        names = self.names
+        to_physical = None
+        if angles == "coleman":
+            p, names = self._coleman(p, theta)
+            to_physical = transform(self.index.shaft, self.index.per_blade, self.index.count, theta)
+        keep = {k: p[k] for k in ("mass", "damping", "gyroscopic", "stiffness", "spin_stiffness",
+                                  "circulatory", "torque_stiffness", "axial_stiffness")}
+        return LinearModel(names=tuple(names), basis=self.base.basis, torque=self.base.torque,
+                           parts={"tip_geometric": p["tip_geometric"]}, blade_count=self.index.count,
+                           blade_modes=self.index.per_blade, to_physical=to_physical, **keep)
+
+    def _coleman(self, p: dict[str, np.ndarray], theta: float) -> tuple[dict[str, np.ndarray], list[str]]:
+        from .multiblade import harmonic_labels, transform
+
+        if self.index.count < 3:
+            raise ValueError("multi-blade coordinates need N >= 3 blades")
+        if self.present is not None and not all(self.present):
+            raise ValueError("multi-blade coordinates need the full set of identical blades")
+        ns, nb, nc = self.index.shaft, self.index.per_blade, self.index.count
+        t0, t1, t2 = (transform(ns, nb, nc, theta, d) for d in range(3))
+        m, cd, g = p["mass"], p["damping"], p["gyroscopic"] + p["mass_rate"]
+        ks, kw, ki = p["stiffness"], p["spin_stiffness"] + p["gyro_rate"], p["circulatory"]
+        out = {
+            "mass": t0.T @ m @ t0,
+            "damping": t0.T @ cd @ t0,
+            "gyroscopic": t0.T @ (2.0 * m @ t1 + g @ t0),
+            "stiffness": t0.T @ ks @ t0,
+            "circulatory": t0.T @ (cd @ t1 + ki @ t0),
+            "spin_stiffness": t0.T @ (m @ t2 + g @ t1 + kw @ t0),
+            "torque_stiffness": t0.T @ p["torque_stiffness"] @ t0,
+            "axial_stiffness": t0.T @ p["axial_stiffness"] @ t0,
+            "tip_geometric": t0.T @ p["tip_geometric"] @ t0,
+        }
+        names = list(self.base.names) + [f"B{h}_{k}" for h in harmonic_labels(nc) for k in range(1, nb + 1)]
+        return out, names
+
+
+def assemble_bladed_rotor(rotor: Rotor, basis: ShaftBasis, blade_basis, *, spin_softening: bool = False,
+                          shaft_rotary_inertia: bool = True) -> BladedRotor:
+    """The full linear bladed rotor: shaft and disk (blades not lumped) plus N flexible blades."""
+    from .blades import blade_forms
+    from .coupling import BladeIndex, DiskOperators
+
+    base = assemble_shaft_disk(rotor, basis, rigid_blades=False, shaft_rotary_inertia=shaft_rotary_inertia)
+    ell = rotor.shaft.length
+    ops = DiskOperators(centre=brg.station_operator(basis, ell),
+                        slope=np.kron(basis.evaluate(ell, 1)[:, 0][None, :], np.eye(2)))
+    forms = blade_forms(rotor.blades, blade_basis)
+    index = BladeIndex(shaft=2 * basis.size, per_blade=blade_basis.size, count=rotor.blades.count)
+    return BladedRotor(base=base, ops=ops, forms=forms, index=index, spin_softening=spin_softening)
+
+
+def periodic_state_matrix(rotor: BladedRotor, speed: float, theta0: float = 0.0):
+    """A(t) of the exact fixed-frame equations at constant speed Omega [rad/s], theta = theta0 + Omega t."""
+    from .floquet import state_matrix_of
+
+    def a_of_t(t: float) -> np.ndarray:
+        p = rotor.parts(theta0 + speed * t)
+        c = p["damping"] + speed * (p["gyroscopic"] + p["mass_rate"])
+        k = p["stiffness"] + speed**2 * (p["spin_stiffness"] + p["gyro_rate"]) + speed * p["circulatory"]
+        return state_matrix_of(p["mass"], c, k)
+
+    return a_of_t

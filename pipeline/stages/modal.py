@@ -10,15 +10,16 @@ import pandas as pd
 import rerun as rr
 import rerun.blueprint as rrb
 
-from solvers import modal
+from solvers import beam_reference, modal
+from solvers.blades import blade_forms, clamped_blade_frequencies, critical_tip_loads, critical_tip_loads_tipload_basis
 from solvers.beam_exact import cantilever_tip_body_xi
 from solvers.cantilever import tip_body_xi
 from solvers.fit import fit_bearing_stiffness
 from solvers.params import Rotor
-from solvers.system import LinearModel, assemble_shaft_disk
+from solvers.system import LinearModel
 
 from .. import paper_values
-from ..build import RPM, Discretisation, discretisation_from, rotor_from
+from ..build import RPM, Discretisation, blade_basis_for, discretisation_from, linear_model, rotor_from
 from ..context import Job
 from ..io.recording import recording, send_series
 
@@ -27,9 +28,8 @@ MODES = 6
 
 
 def assemble(rotor: Rotor, disc: Discretisation) -> LinearModel:
-    """The shaft-disk-bearing model of this issue: blades lumped rigidly into the disk."""
-    basis = disc.shaft_basis_for(rotor.shaft.length)
-    return assemble_shaft_disk(rotor, basis, rigid_blades=True, shaft_rotary_inertia=disc.shaft_rotary_inertia)
+    """The configured time-invariant rotor model (flexible or rigid blades)."""
+    return linear_model(rotor, disc)
 
 
 def _nearest_row(value: float, mode: int, exact: dict[float, np.ndarray]) -> float:
@@ -117,20 +117,111 @@ def convergence(job: Job, rotor: Rotor) -> pd.DataFrame:
     return df
 
 
+def mode_kind(share: float, whirl: float, nd: int, threshold: float) -> str:
+    """'shaft bending' (shaft-dominated), else 'blade <k>ND'."""
+    if share >= threshold:
+        return "shaft bending"
+    return f"blade {nd}ND" if nd >= 0 else "blade"
+
+
+def mode_rows(model: LinearModel, speed: float, threshold: float, fmax: float) -> list[dict]:
+    """One row per mode below ``fmax`` [Hz] at ``speed`` [rad/s], named and classified."""
+    ms = modal.modes(model, speed, min_shaft_share=threshold)
+    nd = modal.nodal_diameter(model, ms.shapes)
+    rows = []
+    for i in np.flatnonzero(ms.frequency <= fmax):
+        shaft = ms.shaft_share[i] >= threshold
+        rows.append({"speed_rpm": speed / RPM, "mode": len(rows) + 1, "frequency_hz": ms.frequency[i],
+                     "whirl": ms.whirl[i],
+                     "family": ("forward" if ms.whirl[i] >= 0 else "backward") if shaft else "blade",
+                     "shaft_share": ms.shaft_share[i], "nodal_diameter": int(nd[i]),
+                     "kind": mode_kind(ms.shaft_share[i], ms.whirl[i], int(nd[i]), threshold),
+                     "log_decrement": ms.log_decrement[i], "damping_ratio": ms.damping_ratio[i]})
+    return rows
+
+
+MODE_UNITS = {"speed_rpm": "rpm", "mode": "-", "frequency_hz": "Hz", "whirl": "-", "family": "-",
+              "shaft_share": "-", "nodal_diameter": "-", "kind": "-", "log_decrement": "-", "damping_ratio": "-"}
+
+
+def table4(job: Job, rotor: Rotor, disc: Discretisation) -> pd.DataFrame:
+    """Table 4: one blade clamped at the disk, stationary and rotating, against the Chebyshev reference."""
+    cfg = job.cfg.modal
+    b = rotor.blades
+    speed = float(cfg.table4_speed_rpm) * RPM
+    scale = np.sqrt(b.bending_stiffness / b.mass_per_length) / b.length**2  # omega per unit xi [rad/s]
+    forms = blade_forms(b, blade_basis_for(disc, rotor))
+    n = disc.blade_modes
+    count = min(n, MODES)
+    ref_args = (b.length, b.root_radius, b.bending_stiffness, b.mass_per_length)
+    pts = int(cfg.reference_points)
+    kappa = np.cos(b.stagger) ** 2
+    ref = {
+        "w0": beam_reference.rotating_cantilever_frequencies(*ref_args, 0.0, n=pts, count=MODES),
+        "w_flap": beam_reference.rotating_cantilever_frequencies(*ref_args, speed, n=pts, count=MODES),
+        "w_inplane": beam_reference.rotating_cantilever_frequencies(*ref_args, speed, kappa=kappa, n=pts,
+                                                                    count=MODES),
+        "p_rot": beam_reference.critical_compressive_loads(*ref_args, speed, n=pts, count=MODES),
+    }
+    w0m = _pad(clamped_blade_frequencies(forms, 0.0), MODES)
+    wrm = _pad(clamped_blade_frequencies(forms, speed, spin_softening=disc.spin_softening), MODES)
+    p0m = _pad(critical_tip_loads(forms, 0.0), MODES)
+    prm = _pad(critical_tip_loads(forms, speed, disc.spin_softening), MODES)
+    ptl = _pad(critical_tip_loads_tipload_basis(b, n, speed, disc.spin_softening), MODES)
+    p0_exact = np.array([((2 * k - 1) * np.pi / (2 * b.length)) ** 2 * b.bending_stiffness
+                         for k in range(1, MODES + 1)])
+    xi_exact = cantilever_tip_body_xi(0.0, 0.0, MODES)
+    rows = []
+    for k in range(MODES):
+        pv = paper_values.TABLE4[k + 1]
+        rows.append({
+            "mode": k + 1,
+            "xi_stationary_model": w0m[k] / scale, "xi_stationary_exact": xi_exact[k], "xi_stationary_paper": pv[0],
+            "hz_stationary_model": w0m[k] / (2 * np.pi), "hz_stationary_paper": pv[1],
+            "xi_rotating_model": wrm[k] / scale, "xi_rotating_reference_flapwise": ref["w_flap"][k] / scale,
+            "xi_rotating_reference_inplane": ref["w_inplane"][k] / scale, "xi_rotating_paper": pv[2],
+            "hz_rotating_model": wrm[k] / (2 * np.pi), "hz_rotating_reference_flapwise": ref["w_flap"][k] / (2 * np.pi),
+            "hz_rotating_paper": pv[3],
+            "buckling_stationary_model": p0m[k], "buckling_stationary_exact": p0_exact[k],
+            "buckling_stationary_paper": pv[4] * 1e6,
+            "buckling_rotating_model": prm[k], "buckling_rotating_tipload_basis": ptl[k],
+            "buckling_rotating_reference": ref["p_rot"][k], "buckling_rotating_paper": pv[5] * 1e6,
+        })
+    df = pd.DataFrame(rows)
+    southwell = (ref["w_flap"][0] ** 2 - ref["w0"][0] ** 2) / speed**2
+    implied_ei_over_rhoa = (2 * np.pi * paper_values.TABLE4[1][1] / paper_values.TABLE4[1][0] * b.length**2) ** 2
+    implied_ei = paper_values.TABLE4[1][4] * 1e6 * (2 * b.length / np.pi) ** 2
+    units = {c: ("Hz" if c.startswith("hz") else "N" if c.startswith("buckling") else "-") for c in df.columns}
+    job.table("table4", df, units=units,
+              description="Table 4: one blade clamped at the disk top, stationary and at table4_speed_rpm. model = "
+                          f"Rayleigh-Ritz, {disc.blade_basis} basis, n = {n} (NaN beyond n); reference = Chebyshev "
+                          f"collocation ({pts} points), flapwise (tension only) and in-plane (with spin softening "
+                          "cos^2 beta); stationary exact = clamped-free beam and (2k-1)^2 pi^2 EI / (4 L^2).",
+              extra={"speed_rpm": float(cfg.table4_speed_rpm), "southwell_phi1": southwell,
+                     "table1_ei_over_rhoa": b.bending_stiffness / b.mass_per_length,
+                     "paper_implied_ei_over_rhoa": implied_ei_over_rhoa,
+                     "table1_ei": b.bending_stiffness, "paper_implied_ei": implied_ei, "blade_modes": count})
+    return df
+
+
+def _pad(x: np.ndarray, n: int) -> np.ndarray:
+    out = np.full(n, np.nan)
+    out[: min(n, len(x))] = x[:n]
+    return out
+
+
 def system_modes(job: Job, model: LinearModel, operating: float) -> pd.DataFrame:
+    cfg = job.cfg.modal
     rows = []
     for speed in (0.0, operating):
-        ms = modal.modes(model, speed)
-        for i in range(min(12, len(ms.frequency))):
-            rows.append({"speed_rpm": speed / RPM, "mode": i + 1, "frequency_hz": ms.frequency[i],
-                         "whirl": ms.whirl[i], "family": "forward" if ms.whirl[i] >= 0 else "backward",
-                         "log_decrement": ms.log_decrement[i], "damping_ratio": ms.damping_ratio[i]})
+        rows += mode_rows(model, speed, float(cfg.min_shaft_share), float(cfg.campbell_max_hz))
     df = pd.DataFrame(rows)
-    job.table("system_modes", df, units={"speed_rpm": "rpm", "mode": "-", "frequency_hz": "Hz", "whirl": "-",
-                                         "family": "-", "log_decrement": "-", "damping_ratio": "-"},
-              description="Complex modes of the shaft-disk-bearing model (blades rigid, lumped in the disk) "
-                          "at rest and at the operating speed; whirl = forward minus backward share of the "
-                          "shaft kinetic energy (+1 forward circular, -1 backward).")
+    job.table("system_modes", df, units=MODE_UNITS,
+              description="Complex modes of the rotor model (model.blades, model.blade_angles) at rest and at "
+                          "the operating speed, below modal.campbell_max_hz; shaft_share = shaft part of the "
+                          "modal kinetic energy; whirl = forward minus backward share of the shaft kinetic "
+                          "energy (+1 forward circular, -1 backward); nodal_diameter of the blade motion.",
+              extra={"blades": job.cfg.model.blades, "blade_angles": job.cfg.model.blade_angles})
     return df
 
 
@@ -138,15 +229,23 @@ def campbell(job: Job, model: LinearModel) -> tuple[pd.DataFrame, pd.DataFrame]:
     cfg = job.cfg.modal
     top = float(cfg.campbell_max_rpm) * RPM
     speeds = np.linspace(0.0, top, int(cfg.campbell_points))
-    c = modal.campbell(model, speeds, int(cfg.campbell_modes))
+    share = float(cfg.min_shaft_share)
+    c = modal.campbell(model, speeds, int(cfg.campbell_modes), share)
     df = pd.DataFrame({"speed_rpm": c["speed"] / RPM, "family": c["family"], "mode": c["mode"],
                        "frequency_hz": c["frequency"], "log_decrement": c["log_decrement"], "whirl": c["whirl"]})
     job.table("campbell", df, units={"speed_rpm": "rpm", "family": "-", "mode": "-", "frequency_hz": "Hz",
                                      "log_decrement": "-", "whirl": "-"},
-              description="Campbell diagram (Fig. 7): whirl frequencies of the first forward and backward modes.")
+              description="Campbell diagram (Fig. 7): whirl frequencies of the first shaft-dominated forward and "
+                          "backward modes (shaft share >= modal.min_shaft_share).")
+    allrows = []
+    for w in speeds:
+        allrows += mode_rows(model, w, share, float(cfg.campbell_max_hz))
+    job.table("campbell_all", pd.DataFrame(allrows), units=MODE_UNITS,
+              description="Every mode below modal.campbell_max_hz at each Campbell speed, named (shaft bending / "
+                          "blade kND), for the full Campbell diagram of the bladed rotor.")
     crit = []
     for fam in ("forward", "backward"):
-        for mode, w in modal.critical_speeds(model, top, fam, int(cfg.campbell_modes)):
+        for mode, w in modal.critical_speeds(model, top, fam, int(cfg.campbell_modes), min_shaft_share=share):
             crit.append({"family": fam, "mode": mode, "speed_rpm": w / RPM, "frequency_hz": w / (2 * np.pi)})
     cdf = pd.DataFrame(crit, columns=["family", "mode", "speed_rpm", "frequency_hz"])
     job.table("critical_speeds", cdf, units={"family": "-", "mode": "-", "speed_rpm": "rpm", "frequency_hz": "Hz"},
@@ -181,7 +280,8 @@ def unbalance(job: Job, model: LinearModel, rotor: Rotor) -> pd.DataFrame:
 
 def fit(job: Job, rotor: Rotor, disc: Discretisation) -> tuple[Rotor, pd.DataFrame]:
     cfg = job.cfg.modal
-    res = fit_bearing_stiffness(rotor, lambda r: assemble(r, disc), list(cfg.fit_free), list(cfg.fit_targets_hz))
+    res = fit_bearing_stiffness(rotor, lambda r: assemble(r, disc), list(cfg.fit_free), list(cfg.fit_targets_hz),
+                                float(cfg.min_shaft_share))
     before = {b.name: b.stiffness[0, 0] for b in rotor.bearings}
     rows = [{"bearing": b.name, "position": b.position, "stiffness_before": before[b.name],
              "stiffness_after": b.stiffness[0, 0], "free": b.name in cfg.fit_free} for b in res.bearings]
@@ -189,7 +289,7 @@ def fit(job: Job, rotor: Rotor, disc: Discretisation) -> tuple[Rotor, pd.DataFra
     job.table("bearing_fit", df, units={"bearing": "-", "position": "m", "stiffness_before": "N/m",
                                         "stiffness_after": "N/m", "free": "-"},
               description="Least-squares fit (log10 k) of the free bearings' isotropic stiffness to the "
-                          "target system modes at rest.",
+                          "target shaft-dominated system modes at rest, on the configured model.",
               extra={"targets_hz": list(res.targets_hz), "achieved_hz": list(res.achieved_hz),
                      "success": res.success, "message": res.message})
     log.info("bearing fit: %s -> %s Hz (targets %s)", {r["bearing"]: f"{r['stiffness_after']:.6g}" for r in rows},
@@ -266,6 +366,7 @@ def run(job: Job) -> None:
         rotor, _ = fit(job, rotor, disc)
     table2(job, rotor, disc)
     table3(job, rotor, disc)
+    table4(job, rotor, disc)
     convergence(job, rotor)
     model = assemble(rotor, disc)
     system_modes(job, model, float(cfg.rotor.speed_rpm) * RPM)

@@ -1,0 +1,36 @@
+"""Floquet analysis of a linear periodic system x' = A(t) x: monodromy matrix and multipliers."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+
+def monodromy(system: Callable[[float], np.ndarray], period: float, size: int, rtol: float = 1e-11,
+              atol: float = 1e-13) -> np.ndarray:
+    """Phi(T) of Phi' = A(t) Phi, Phi(0) = I, by DOP853 on the flattened matrix ODE."""
+
+    def rhs(t: float, y: np.ndarray) -> np.ndarray:
+        return (system(t) @ y.reshape(size, size)).ravel()
+
+    sol = solve_ivp(rhs, (0.0, period), np.eye(size).ravel(), method="DOP853", rtol=rtol, atol=atol)
+    if not sol.success:
+        raise RuntimeError(f"monodromy integration failed: {sol.message}")
+    return sol.y[:, -1].reshape(size, size)
+
+
+def multipliers(system: Callable[[float], np.ndarray], period: float, size: int, **kw) -> np.ndarray:
+    """Floquet multipliers (eigenvalues of the monodromy matrix); |mu| > 1 means unstable."""
+    return np.linalg.eigvals(monodromy(system, period, size, **kw))
+
+
+def state_matrix_of(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray) -> np.ndarray:
+    """A = [[0, I], [-M^-1 K, -M^-1 C]]."""
+    n = mass.shape[0]
+    a = np.zeros((2 * n, 2 * n))
+    a[:n, n:] = np.eye(n)
+    a[n:, :n] = -np.linalg.solve(mass, stiffness)
+    a[n:, n:] = -np.linalg.solve(mass, damping)
+    return a
