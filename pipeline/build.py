@@ -8,8 +8,8 @@ import numpy as np
 from omegaconf import DictConfig
 
 from solvers.bases import BladeBasis, ShaftBasis
-from solvers.system import BladedRotor, LinearModel, assemble_bladed_rotor, assemble_shaft_disk
 from solvers.params import Bearing, Blades, Disk, Rotor, Shaft, Unbalance
+from solvers.system import BladedRotor, LinearModel, assemble_bladed_rotor, assemble_shaft_disk
 
 from .schema import bearing_entries
 

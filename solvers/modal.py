@@ -148,13 +148,19 @@ def whirl_family(ms: ModeSet, family: str) -> np.ndarray:
     raise ValueError(f"whirl family {family!r} unknown; allowed: forward, backward")
 
 
-def campbell(model: LinearModel, speeds: np.ndarray, count: int = 2,
-             min_shaft_share: float = 0.5) -> dict[str, np.ndarray]:
-    """Whirl frequencies [Hz] of the first ``count`` forward and backward modes at each speed
-    [rad/s]. Returns arrays keyed 'speed', 'family', 'mode', 'frequency', 'log_decrement', 'whirl'."""
+def mode_sets(model: LinearModel, speeds: np.ndarray, min_shaft_share: float = 0.5) -> list[ModeSet]:
+    """Complex modes at every speed [rad/s] of a sweep."""
+    return [modes(model, float(w), min_shaft_share=min_shaft_share) for w in np.asarray(speeds, dtype=float)]
+
+
+def campbell(model: LinearModel, speeds: np.ndarray, count: int = 2, min_shaft_share: float = 0.5,
+             sets: list[ModeSet] | None = None) -> dict[str, np.ndarray]:
+    """Whirl frequencies [Hz] of the first ``count`` shaft-dominated forward and backward modes at each
+    speed [rad/s]. Returns arrays keyed 'speed', 'family', 'mode', 'frequency', 'log_decrement', 'whirl'.
+    ``sets`` (from ``mode_sets``) avoids solving the eigenproblems again."""
+    sets = sets if sets is not None else mode_sets(model, speeds, min_shaft_share)
     rows: dict[str, list] = {k: [] for k in ("speed", "family", "mode", "frequency", "log_decrement", "whirl")}
-    for w in np.asarray(speeds, dtype=float):
-        ms = modes(model, w, min_shaft_share=min_shaft_share)
+    for w, ms in zip(np.asarray(speeds, dtype=float), sets):
         for fam in ("forward", "backward"):
             idx = whirl_family(ms, fam)[:count]
             for j, i in enumerate(idx):
@@ -167,28 +173,36 @@ def campbell(model: LinearModel, speeds: np.ndarray, count: int = 2,
     return {k: np.array(v) for k, v in rows.items()}
 
 
-def family_frequency(model: LinearModel, speed: float, family: str, mode: int,
-                     min_shaft_share: float = 0.5) -> float:
-    """Frequency [Hz] of the ``mode``-th (1-based) shaft-dominated mode of a whirl family at speed [rad/s]."""
-    ms = modes(model, speed, min_shaft_share=min_shaft_share)
+def _family_value(ms: ModeSet, family: str, mode: int) -> float:
     idx = whirl_family(ms, family)
     return float(ms.frequency[idx[mode - 1]]) if len(idx) >= mode else np.nan
 
 
+def family_frequency(model: LinearModel, speed: float, family: str, mode: int,
+                     min_shaft_share: float = 0.5) -> float:
+    """Frequency [Hz] of the ``mode``-th (1-based) shaft-dominated mode of a whirl family at speed [rad/s]."""
+    return _family_value(modes(model, speed, min_shaft_share=min_shaft_share), family, mode)
+
+
 def critical_speeds(model: LinearModel, max_speed: float, family: str = "forward", count: int = 2,
-                    order: float = 1.0, grid: int = 61, min_shaft_share: float = 0.5) -> list[tuple[int, float]]:
+                    order: float = 1.0, grid: int = 61, min_shaft_share: float = 0.5,
+                    speeds: np.ndarray | None = None, sets: list[ModeSet] | None = None) -> list[tuple[int, float]]:
     """Speeds [rad/s] where the ``mode``-th whirl frequency of a family crosses the
-    ``order`` x spin line, located by Brent's method between grid points; list of (mode, speed)."""
+    ``order`` x spin line, bracketed on a speed grid (or the given ``speeds`` with their ``sets``)
+    and located by Brent's method; list of (mode, speed)."""
+    if speeds is None:
+        speeds = np.linspace(0.0, max_speed, grid)
+        sets = None
+    sets = sets if sets is not None else mode_sets(model, speeds, min_shaft_share)
     out = []
-    speeds = np.linspace(0.0, max_speed, grid)
     for mode in range(1, count + 1):
         def g(w: float, mode: int = mode) -> float:
             return TWO_PI * family_frequency(model, w, family, mode, min_shaft_share) - order * w
 
-        vals = np.array([g(w) for w in speeds])
+        vals = np.array([TWO_PI * _family_value(ms, family, mode) - order * w for w, ms in zip(speeds, sets)])
         for a, b, fa, fb in zip(speeds[:-1], speeds[1:], vals[:-1], vals[1:]):
             if np.isfinite(fa) and np.isfinite(fb) and fa * fb < 0:
-                root = brentq(g, a, b, xtol=1e-10, rtol=1e-12)
+                root = brentq(g, a, b, xtol=1e-6, rtol=1e-9)
                 # a branch that jumps (the k-th shaft-dominated mode changing as modes veer) is no crossing
                 if abs(g(root)) <= 1e-6 * max(root, 1.0):
                     out.append((mode, root))

@@ -152,9 +152,9 @@ class BladedRotor:
     ``coupling.periodic_blade_terms`` at each rotor angle."""
 
     base: LinearModel
-    ops: "DiskOperators"
-    forms: "BladeForms"
-    index: "BladeIndex"
+    ops: DiskOperators
+    forms: BladeForms
+    index: BladeIndex
     spin_softening: bool = False
     present: tuple[bool, ...] | None = None
 

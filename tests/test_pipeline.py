@@ -14,8 +14,8 @@ from pipeline.__main__ import run_job
 from pipeline.io.tables import read_metadata, read_units
 from tests.conftest import ROOT, compose_config
 
-MODAL_TABLES = ("table2", "table3", "convergence", "system_modes", "campbell", "critical_speeds",
-                "unbalance_response")
+MODAL_TABLES = ("table2", "table3", "table4", "convergence", "system_modes", "campbell", "campbell_all",
+                "critical_speeds", "unbalance_response")
 
 
 @pytest.fixture(scope="module")
@@ -41,8 +41,11 @@ def test_modal_stage_writes_tables_with_units_and_provenance(modal_job):
 
 def test_modal_stage_system_modes_are_the_papers(modal_job):
     df = pd.read_parquet(modal_job / "system_modes.parquet")
-    rest = df[df.speed_rpm == 0].frequency_hz.to_numpy()
-    np.testing.assert_allclose(rest[[0, 2]], [14.86, 44.49], rtol=5e-3)
+    rest = df[(df.speed_rpm == 0) & (df.kind == "shaft bending")]
+    np.testing.assert_allclose(rest.frequency_hz.to_numpy()[[0, 2]], [14.86, 44.49], rtol=5e-3)
+    assert (df[df.kind != "shaft bending"].shaft_share < 0.5).all()
+    blade = df[(df.speed_rpm == 0) & df.kind.str.startswith("blade")]
+    assert blade.frequency_hz.min() == pytest.approx(42.80, rel=1e-3), "decoupled blades at the clamped frequency"
 
 
 def test_critical_speed_is_on_the_campbell_curve(modal_job):
@@ -72,6 +75,7 @@ def test_recording_has_blueprint_and_mode_shapes(modal_job):
     paths = {c.entity_path for c in reader.stream().to_chunks()}
     assert any(str(p).startswith("/modes/mode_1") for p in paths)
     assert any(str(p).startswith("/campbell/forward_1") for p in paths)
+    assert any(str(p).startswith("/modes/mode_1/blades") for p in paths)
 
 
 def test_override_changes_results(tmp_path):

@@ -10,9 +10,9 @@ import pandas as pd
 import rerun as rr
 import rerun.blueprint as rrb
 
-from solvers import beam_reference, modal
-from solvers.blades import blade_forms, clamped_blade_frequencies, critical_tip_loads, critical_tip_loads_tipload_basis
+from solvers import beam_reference, geometry, modal
 from solvers.beam_exact import cantilever_tip_body_xi
+from solvers.blades import blade_forms, clamped_blade_frequencies, critical_tip_loads, critical_tip_loads_tipload_basis
 from solvers.cantilever import tip_body_xi
 from solvers.fit import fit_bearing_stiffness
 from solvers.params import Rotor
@@ -124,9 +124,10 @@ def mode_kind(share: float, whirl: float, nd: int, threshold: float) -> str:
     return f"blade {nd}ND" if nd >= 0 else "blade"
 
 
-def mode_rows(model: LinearModel, speed: float, threshold: float, fmax: float) -> list[dict]:
+def mode_rows(model: LinearModel, speed: float, threshold: float, fmax: float,
+              ms: modal.ModeSet | None = None) -> list[dict]:
     """One row per mode below ``fmax`` [Hz] at ``speed`` [rad/s], named and classified."""
-    ms = modal.modes(model, speed, min_shaft_share=threshold)
+    ms = ms if ms is not None else modal.modes(model, speed, min_shaft_share=threshold)
     nd = modal.nodal_diameter(model, ms.shapes)
     rows = []
     for i in np.flatnonzero(ms.frequency <= fmax):
@@ -230,7 +231,8 @@ def campbell(job: Job, model: LinearModel) -> tuple[pd.DataFrame, pd.DataFrame]:
     top = float(cfg.campbell_max_rpm) * RPM
     speeds = np.linspace(0.0, top, int(cfg.campbell_points))
     share = float(cfg.min_shaft_share)
-    c = modal.campbell(model, speeds, int(cfg.campbell_modes), share)
+    sets = modal.mode_sets(model, speeds, share)
+    c = modal.campbell(model, speeds, int(cfg.campbell_modes), share, sets=sets)
     df = pd.DataFrame({"speed_rpm": c["speed"] / RPM, "family": c["family"], "mode": c["mode"],
                        "frequency_hz": c["frequency"], "log_decrement": c["log_decrement"], "whirl": c["whirl"]})
     job.table("campbell", df, units={"speed_rpm": "rpm", "family": "-", "mode": "-", "frequency_hz": "Hz",
@@ -238,14 +240,15 @@ def campbell(job: Job, model: LinearModel) -> tuple[pd.DataFrame, pd.DataFrame]:
               description="Campbell diagram (Fig. 7): whirl frequencies of the first shaft-dominated forward and "
                           "backward modes (shaft share >= modal.min_shaft_share).")
     allrows = []
-    for w in speeds:
-        allrows += mode_rows(model, w, share, float(cfg.campbell_max_hz))
+    for w, ms in zip(speeds, sets):
+        allrows += mode_rows(model, w, share, float(cfg.campbell_max_hz), ms)
     job.table("campbell_all", pd.DataFrame(allrows), units=MODE_UNITS,
               description="Every mode below modal.campbell_max_hz at each Campbell speed, named (shaft bending / "
                           "blade kND), for the full Campbell diagram of the bladed rotor.")
     crit = []
     for fam in ("forward", "backward"):
-        for mode, w in modal.critical_speeds(model, top, fam, int(cfg.campbell_modes), min_shaft_share=share):
+        for mode, w in modal.critical_speeds(model, top, fam, int(cfg.campbell_modes), min_shaft_share=share,
+                                             speeds=speeds, sets=sets):
             crit.append({"family": fam, "mode": mode, "speed_rpm": w / RPM, "frequency_hz": w / (2 * np.pi)})
     cdf = pd.DataFrame(crit, columns=["family", "mode", "speed_rpm", "frequency_hz"])
     job.table("critical_speeds", cdf, units={"family": "-", "mode": "-", "speed_rpm": "rpm", "frequency_hz": "Hz"},
@@ -297,24 +300,26 @@ def fit(job: Job, rotor: Rotor, disc: Discretisation) -> tuple[Rotor, pd.DataFra
     return rotor.with_bearings(res.bearings), df
 
 
-def blueprint() -> rrb.Blueprint:
+def blueprint(mode_count: int) -> rrb.Blueprint:
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Vertical(
                 rrb.TimeSeriesView(origin="/campbell", name="Campbell diagram [Hz] vs speed [rpm]"),
                 rrb.TimeSeriesView(origin="/unbalance", name="Unbalance response at the station [m]"),
             ),
-            rrb.Spatial3DView(origin="/modes", name="Mode shapes (Fig. 5)"),
+            rrb.Grid(*[rrb.Spatial3DView(origin=f"/modes/mode_{k}", name=f"Mode {k} (Fig. 5)")
+                       for k in range(1, mode_count + 1)]),
             column_shares=[1, 1],
         ),
         collapse_panels=True,
     )
 
 
-def record(job: Job, model: LinearModel, rotor: Rotor, camp: pd.DataFrame, unb: pd.DataFrame) -> None:
+def record(job: Job, model: LinearModel, rotor: Rotor, disc: Discretisation, camp: pd.DataFrame,
+           unb: pd.DataFrame) -> None:
     """Curves on the 'speed_rpm' timeline and mode shapes as 3D line strips, one .rrd."""
     path = job.out_dir / "modal.rrd"
-    with recording(path, "tiprub", job.recording_id, blueprint()) as rec:
+    with recording(path, "tiprub", job.recording_id, blueprint(int(job.cfg.modal.mode_shape_count))) as rec:
         for (fam, mode), g in camp.groupby(["family", "mode"]):
             send_series(rec, f"campbell/{fam}_{mode}", "speed_rpm", g.speed_rpm.round().to_numpy(),
                         g.frequency_hz.to_numpy(), sequence=True)
@@ -323,35 +328,48 @@ def record(job: Job, model: LinearModel, rotor: Rotor, camp: pd.DataFrame, unb: 
         for col in ("u_amplitude", "v_amplitude"):
             send_series(rec, f"unbalance/{col}", "speed_rpm", unb.speed_rpm.round().to_numpy(),
                         unb[col].to_numpy(), sequence=True)
-        log_mode_shapes(rec, model, rotor, int(job.cfg.modal.mode_shape_count))
+        log_mode_shapes(rec, model, rotor, disc, int(job.cfg.modal.mode_shape_count),
+                        float(job.cfg.modal.min_shaft_share))
     job.written.append(path)
 
 
-def log_mode_shapes(rec: rr.RecordingStream, model: LinearModel, rotor: Rotor, count: int) -> None:
-    """Shaft line (deflection scaled to 0.3 m), disk rim and the disk-centre orbit of each mode at rest."""
-    ms = modal.modes(model, 0.0)
+def log_mode_shapes(rec: rr.RecordingStream, model: LinearModel, rotor: Rotor, disc: Discretisation,
+                    count: int, threshold: float) -> None:
+    """Each mode at rest (Fig. 5): shaft line, disk rim, blades (flexible model) and the disk-centre
+    orbit; displacements scaled so that the largest is 0.3 m. Shaft-dominated modes first."""
+    ms = modal.modes(model, 0.0, min_shaft_share=threshold)
+    order = np.concatenate([np.flatnonzero(ms.shaft_share >= threshold), np.flatnonzero(ms.shaft_share < threshold)])
     z = np.linspace(0.0, rotor.shaft.length, 60)
-    ops = np.stack([model.station(zz) for zz in z])  # (nz, 2, n)
-    rim = np.linspace(0, 2 * np.pi, 49)
-    for i in range(min(count, len(ms.frequency))):
+    ns = 2 * model.basis.size
+    flexible = model.blade_count > 0
+    bb = blade_basis_for(disc, rotor) if flexible else None
+    t = np.linspace(0.0, 2 * np.pi, 49)
+    for rank, i in enumerate(order[:count]):
         shape = ms.shapes[:, i]
-        uv = np.einsum("zkn,n->zk", ops, shape)
-        scale = 0.3 / max(np.abs(uv).max(), 1e-30)
-        uv = uv * scale
-        line = np.column_stack([uv.real, z])
-        base = f"modes/mode_{i + 1}"
-        label = f"mode {i + 1}: {ms.frequency[i]:.3f} Hz, whirl {ms.whirl[i]:+.2f}"
+        phys = shape if model.to_physical is None else model.to_physical @ shape
+        f_shaft = phys[:ns]
+        line_c = geometry.shaft_line(model.basis, f_shaft, z)
+        c, sl = geometry.disk_state(model.basis, f_shaft)
+        peak = max(np.abs(line_c[:, :2]).max(), np.abs(sl).max() * rotor.blades.tip_radius)
+        blades = model.physical_blades(shape[:, None])[:, :, 0] if flexible else None
+        if flexible:
+            peak = max(peak, np.abs(blades @ bb.evaluate(np.linspace(0, rotor.blades.length, 12))).max())
+        scale = 0.3 / max(peak, 1e-30)
+        base = f"modes/mode_{rank + 1}"
+        kind = "shaft bending" if ms.shaft_share[i] >= threshold else "blade"
+        label = f"mode {rank + 1} ({kind}): {ms.frequency[i]:.3f} Hz, whirl {ms.whirl[i]:+.2f}"
         rec.log(f"{base}/undeformed", rr.LineStrips3D([np.column_stack([0 * z, 0 * z, z])], colors=[[128, 128, 128]]),
                 static=True)
-        rec.log(f"{base}/shaft", rr.LineStrips3D([line], labels=[label], colors=[[30, 144, 255]]), static=True)
-        c = uv[-1]
-        orbit = [(c * np.exp(1j * t)).real for t in rim]
-        rec.log(f"{base}/disk_orbit", rr.LineStrips3D([[(o[0], o[1], rotor.shaft.length) for o in orbit]],
+        rec.log(f"{base}/shaft", rr.LineStrips3D([geometry.shaft_line(model.basis, f_shaft.real, z, scale)],
+                                                 labels=[label], colors=[[30, 144, 255]]), static=True)
+        rec.log(f"{base}/disk", rr.LineStrips3D([geometry.disk_rim(rotor, c.real, sl.real, scale=scale)],
+                                                colors=[[200, 200, 50]]), static=True)
+        orbit = np.array([(scale * c * np.exp(1j * a)).real for a in t])
+        rec.log(f"{base}/disk_orbit", rr.LineStrips3D([np.column_stack([orbit, np.full(len(t), rotor.shaft.length)])],
                                                       colors=[[255, 140, 0]]), static=True)
-        r = rotor.disk.outer_radius
-        rec.log(f"{base}/disk", rr.LineStrips3D([[(c.real[0] + r * np.cos(t), c.real[1] + r * np.sin(t),
-                                                  rotor.shaft.length) for t in rim]], colors=[[200, 200, 50]]),
-                static=True)
+        if flexible:
+            lines = geometry.blade_lines(rotor, bb, c.real, sl.real, blades.real, 0.0, scale=scale)
+            rec.log(f"{base}/blades", rr.LineStrips3D(list(lines), colors=[[220, 60, 60]]), static=True)
         pts = [(0.0, 0.0, b.position) for b in rotor.bearings]
         rec.log(f"{base}/bearings", rr.Points3D(pts, radii=0.03, labels=[b.name for b in rotor.bearings]),
                 static=True)
@@ -372,5 +390,5 @@ def run(job: Job) -> None:
     system_modes(job, model, float(cfg.rotor.speed_rpm) * RPM)
     camp, _ = campbell(job, model)
     unb = unbalance(job, model, rotor)
-    record(job, model, rotor, camp, unb)
+    record(job, model, rotor, disc, camp, unb)
 

@@ -1,0 +1,56 @@
+"""Deformed geometry of the rotor for display: shaft line, disk rim and blade lines (linear kinematics).
+
+Displacements (shaft deflection, tilt, blade deflection) are multiplied by ``scale``; the rigid
+geometry (radii, positions) is not."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .bases import BladeBasis, ShaftBasis
+from .params import Rotor
+
+
+def shaft_line(basis: ShaftBasis, shaft_coords: np.ndarray, z: np.ndarray, scale: float = 1.0) -> np.ndarray:
+    """(len(z), 3) points (u, v, z) [m] of the shaft axis for interleaved coordinates (U_0, V_0, ...)."""
+    w = basis.evaluate(z, 0)  # (nb, nz)
+    u = shaft_coords[0::2] @ w
+    v = shaft_coords[1::2] @ w
+    return np.column_stack([scale * u, scale * v, z])
+
+
+def disk_state(basis: ShaftBasis, shaft_coords: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Disk centre (u, v)(l) [m] and slopes (u', v')(l) [rad]."""
+    w = basis.evaluate(basis.length, 0)[:, 0]
+    w1 = basis.evaluate(basis.length, 1)[:, 0]
+    return np.array([shaft_coords[0::2] @ w, shaft_coords[1::2] @ w]), \
+        np.array([shaft_coords[0::2] @ w1, shaft_coords[1::2] @ w1])
+
+
+def disk_rim(rotor: Rotor, centre: np.ndarray, slope: np.ndarray, points: int = 49, scale: float = 1.0) -> np.ndarray:
+    """(points, 3) rim of the disk of radius r, tilted by the shaft slope."""
+    t = np.linspace(0.0, 2.0 * np.pi, points)
+    r = rotor.disk.outer_radius
+    x, y = r * np.cos(t), r * np.sin(t)
+    axial = -scale * (slope[0] * x + slope[1] * y)
+    return np.column_stack([scale * centre[0] + x, scale * centre[1] + y, rotor.shaft.length + axial])
+
+
+def blade_lines(rotor: Rotor, basis: BladeBasis, centre: np.ndarray, slope: np.ndarray, blade_coords: np.ndarray,
+                theta: float, points: int = 12, scale: float = 1.0) -> np.ndarray:
+    """(N, points, 3) lines of every blade j at angle theta_j = theta + 2 pi j / N [rad]:
+    P = c + rho e_r - rho s_r e_z + eta n_j, n_j = cos(beta) e_t - sin(beta) e_z."""
+    b = rotor.blades
+    s = np.linspace(0.0, b.length, points)
+    y = basis.evaluate(s, 0)  # (n, points)
+    eta = blade_coords @ y  # (N, points)
+    th = theta + 2.0 * np.pi * np.arange(1, b.count + 1) / b.count
+    er = np.stack([np.cos(th), np.sin(th)], axis=1)  # (N, 2)
+    et = np.stack([-np.sin(th), np.cos(th)], axis=1)
+    rho = b.root_radius + s
+    s_r = er @ slope  # (N,)
+    cb, sb = np.cos(b.stagger), np.sin(b.stagger)
+    xy = scale * centre[None, None, :] + rho[None, :, None] * er[:, None, :] \
+        + scale * cb * eta[:, :, None] * et[:, None, :]
+    zz = rotor.shaft.length - scale * rho[None, :] * s_r[:, None] - scale * sb * eta
+    return np.concatenate([xy, zz[:, :, None]], axis=2)

@@ -1,0 +1,98 @@
+"""The coupled bladed rotor: rigid-blade limit, symmetry, multi-blade coordinates against Floquet."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from solvers import modal
+from solvers.bases import BladeBasis, ShaftBasis
+from solvers.floquet import multipliers
+from solvers.system import assemble_bladed_rotor, assemble_shaft_disk, periodic_state_matrix
+
+SPEED = 100 * np.pi
+
+
+def _bladed(rotor, m=6, n=4, kind="paper", **kw):
+    return assemble_bladed_rotor(rotor, ShaftBasis(kind, rotor.shaft.length, m),
+                                 BladeBasis("geometric", rotor.blades.length, n), **kw)
+
+
+@pytest.mark.parametrize("angles", ["frozen", "coleman"])
+@pytest.mark.parametrize("speed", [0.0, SPEED])
+def test_rigid_blade_limit_is_the_lumped_disk(rotor, angles, speed):
+    """Very stiff blades: the system modes of the lumped model of the shaft issue, within 0.1 %."""
+    stiff = replace(rotor, blades=replace(rotor.blades, youngs_modulus=rotor.blades.youngs_modulus * 1e6))
+    lump = assemble_shaft_disk(stiff, ShaftBasis("paper", rotor.shaft.length, 6))
+    ours = modal.modes(_bladed(stiff).linear_model(angles), speed).frequency[:8]
+    theirs = modal.modes(lump, speed).frequency[:8]
+    np.testing.assert_allclose(ours, theirs, rtol=1e-3)
+
+
+def test_coordinate_names_follow_the_paper(rotor):
+    small = replace(rotor, blades=replace(rotor.blades, count=3))
+    names = _bladed(small, m=1, n=2).names
+    assert names == ("U_0", "V_0", "U_1", "V_1", "X1_1", "X2_1", "X1_2", "X2_2", "X1_3", "X2_3")
+
+
+def test_frozen_model_structure_and_conservative_spectrum(rotor):
+    lm = _bladed(rotor).linear_model("frozen", theta=0.3)
+    m, g = lm.mass, lm.gyroscopic
+    k = lm.stiffness + SPEED**2 * lm.spin_stiffness
+    np.testing.assert_allclose(m, m.T, atol=1e-12 * np.abs(m).max())
+    assert np.linalg.eigvalsh(m).min() > 0
+    np.testing.assert_allclose(g, -g.T, atol=1e-12 * np.abs(g).max())
+    np.testing.assert_allclose(k, k.T, atol=1e-9 * np.abs(k).max())
+    lam = modal.modes(lm, SPEED).eigenvalues
+    assert np.all(np.abs(lam.real) < 1e-9 * np.abs(lam.imag))
+
+
+def test_frequencies_do_not_depend_on_the_blade_offset(rotor):
+    """Identical blades on an isotropic shaft: rotating the whole blade set changes nothing."""
+    br = _bladed(rotor)
+    f0 = modal.modes(br.linear_model("frozen", 0.0), SPEED).frequency[:40]
+    for theta in (0.1, 0.77, 2.0):
+        np.testing.assert_allclose(modal.modes(br.linear_model("frozen", theta), SPEED).frequency[:40], f0,
+                                   rtol=1e-9)
+
+
+def test_multiblade_equations_are_time_invariant(rotor):
+    br = _bladed(rotor, m=3, n=2)
+    a, b = br.linear_model("coleman", 0.0), br.linear_model("coleman", 0.9)
+    for name in ("mass", "gyroscopic", "stiffness", "spin_stiffness", "damping"):
+        x, y = getattr(a, name), getattr(b, name)
+        np.testing.assert_allclose(x, y, atol=1e-9 * max(np.abs(x).max(), 1.0), err_msg=name)
+
+
+def test_multiblade_eigenvalues_match_floquet_multipliers(rotor):
+    """Exact check of the multi-blade (Coleman) model: the Floquet multipliers of the time-periodic
+    fixed-frame equations over one revolution are exp(lambda T) of its eigenvalues."""
+    small = replace(rotor, blades=replace(rotor.blades, count=4),
+                    shaft=replace(rotor.shaft, internal_damping_ratio=0.01))
+    br = _bladed(small, m=2, n=1, kind="legendre")
+    period = 2 * np.pi / SPEED
+    mu = multipliers(periodic_state_matrix(br, SPEED), period, 2 * br.index.size)
+    lm = br.linear_model("coleman")
+    m, c, k = lm.matrices(SPEED)
+    from solvers.floquet import state_matrix_of
+
+    lam = np.linalg.eigvals(state_matrix_of(m, c, k))
+    expected = np.exp(lam * period)
+    for x in mu:
+        assert np.min(np.abs(expected - x)) < 1e-6 * max(abs(x), 1.0)
+    for x in expected:
+        assert np.min(np.abs(mu - x)) < 1e-6 * max(abs(x), 1.0)
+
+
+def test_first_system_modes_converge_with_shaft_and_blade_modes(rotor):
+    def first_two(m, n):
+        ms = modal.modes(_bladed(rotor, m=m, n=n, kind="legendre").linear_model("frozen"), 0.0)
+        f = np.sort(ms.frequency[ms.shaft_share >= 0.5])
+        return f[[0, 2]]
+
+    by_m = np.array([first_two(m, 4) for m in (4, 8, 16)])
+    by_n = np.array([first_two(12, n) for n in (2, 4, 8)])
+    for seq in (by_m, by_n):
+        d = np.abs(np.diff(seq, axis=0))
+        assert np.all(d[-1] <= d[0] + 1e-9)
+        np.testing.assert_allclose(seq[-1], seq[-2], rtol=2e-3)
