@@ -62,5 +62,6 @@ def fit_bearing_stiffness(rotor: Rotor, assemble: Callable[[Rotor], LinearModel]
     sol = least_squares(residual, x0, bounds=(np.full(len(idx), 3.0), np.full(len(idx), 12.0)),
                         xtol=1e-12, ftol=1e-12, gtol=1e-12)
     fitted = with_k(sol.x)
-    return BearingFit(bearings=fitted.bearings, achieved_hz=rest_frequencies(assemble(fitted), len(targets), min_shaft_share),
-                      targets_hz=targets, success=bool(sol.success), message=str(sol.message))
+    achieved = rest_frequencies(assemble(fitted), len(targets), min_shaft_share)
+    return BearingFit(bearings=fitted.bearings, achieved_hz=achieved, targets_hz=targets,
+                      success=bool(sol.success), message=str(sol.message))

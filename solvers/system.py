@@ -18,7 +18,11 @@ import numpy as np
 
 from . import bearings as brg
 from . import disk, shaft, xy
-from .bases import ShaftBasis
+from .bases import BladeBasis, ShaftBasis
+from .blades import BladeForms, blade_forms
+from .coupling import BladeIndex, DiskOperators, periodic_blade_terms
+from .floquet import state_matrix_of
+from .multiblade import harmonic_labels, transform
 from .params import Rotor
 
 
@@ -181,8 +185,6 @@ class BladedRotor:
         time-periodic equations at constant speed are
         M f'' + (C_D + Omega (C_G + dM/dtheta)) f' + (K_S + Omega^2 (K_Omega + dN/dtheta) + Omega K_I) f = 0
         with 'mass_rate' = dM/dtheta and 'gyro_rate' = dN1/dtheta."""
-        from .coupling import periodic_blade_terms
-
         pb = periodic_blade_terms(self.ops, self.forms, self.index, theta,
                                   None if self.present is None else np.array(self.present))
         soft = -np.cos(self.forms.stagger) ** 2 * self.forms.mass if self.spin_softening else 0 * self.forms.mass
@@ -210,8 +212,6 @@ class BladedRotor:
         coordinates (``coleman``, N >= 3), which keeps every term."""
         if angles not in BLADE_ANGLE_TREATMENTS:
             raise ValueError(f"blade angle treatment {angles!r} unknown; allowed: {BLADE_ANGLE_TREATMENTS}")
-        from .multiblade import transform
-
         p = self.parts(theta)
         names = self.names
         to_physical = None
@@ -225,8 +225,6 @@ class BladedRotor:
                            blade_modes=self.index.per_blade, to_physical=to_physical, **keep)
 
     def _coleman(self, p: dict[str, np.ndarray], theta: float) -> tuple[dict[str, np.ndarray], list[str]]:
-        from .multiblade import harmonic_labels, transform
-
         if self.index.count < 3:
             raise ValueError("multi-blade coordinates need N >= 3 blades")
         if self.present is not None and not all(self.present):
@@ -250,12 +248,9 @@ class BladedRotor:
         return out, names
 
 
-def assemble_bladed_rotor(rotor: Rotor, basis: ShaftBasis, blade_basis, *, spin_softening: bool = False,
+def assemble_bladed_rotor(rotor: Rotor, basis: ShaftBasis, blade_basis: BladeBasis, *, spin_softening: bool = False,
                           shaft_rotary_inertia: bool = True) -> BladedRotor:
     """The full linear bladed rotor: shaft and disk (blades not lumped) plus N flexible blades."""
-    from .blades import blade_forms
-    from .coupling import BladeIndex, DiskOperators
-
     base = assemble_shaft_disk(rotor, basis, rigid_blades=False, shaft_rotary_inertia=shaft_rotary_inertia)
     ell = rotor.shaft.length
     ops = DiskOperators(centre=brg.station_operator(basis, ell),
@@ -267,8 +262,6 @@ def assemble_bladed_rotor(rotor: Rotor, basis: ShaftBasis, blade_basis, *, spin_
 
 def periodic_state_matrix(rotor: BladedRotor, speed: float, theta0: float = 0.0):
     """A(t) of the exact fixed-frame equations at constant speed Omega [rad/s], theta = theta0 + Omega t."""
-    from .floquet import state_matrix_of
-
     def a_of_t(t: float) -> np.ndarray:
         p = rotor.parts(theta0 + speed * t)
         c = p["damping"] + speed * (p["gyroscopic"] + p["mass_rate"])
