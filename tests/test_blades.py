@@ -105,3 +105,20 @@ def test_paper_table4_rotating_values_are_flapwise(blade):
     inplane = ref.rotating_cantilever_frequencies(*args, kappa=np.cos(blade.stagger) ** 2, count=1)[0] / _scale(blade)
     assert 6.7116 == pytest.approx(flap, rel=3e-3)
     assert 6.7116 / inplane - 1 > 0.04
+
+
+def test_blade_damping_ratio_follows_eq2(blade):
+    """C = 2 zeta_b C_c int Y''Y'' (Eq. 2 as a distributed Kelvin-Voigt damping, C_c = L^2/pi^2 sqrt(EI rhoA)):
+    modal damping ratio of mode k is zeta_b xi_k / pi^2."""
+    from dataclasses import replace
+
+    from solvers.modal import state_matrix
+
+    damped = replace(blade, damping_ratio=0.02)
+    forms = blade_forms(damped, BladeBasis("geometric", blade.length, 6))
+    lam = np.linalg.eigvals(state_matrix(forms.mass, forms.damping, forms.bending))
+    lam = lam[lam.imag > 0]
+    lam = lam[np.argsort(lam.imag)][:2]
+    zeta = -lam.real / np.abs(lam)
+    xi = np.abs(lam) / _scale(blade)
+    np.testing.assert_allclose(zeta, 0.02 * xi / np.pi**2, rtol=1e-9)
