@@ -12,8 +12,9 @@ from omegaconf import DictConfig, ListConfig, OmegaConf
 
 from solvers.bases import BLADE_BASES, ROOT_SLOPES, SHAFT_BASES
 from solvers.system import BLADE_ANGLE_TREATMENTS
+from solvers.transient import SPEED_PROFILES
 
-STAGES = ("modal",)
+STAGES = ("modal", "transient")
 
 
 class ConfigError(ValueError):
@@ -119,6 +120,32 @@ RULES: dict[str, Any] = {
     "rub.full_circumference": Flag(),
     "rub.friction_static": Number("-", ge=0),
     "rub.friction_dynamic": Number("-", ge=0),
+    "rub.filler_gap": Number("m", ge=-0.05, le=0.5),
+    "rub.shear_strength": Number("Pa", gt=0),
+    "rub.filler_density": Number("kg/m^3", ge=0),
+    "transient.duration": Number("s", gt=0, le=600),
+    "transient.step": Number("s", gt=0, le=1e-3),
+    "transient.method": Choice(("rk4", "rk6")),
+    "transient.decimate": Number("-", ge=1, integer=True),
+    "transient.replay_frames": Number("-", ge=2, le=100000, integer=True),
+    "transient.loss_time": Number("s", ge=0),
+    "transient.loss_angle_deg": Number("deg"),
+    "transient.remove_blade": Flag(),
+    "transient.residual_unbalance": Number("kg m", ge=0),
+    "transient.speed_profile": Choice(SPEED_PROFILES),
+    "transient.deceleration_rpm_per_s": Number("rpm/s"),
+    "transient.time_constant": Number("s", gt=0),
+    "transient.table_time": ListOf(Number("s", ge=0), min_len=2),
+    "transient.table_rpm": ListOf(Number("rpm", ge=0), min_len=2),
+    "transient.gas_torque": Number("N m", ge=0),
+    "transient.drive_torque": Number("N m"),
+    "transient.min_rpm": Number("rpm", ge=0),
+    "transient.penalty_stiffness": Number("N/m", gt=0),
+    "transient.penalty_damping": Number("N s/m", ge=0),
+    "transient.friction_velocity": Number("m/s", gt=0),
+    "transient.stribeck_velocity": Number("m/s", gt=0),
+    "transient.divergence_limit": Number("m", gt=0),
+    "transient.bearing_failure": Flag(),
     "modal.table2_mass_ratios": ListOf(Number("-", ge=0)),
     "modal.table3_mass_ratio": Number("-", ge=0),
     "modal.table3_inertia_ratios": ListOf(Number("-", ge=0)),
@@ -202,6 +229,11 @@ def validate(cfg: DictConfig) -> None:
     for key in ("modal.unbalance_station",):
         st = _get(cfg, key)
         Choice(tuple(bearings)).check(key, st)
+    tt, tr = _get(cfg, "transient.table_time"), _get(cfg, "transient.table_rpm")
+    _check(len(tt) == len(tr), f"transient.table_rpm = {tr!r}: needs as many values as transient.table_time ({len(tt)})")
+    _check(all(b > a for a, b in zip(tt, tt[1:])), f"transient.table_time = {tt!r}: must increase strictly [s]")
+    _check(cfg.transient.duration / cfg.transient.step <= 5e7,
+           f"transient.step = {cfg.transient.step!r}: duration / step must be <= 5e7 steps")
     free = _get(cfg, "modal.fit_free")
     ListOf(Choice(tuple(bearings))).check("modal.fit_free", free)
     _check(not (cfg.model.blade_angles == "coleman" and cfg.model.blades == "flexible" and r.blades.count < 3),

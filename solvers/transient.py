@@ -712,3 +712,26 @@ def run(model: TransientModel, y0: np.ndarray, options: RunOptions,
     return TransientResult(time=rec_t[:row], state=rec_y[:row], diag=rec_diag[:row], bearing_load=rec_bear[:row],
                            events=ev, status="ok" if status == 0 else "diverged", reason=reason, steps=done,
                            wear=wear, bearings_alive=alive, model=model)
+
+
+def steady_unbalance_state(br: BladedRotor, speed: float, moment: float, phase: float = 0.0,
+                           axial_offset: float = 0.0) -> np.ndarray:
+    """Initial state y0 = (f, X, f', X', theta = 0, Omega): the exact steady response to a rotating
+    unbalance m_r at constant speed (Eq. 47), solved in multi-blade coordinates where the bladed
+    rotor is time-invariant (N >= 3 identical blades, isotropic rotor), then mapped to the blades."""
+    from .modal import unbalance_response
+    from .multiblade import transform
+
+    n = br.index.size
+    y0 = np.zeros(2 * n + 2)
+    y0[-1] = speed
+    if moment == 0.0 or speed == 0.0:
+        return y0
+    lm = br.linear_model("coleman", 0.0)
+    p_hat = unbalance_response(lm, np.array([speed]), moment, phase, axial_offset)[0]
+    t0 = transform(br.index.shaft, br.index.per_blade, br.index.count, 0.0, 0)
+    t1 = transform(br.index.shaft, br.index.per_blade, br.index.count, 0.0, 1)
+    p0, pd0 = p_hat.real, (1j * speed * p_hat).real
+    y0[:n] = t0 @ p0
+    y0[n:2 * n] = t0 @ pd0 + speed * (t1 @ p0)
+    return y0

@@ -111,3 +111,37 @@ def test_bearing_fit_reaches_the_papers_modes(tmp_path):
     shipped = compose_config([]).bearing
     for name in ("b2", "b3"):
         assert fit.stiffness_after[name] == pytest.approx(shipped[name].kxx, rel=1e-4)
+
+
+TRANSIENT_FAST = ["stage=transient", "transient.duration=0.06", "transient.step=4e-5", "transient.replay_frames=20"]
+
+
+def test_transient_stage_writes_its_outputs(tmp_path):
+    run_job(compose_config(TRANSIENT_FAST + ["clearance=5"]), tmp_path)
+    for name in ("timeseries", "events", "summary"):
+        assert read_units(tmp_path / f"{name}.parquet"), name
+    ts = pd.read_parquet(tmp_path / "timeseries.parquet")
+    assert {"time", "speed_rpm", "disk_radial", "tip_load_1", "tip_deflection_28", "bearing_load_b3",
+            "contact_count"} <= set(ts.columns)
+    summary = pd.read_parquet(tmp_path / "summary.parquet").iloc[0]
+    assert summary.clearance == pytest.approx(0.05)
+    assert summary.peak_contact_load > 0, "5 cm clearance: the tips reach the case"
+    import json
+
+    status = json.loads((tmp_path / "status.json").read_text())
+    assert status["status"] in ("ok", "diverged") and status["simulated_time"] > 0
+    if shutil.which("rerun"):
+        out = subprocess.run(["rerun", "rrd", "verify", str(tmp_path / "transient.rrd")], capture_output=True,
+                             text=True, timeout=60)
+        assert out.returncode == 0, out.stderr
+
+
+def test_sweep_over_clearance_runs_every_job(tmp_path):
+    sweep = tmp_path / "sweep"
+    out = subprocess.run([sys.executable, "-m", "pipeline", "-m", "clearance=2,12", *TRANSIENT_FAST,
+                          f"hydra.sweep.dir={sweep}"], cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr[-2000:]
+    jobs = sorted(p.name for p in sweep.iterdir() if p.is_dir())
+    assert [j.split(",")[0] for j in jobs] == ["0_clearance=2", "1_clearance=12"]
+    loads = [pd.read_parquet(sweep / j / "summary.parquet").peak_contact_load.iloc[0] for j in jobs]
+    assert loads[0] > loads[1], "a smaller clearance meets the case harder"

@@ -1,0 +1,154 @@
+"""The blade-loss transient: compiled equations against the matrix model, integrator order,
+contact law, steady state, run-down against a scipy reference, sweep-rate shift of the peak."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from solvers import rk, transient
+from solvers.bases import BladeBasis, ShaftBasis
+from solvers.contact import friction_coefficient, penalty_force
+from solvers.system import assemble_bladed_rotor
+
+W0 = 100 * np.pi
+
+
+def _small(rotor, count=4, m=2, n=1):
+    r = replace(rotor, blades=replace(rotor.blades, count=count))
+    return r, assemble_bladed_rotor(r, ShaftBasis("paper", r.shaft.length, m), BladeBasis("geometric", 1.0, n))
+
+
+def _model(br, rotor, speed=None, clearance=10.0, loss=None, residual=(0.0, 0.0, 0.0), **case):
+    speed = speed or transient.SpeedProfile("constant")
+    return transient.build(br, rotor, transient.RubCase(clearance=clearance, **case), speed,
+                           loss or transient.BladeLoss(), residual)
+
+
+def _matrix_rhs(br, t, y, wdot, loss_moment=0.0, loss_angle=0.0, offset=0.0):
+    """The same equations from the assembled fixed-frame matrices (BladedRotor.parts), no contact."""
+    n = br.index.size
+    q, qd, theta, w = y[:n], y[n:2 * n], y[2 * n], y[2 * n + 1]
+    p = br.parts(theta)
+    m = p["mass"]
+    c = p["damping"] + w * (p["gyroscopic"] + p["mass_rate"])
+    k = (p["stiffness"] + w**2 * (p["spin_stiffness"] + p["gyro_rate"]) + w * p["circulatory"]
+         + wdot * p["accel_stiffness"])
+    f = w**2 * p["spin_load"] + wdot * p["accel_load"]
+    if loss_moment:
+        ang = theta + loss_angle
+        fu = loss_moment * np.array([w**2 * np.cos(ang) - wdot * np.sin(ang), w**2 * np.sin(ang) + wdot * np.cos(ang)])
+        f[: br.index.shaft] += br.ops.centre.T @ fu + offset * br.ops.slope.T @ fu
+    return np.concatenate([qd, np.linalg.solve(m, f - c @ qd - k @ q), [w, wdot]])
+
+
+def test_compiled_equations_match_the_matrix_model(rotor):
+    br = assemble_bladed_rotor(rotor, ShaftBasis("paper", rotor.shaft.length, 4), BladeBasis("geometric", 1.0, 3))
+    decel = 25.0
+    loss = transient.BladeLoss(moment=10.0, angle=1.1, axial_offset=0.125)
+    tm = _model(br, rotor, transient.SpeedProfile("constant_deceleration", deceleration=decel), loss=loss)
+    rng = np.random.default_rng(3)
+    n = tm.size
+    y = np.concatenate([rng.normal(size=n) * 1e-3, rng.normal(size=n) * 1e-1, [0.7, 280.0]])
+    ours, _ = transient.rhs(tm, 0.5, y)
+    ref = _matrix_rhs(br, 0.5, y, -decel, 10.0, 1.1, 0.125)
+    np.testing.assert_allclose(ours, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
+
+
+def test_steady_unbalance_state_stays_steady(rotor):
+    """The initial state (Eq. 47 in multi-blade coordinates) is an exact periodic solution."""
+    _, br = _small(rotor, count=6, m=3, n=2)
+    y0 = transient.steady_unbalance_state(br, W0, 0.1, 0.3, 0.125)
+    tm = _model(br, rotor, loss=transient.BladeLoss(axial_offset=0.125), residual=(0.1, 0.3, 0.125))
+    res = transient.run(tm, y0, transient.RunOptions(duration=0.04, step=2e-5, decimate=5))
+    r = np.hypot(*res.disk_centre().T)
+    assert r.max() / r.min() - 1 < 1e-6
+
+
+@pytest.mark.parametrize("tab,ratio", [(transient.RK4, 16.0), (transient.RK6, 64.0)])
+def test_runge_kutta_order(tab, ratio):
+    """Halving the step divides the error by 2^order on a smooth problem (damped oscillator)."""
+    def f(t, y):
+        return np.array([y[1], -4.0 * y[0] - 0.2 * y[1] + np.cos(3.0 * t)])
+
+    ref = solve_ivp(f, (0, 2.0), [1.0, 0.0], method="DOP853", rtol=1e-13, atol=1e-14).y[:, -1]
+    errs = []
+    for steps in (40, 80):
+        _, y = rk.integrate(f, np.array([1.0, 0.0]), 2.0 / steps, steps, tab)
+        errs.append(np.abs(y[-1] - ref).max())
+    assert errs[0] / errs[1] == pytest.approx(ratio, rel=0.25)
+
+
+def test_point_mass_hits_a_penalty_wall():
+    """Contact time pi sqrt(m/k) and elastic rebound with the same speed (energy conserved)."""
+    m, k, v0 = 2.0, 1e7, 3.0
+
+    def f(t, y):
+        return np.array([y[1], -penalty_force(y[0], y[1], k, 0.0) / m])
+
+    h = np.pi * np.sqrt(m / k) / 400
+    t, y = rk.integrate(f, np.array([-1e-3, v0]), h, 2000, transient.RK4)
+    inside = y[:, 0] > 0
+    start, end = np.argmax(inside), len(inside) - np.argmax(inside[::-1])
+    duration = t[end] - t[start]
+    assert duration == pytest.approx(np.pi * np.sqrt(m / k), rel=5e-3)
+    assert y[-1, 1] == pytest.approx(-v0, rel=1e-6)
+
+
+def test_friction_coefficient_law():
+    assert friction_coefficient(500.0, 0.1, 0.01, 0.1, 1.0) == pytest.approx(0.01)
+    assert friction_coefficient(-500.0, 0.1, 0.01, 0.1, 1.0) == pytest.approx(-0.01)
+    assert abs(friction_coefficient(0.0, 0.1, 0.01, 0.1, 1.0)) == 0.0
+    expected = (0.01 + 0.09 * np.exp(-0.3)) * np.tanh(3.0)
+    assert friction_coefficient(0.3, 0.1, 0.01, 0.1, 1.0) == pytest.approx(expected, rel=1e-12)
+
+
+def test_run_down_matches_a_converged_scipy_reference(rotor):
+    """Constant deceleration with the blade-loss unbalance: the compiled RK4 run against DOP853 at
+    tight tolerances on the matrix form of the same equations."""
+    r, br = _small(rotor)
+    decel = 300.0
+    loss = transient.BladeLoss(moment=10.0, angle=np.pi)
+    tm = _model(br, r, transient.SpeedProfile("constant_deceleration", deceleration=decel), loss=loss)
+    y0 = np.zeros(2 * tm.size + 2)
+    y0[-1] = W0
+    res = transient.run(tm, y0, transient.RunOptions(duration=0.3, step=1e-5, decimate=100))
+    sol = solve_ivp(lambda t, y: _matrix_rhs(br, t, y, -decel, 10.0, np.pi), (0, 0.3), y0, method="DOP853",
+                    rtol=1e-10, atol=1e-12, t_eval=res.time)
+    ref = sol.y[: br.index.shaft].T @ br.ops.centre.T
+    ours = res.disk_centre()
+    assert np.abs(ours - ref).max() < 1e-4 * np.abs(ref).max()
+
+
+def test_peak_moves_below_critical_on_run_down_and_above_on_run_up(rotor):
+    """Kammer & Schlack: the resonance peak of a decelerating rotor comes below the critical speed,
+    of an accelerating one above (first forward critical of the small rotor)."""
+    from solvers import modal
+
+    r, br = _small(rotor, count=4, m=2, n=1)
+    crit = modal.critical_speeds(br.linear_model("coleman"), 3000 * np.pi / 30, "forward", 1)[0][1]
+    rate = 400.0
+    peaks = {}
+    for sign in (+1, -1):
+        start = crit + sign * 60.0
+        speed = transient.SpeedProfile("constant_deceleration", deceleration=sign * rate)
+        tm = _model(br, r, speed, residual=(0.1, 0.0, 0.0))
+        y0 = transient.steady_unbalance_state(br, start, 0.1)
+        res = transient.run(tm, y0, transient.RunOptions(duration=120.0 / rate, step=2e-5, decimate=20))
+        rad = np.hypot(*res.disk_centre().T)
+        peaks[sign] = res.speed()[np.argmax(rad)]
+    assert peaks[+1] < crit < peaks[-1]
+
+
+def test_divergence_stops_the_run_with_its_data(rotor):
+    r, br = _small(rotor)
+    tm = _model(br, r, loss=transient.BladeLoss(moment=500.0))
+    y0 = np.zeros(2 * tm.size + 2)
+    y0[-1] = W0
+    res = transient.run(tm, y0, transient.RunOptions(duration=1.0, step=2e-5, decimate=10, divergence_limit=0.05))
+    assert res.status == "diverged" and res.time[-1] < 1.0
+    assert res.events[-1]["kind"] == "diverged"
+    assert np.all(np.isfinite(res.state))
