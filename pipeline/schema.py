@@ -230,7 +230,8 @@ def validate(cfg: DictConfig) -> None:
         st = _get(cfg, key)
         Choice(tuple(bearings)).check(key, st)
     tt, tr = _get(cfg, "transient.table_time"), _get(cfg, "transient.table_rpm")
-    _check(len(tt) == len(tr), f"transient.table_rpm = {tr!r}: needs as many values as transient.table_time ({len(tt)})")
+    _check(len(tt) == len(tr),
+           f"transient.table_rpm = {tr!r}: needs as many values as transient.table_time ({len(tt)})")
     _check(all(b > a for a, b in zip(tt, tt[1:])), f"transient.table_time = {tt!r}: must increase strictly [s]")
     _check(cfg.transient.duration / cfg.transient.step <= 5e7,
            f"transient.step = {cfg.transient.step!r}: duration / step must be <= 5e7 steps")

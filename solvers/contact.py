@@ -27,7 +27,8 @@ def penalty_force(penetration: float, rate: float, stiffness: float, damping: fl
 
 
 @njit(cache=True)
-def friction_coefficient(velocity: float, mu_static: float, mu_dynamic: float, v_eps: float, v_stribeck: float) -> float:
+def friction_coefficient(velocity: float, mu_static: float, mu_dynamic: float, v_eps: float,
+                         v_stribeck: float) -> float:
     """Signed Coulomb coefficient mu(v) = [mu_d + (mu_s - mu_d) exp(-|v|/v_s)] tanh(v/v_eps)."""
     mag = mu_dynamic + (mu_static - mu_dynamic) * np.exp(-abs(velocity) / v_stribeck)
     return mag * np.tanh(velocity / v_eps)

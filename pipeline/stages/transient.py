@@ -128,7 +128,8 @@ def summary_row(cfg, res, ts: pd.DataFrame, rotor, disc: Discretisation) -> dict
     p_cr = critical_tip_loads(forms, float(cfg.rotor.speed_rpm) * RPM)[0]
     tip_loads = res.diag[:, :, 0]
     return {
-        "status": res.status, "clearance": float(cfg.clearance) * CM, "filler_stiffness": float(cfg.rub.filler_stiffness),
+        "status": res.status, "clearance": float(cfg.clearance) * CM,
+        "filler_stiffness": float(cfg.rub.filler_stiffness),
         "rub": str(cfg.rub.name), "time_end": float(ts.time.iloc[-1]),
         "peak_disk_radial": float(ts.disk_radial.iloc[i]), "time_at_peak": float(ts.time.iloc[i]),
         "speed_at_peak_rpm": float(ts.speed_rpm.iloc[i]),
