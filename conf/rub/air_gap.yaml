@@ -1,6 +1,6 @@
 # Air gap between the blade tips and the rigid case: no filler lining (K_rub = 0, Fig. 3).
 name: air_gap
-filler_stiffness: 0.0       # K_rub [N/m] of the lining on the rotor (each of the N tips sees 4 K_rub / N); 0 = air gap
+filler_stiffness: 0.0       # K_rub [N/m] of the lining on the rotor (each of the N tips sees 2 K_rub / N: K_rub for a full circle, Eq. 20); 0 = air gap
 full_circumference: false   # true = 360 deg rub (all blades in contact, the mu K_rub skew terms)
 friction_static: 0.1        # mu_static [-] (Table 1)
 friction_dynamic: 0.01      # mu_dyn [-] (Table 1)

@@ -1,6 +1,6 @@
 # A filler lining of stiffness K_rub = 5 MN/m between the blade tips and the rigid case (Figs. 9, 15).
 name: filler_5
-filler_stiffness: 5.0e+06     # K_rub [N/m] of the lining on the rotor (each of the N tips sees 4 K_rub / N)
+filler_stiffness: 5.0e+06     # K_rub [N/m] of the lining on the rotor (each of the N tips sees 2 K_rub / N: K_rub for a full circle, Eq. 20)
 full_circumference: false   # true = 360 deg rub (all blades in contact, the mu K_rub skew terms)
 friction_static: 0.1        # mu_static [-] (Table 1)
 friction_dynamic: 0.01      # mu_dyn [-] (Table 1)

@@ -1,6 +1,6 @@
 # 360 deg rub (Fig. 16): every blade tip presses a filler lining of K_rub = 10 MN/m with a 1 mm interference.
 name: full_360
-filler_stiffness: 1.0e+07     # K_rub [N/m] of the lining on the rotor (each of the N tips sees 4 K_rub / N)
+filler_stiffness: 1.0e+07     # K_rub [N/m] of the lining on the rotor (each of the N tips sees 2 K_rub / N: K_rub for a full circle, Eq. 20)
 full_circumference: true    # true = 360 deg rub (all blades in contact, the mu K_rub skew terms)
 friction_static: 0.1        # mu_static [-] (Table 1)
 friction_dynamic: 0.01      # mu_dyn [-] (Table 1)
