@@ -5,7 +5,7 @@ defaults:
   - rub: air_gap
   - _self_
 
-stage: [modal, transient]  # stage(s) to run: modal, transient (a name or a list of names)
+stage: [modal, transient]  # stage(s) to run: modal, stability, transient (a name or a list of names)
 clearance: 5.0        # radial blade-tip clearance to the rigid case [cm]
 fit_bearings: false   # stage=modal: refit the free bearing stiffnesses to the paper's system modes
 
@@ -38,6 +38,30 @@ modal:
   campbell_max_hz: 150.0      # modes below this frequency go in campbell_all [Hz]
   fit_targets_hz: [14.86, 44.49]  # the paper's two system modes [Hz]
   fit_free: [b2, b3]          # bearings whose (isotropic) stiffness the fit may change
+
+stability:
+  blade_angles: coleman       # eigen-analysis of the map: coleman (exact) | frozen (the paper's; spurious negative
+                              # stiffness at speed, see docs/paper-notes.md)
+  parameter: internal_damping_ratio  # internal_damping_ratio | bearing_damping | torque | axial_load | friction | rub_stiffness
+  parameter_values: [0.0, 0.002, 0.005, 0.01]  # values of the parameter (units: -, N s/m, N m, N, -, N/m)
+  speed_rpm_min: 0.0          # speed axis of the map [rpm]
+  speed_rpm_max: 4000.0
+  speed_points: 41
+  modes: 8                    # lowest modes tracked in the map and the root locus
+  rub_stiffness: 1.0e7        # K_rub [N/m] of the 360 deg rub when parameter = friction
+  rub_friction: 0.01          # mu of the 360 deg rub when parameter = rub_stiffness
+  parametric:
+    kind: axial_load          # axial_load (P_t) | torque (T_t) on the shaft, rigid blades | case_load (F_case on one blade)
+    order: 2.0                # q of psi(t) = cos(q Omega t) for axial_load and torque
+    case_modes: 4             # N_c of F_case = F_max cos(N_c Omega t)
+    amplitudes: [2.0e5, 5.0e5]  # P_t [N], T_t [N m] or F_max [N]
+    speed_rpm_min: 600.0
+    speed_rpm_max: 4000.0
+    speed_points: 69
+    reduced_modes: 6          # undamped shaft modes kept (axial_load, torque)
+    harmonics: 4              # least half-harmonics -H..H of the harmonic balance (Eq. 40)
+    max_harmonics: 30         # at most this many (low speeds need more to cover the highest mode)
+    floquet_checks: 3         # speeds checked by Floquet multipliers
 
 transient:
   duration: 1.2               # simulated time after the blade loss [s]

@@ -12,11 +12,11 @@ from omegaconf import DictConfig
 
 from .context import Job
 from .schema import ConfigError, validate
-from .stages import modal, transient
+from .stages import modal, stability, transient
 
 log = logging.getLogger("tiprub")
 
-STAGE_RUNNERS = {"modal": modal.run, "transient": transient.run}
+STAGE_RUNNERS = {"modal": modal.run, "stability": stability.run, "transient": transient.run}
 
 
 def stages_of(cfg: DictConfig) -> list[str]:

@@ -14,7 +14,7 @@ from solvers.bases import BLADE_BASES, ROOT_SLOPES, SHAFT_BASES
 from solvers.system import BLADE_ANGLE_TREATMENTS
 from solvers.transient import SPEED_PROFILES
 
-STAGES = ("modal", "transient")
+STAGES = ("modal", "stability", "transient")
 
 
 class ConfigError(ValueError):
@@ -123,6 +123,27 @@ RULES: dict[str, Any] = {
     "rub.filler_gap": Number("m", ge=-0.05, le=0.5),
     "rub.shear_strength": Number("Pa", gt=0),
     "rub.filler_density": Number("kg/m^3", ge=0),
+    "stability.blade_angles": Choice(BLADE_ANGLE_TREATMENTS),
+    "stability.parameter": Choice(("internal_damping_ratio", "bearing_damping", "torque", "axial_load", "friction",
+                                   "rub_stiffness")),
+    "stability.parameter_values": ListOf(Number("-")),
+    "stability.speed_rpm_min": Number("rpm", ge=0),
+    "stability.speed_rpm_max": Number("rpm", gt=0),
+    "stability.speed_points": Number("-", ge=2, le=2000, integer=True),
+    "stability.modes": Number("-", ge=1, le=100, integer=True),
+    "stability.rub_stiffness": Number("N/m", ge=0),
+    "stability.rub_friction": Number("-", ge=0),
+    "stability.parametric.kind": Choice(("axial_load", "torque", "case_load")),
+    "stability.parametric.order": Number("-", gt=0),
+    "stability.parametric.case_modes": Number("-", gt=0),
+    "stability.parametric.amplitudes": ListOf(Number("-")),
+    "stability.parametric.speed_rpm_min": Number("rpm", ge=0),
+    "stability.parametric.speed_rpm_max": Number("rpm", gt=0),
+    "stability.parametric.speed_points": Number("-", ge=2, le=2000, integer=True),
+    "stability.parametric.harmonics": Number("-", ge=1, le=40, integer=True),
+    "stability.parametric.max_harmonics": Number("-", ge=1, le=200, integer=True),
+    "stability.parametric.reduced_modes": Number("-", ge=1, le=100, integer=True),
+    "stability.parametric.floquet_checks": Number("-", ge=0, le=100, integer=True),
     "transient.duration": Number("s", gt=0, le=600),
     "transient.step": Number("s", gt=0, le=1e-3),
     "transient.method": Choice(("rk4", "rk6")),
@@ -235,6 +256,9 @@ def validate(cfg: DictConfig) -> None:
     _check(all(b > a for a, b in zip(tt, tt[1:])), f"transient.table_time = {tt!r}: must increase strictly [s]")
     _check(cfg.transient.duration / cfg.transient.step <= 5e7,
            f"transient.step = {cfg.transient.step!r}: duration / step must be <= 5e7 steps")
+    for key in ("stability", "stability.parametric"):
+        lo, hi = _get(cfg, f"{key}.speed_rpm_min"), _get(cfg, f"{key}.speed_rpm_max")
+        _check(hi > lo, f"{key}.speed_rpm_max = {hi!r}: must be > {key}.speed_rpm_min = {lo!r} [rpm]")
     free = _get(cfg, "modal.fit_free")
     ListOf(Choice(tuple(bearings))).check("modal.fit_free", free)
     _check(not (cfg.model.blade_angles == "coleman" and cfg.model.blades == "flexible" and r.blades.count < 3),

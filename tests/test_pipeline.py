@@ -145,3 +145,23 @@ def test_sweep_over_clearance_runs_every_job(tmp_path):
     assert [j.split(",")[0] for j in jobs] == ["0_clearance=2", "1_clearance=12"]
     loads = [pd.read_parquet(sweep / j / "summary.parquet").peak_contact_load.iloc[0] for j in jobs]
     assert loads[0] > loads[1], "a smaller clearance meets the case harder"
+
+
+def test_stability_stage_writes_maps_and_boundaries(tmp_path):
+    run_job(compose_config(["stage=stability", "stability.speed_points=9", "stability.parameter_values=[0.0,0.005]",
+                            "stability.modes=4", "stability.parametric.speed_points=5",
+                            "stability.parametric.floquet_checks=2", "model.blade_modes=2"]), tmp_path)
+    for name in ("stability_map", "boundaries", "parametric"):
+        assert read_units(tmp_path / f"{name}.parquet"), name
+    b = pd.read_parquet(tmp_path / "boundaries.parquet")
+    onset = b[(b.axis == "speed") & (b.value == 0.005)]
+    assert len(onset) >= 1 and onset.kind.iloc[0] == "destabilising"
+    crit = pd.read_parquet(tmp_path / "stability_map.parquet")
+    assert (crit[crit.value == 0.0].min_log_decrement > -1e-6).all(), "no damping: neutral, never unstable"
+    par = pd.read_parquet(tmp_path / "parametric.parquet")
+    checked = par[par.growth_rate_floquet.notna()]
+    np.testing.assert_allclose(checked.growth_rate_hb, checked.growth_rate_floquet, atol=1e-6)
+    if shutil.which("rerun"):
+        out = subprocess.run(["rerun", "rrd", "verify", str(tmp_path / "stability.rrd")], capture_output=True,
+                             text=True, timeout=60)
+        assert out.returncode == 0, out.stderr

@@ -1,0 +1,110 @@
+"""Stability: Jeffcott onset, damped Mathieu tongue (harmonic balance vs Floquet), conservative
+spectrum, continuous mode tracking, and the paper's stability claims on the default rotor."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from solvers import modal, stability, xy
+from solvers.bases import ShaftBasis
+from solvers.system import LinearModel, assemble_shaft_disk
+
+
+def jeffcott(mass=1.0, wn=10.0, c_ext=0.2, c_int=0.5) -> LinearModel:
+    """Jeffcott rotor: rotating (internal) damping c_i and stationary damping c_e."""
+    basis = ShaftBasis("paper", 1.0, 1, include_translation=False)
+    one = np.ones((1, 1))
+    zero = np.zeros((2, 2))
+    return LinearModel(names=("U_1", "V_1"), mass=mass * np.eye(2), damping=(c_ext + c_int) * np.eye(2),
+                       gyroscopic=zero, stiffness=mass * wn**2 * np.eye(2), spin_stiffness=zero,
+                       circulatory=c_int * xy.cross_planes(one), torque_stiffness=zero, axial_stiffness=zero,
+                       basis=basis)
+
+
+@pytest.mark.parametrize("c_ext,c_int", [(0.2, 0.5), (0.05, 0.5), (0.5, 0.2)])
+def test_jeffcott_internal_damping_onset(c_ext, c_int):
+    model = jeffcott(c_ext=c_ext, c_int=c_int)
+    grid = np.linspace(0.0, 60.0, 31)
+    found = stability.boundaries(lambda w: stability.min_log_decrement(model, w), grid)
+    assert len(found) == 1 and found[0][1] == "destabilising"
+    assert found[0][0] == pytest.approx(10.0 * (1 + c_ext / c_int), rel=1e-3)
+
+
+def _mathieu_rates(delta, eps, c=0.02):
+    args = (np.eye(1), c * np.eye(1), delta * np.eye(1), -eps * np.eye(1), 1.0)
+    return stability.hill_growth_rate(*args, harmonics=10), stability.floquet_growth_rate(*args)
+
+
+@pytest.mark.parametrize("eps", [0.1, 0.2, 0.3])
+def test_damped_mathieu_first_tongue_harmonic_balance_vs_floquet(eps):
+    """x'' + c x' + (delta + eps cos t) x = 0: the boundaries of the first tongue (delta ~ 1/4) from
+    harmonic balance agree with Floquet multipliers within 0.5 %; small-eps theory 1/4 -+ eps/2."""
+    def edge(method, lo, hi):
+        return stability.boundaries(lambda d: _mathieu_rates(d, eps)[method], [lo, hi])[0][0]
+
+    hb = (edge(0, 0.05, 0.25), edge(0, 0.25, 0.6))
+    fl = (edge(1, 0.05, 0.25), edge(1, 0.25, 0.6))
+    np.testing.assert_allclose(hb, fl, rtol=5e-3)
+    assert hb[0] < 0.25 < hb[1]
+    assert hb[1] - hb[0] == pytest.approx(eps, rel=0.3)
+
+
+def test_undamped_conservative_spectrum_is_imaginary(rotor):
+    model = assemble_shaft_disk(rotor, ShaftBasis("paper", rotor.shaft.length, 6))
+    lam = modal.modes(model, 300.0).eigenvalues
+    assert np.all(np.abs(lam.real) < 1e-9 * np.abs(lam.imag))
+
+
+def test_mode_tracking_keeps_branches_continuous(rotor):
+    model = assemble_shaft_disk(rotor, ShaftBasis("paper", rotor.shaft.length, 6))
+    speeds = np.linspace(0.0, 400.0, 81)
+    tr = stability.track(lambda w: model, speeds, 6)
+    jumps = np.abs(np.diff(tr.frequency, axis=0))
+    assert jumps.max() < 1.5  # Hz per 5 rad/s
+    # whirl sense never flips along a branch once the speed is non-zero
+    assert np.all(np.sign(tr.whirl[2:]) == np.sign(tr.whirl[2]))
+
+
+def test_full_rub_with_friction_destabilises_backward_whirl(rotor):
+    """360 deg rub (Fig. 16): mu K_rub skew terms make an undamped rotor unstable at 3000 rpm; the
+    growing mode whirls backward; without friction it stays neutral."""
+    base = assemble_shaft_disk(rotor, ShaftBasis("paper", rotor.shaft.length, 6))
+    speed = 100 * np.pi
+    ms = modal.modes(stability.with_full_rub(base, 1e7, 0.01), speed)
+    i = np.argmax(-ms.log_decrement)
+    assert ms.log_decrement[i] < 0 and ms.whirl[i] < 0
+    neutral = modal.modes(stability.with_full_rub(base, 1e7, 0.0), speed)
+    assert np.abs(neutral.log_decrement).max() < 1e-9
+
+
+def _claims_model(rotor, zeta=0.0, bearing_c=0.0, torque=0.0):
+    from dataclasses import replace as rep
+
+    from pipeline.stages.stability import rotor_with
+
+    r = rotor_with(rotor_with(rotor_with(rotor, "internal_damping_ratio", zeta), "bearing_damping", bearing_c),
+                   "torque", torque)
+    return assemble_shaft_disk(r, ShaftBasis("paper", r.shaft.length, 6)), rep
+
+
+def test_paper_claims_internal_and_bearing_damping(rotor):
+    """Section 8.1 / 6: internal damping destabilises above the first (forward) critical speed;
+    bearing damping moves the onset up."""
+    base, _ = _claims_model(rotor)
+    crit = modal.critical_speeds(base, 400.0, "forward", 1)[0][1]
+    grid = np.linspace(20.0, 600.0, 59)
+    onset = {}
+    for c in (0.0, 1e4):
+        model, _ = _claims_model(rotor, zeta=0.005, bearing_c=c)
+        found = stability.boundaries(lambda w, model=model: stability.min_log_decrement(model, w, 8), grid)
+        onset[c] = found[0][0]
+    assert onset[0.0] == pytest.approx(crit, rel=1e-4)
+    assert onset[1e4] > 1.5 * onset[0.0]
+
+
+def test_paper_claim_driving_torque_destabilises_more_than_load_torque(rotor):
+    speed = 100 * np.pi
+    drive, _ = _claims_model(rotor, bearing_c=2e4, torque=1e5)
+    load, _ = _claims_model(rotor, bearing_c=2e4, torque=-1e5)
+    assert stability.min_log_decrement(drive, speed, 8) < stability.min_log_decrement(load, speed, 8)
