@@ -269,3 +269,24 @@ def periodic_state_matrix(rotor: BladedRotor, speed: float, theta0: float = 0.0)
         return state_matrix_of(p["mass"], c, k)
 
     return a_of_t
+
+
+def equation_38(model: LinearModel, speed: float) -> dict[str, np.ndarray]:
+    """The named parts of Eq. (38) at spin speed Omega [rad/s]:
+
+    M (symmetric), C_D (bearing/internal/blade damping), C_G = Omega x gyroscopic (skew),
+    K_S = stiffness + Omega^2 spin stiffness (symmetric for symmetric bearings), K_I = Omega x internal
+    damping circulatory + T_0 x skew part of the torque operator (skew), B_1 = axial-load pattern
+    (per N, symmetric), B_2 = torque pattern (per N m; the paper calls it skew, see docs), and
+    F = the generalized force of a unit rotating force at the disk as (F_x, F_y) columns (n, 2)."""
+    torque = model.torque_stiffness
+    return {
+        "M": model.mass,
+        "C_D": model.damping,
+        "C_G": speed * model.gyroscopic,
+        "K_S": model.stiffness + speed**2 * model.spin_stiffness,
+        "K_I": speed * model.circulatory + model.torque * 0.5 * (torque - torque.T),
+        "B_1": model.axial_stiffness,
+        "B_2": torque,
+        "F": model.disk_load().T,
+    }

@@ -108,3 +108,35 @@ def test_paper_claim_driving_torque_destabilises_more_than_load_torque(rotor):
     drive, _ = _claims_model(rotor, bearing_c=2e4, torque=1e5)
     load, _ = _claims_model(rotor, bearing_c=2e4, torque=-1e5)
     assert stability.min_log_decrement(drive, speed, 8) < stability.min_log_decrement(load, speed, 8)
+
+
+def test_equation_38_parts_have_the_papers_symmetries(rotor):
+    """M, K_S, B_1 symmetric; C_G, K_I skew (Eq. 38). B_2 (torque) is not purely skew: its symmetric
+    part is the end term -(3/2) W'(l) W'(l)^T between the planes (docs/paper-notes.md)."""
+    from dataclasses import replace as rep
+
+    from solvers.bases import BladeBasis
+    from solvers.system import assemble_bladed_rotor, equation_38
+
+    r = rep(rotor, shaft=rep(rotor.shaft, internal_damping_ratio=0.01, torque=1e4))
+    model = assemble_bladed_rotor(r, ShaftBasis("paper", r.shaft.length, 4), BladeBasis("geometric", 1.0, 2)) \
+        .linear_model("frozen")
+    p = equation_38(model, 300.0)
+
+    def sym(a):
+        return np.abs(a - a.T).max() <= 1e-9 * max(np.abs(a).max(), 1e-300)
+
+    def skew(a):
+        return np.abs(a + a.T).max() <= 1e-9 * max(np.abs(a).max(), 1e-300)
+
+    assert sym(p["M"]) and sym(p["K_S"]) and sym(p["B_1"]) and sym(p["C_D"])
+    assert skew(p["C_G"]) and skew(p["K_I"])
+    b2 = p["B_2"]
+    assert not skew(b2)
+    basis = model.basis
+    w1 = basis.evaluate(basis.length, 1)[:, 0]
+    ns = 2 * basis.size
+    # symmetric part of the u-row / v-column block over the flexible functions (W(0) = W'(0) = 0)
+    sym_uv = 0.5 * (b2[0:ns:2, 1:ns:2] + b2[0:ns:2, 1:ns:2].T)[1:, 1:]
+    np.testing.assert_allclose(sym_uv, -1.5 * np.outer(w1, w1)[1:, 1:], rtol=1e-9, atol=1e-12)
+    assert p["F"].shape == (model.size, 2)

@@ -152,3 +152,35 @@ def test_divergence_stops_the_run_with_its_data(rotor):
     assert res.status == "diverged" and res.time[-1] < 1.0
     assert res.events[-1]["kind"] == "diverged"
     assert np.all(np.isfinite(res.state))
+
+
+def test_full_rub_instability_grows_in_the_time_domain_as_the_eigenvalue_says():
+    """Fig. 16 cross-check: at constant 3000 rpm with a 360 deg rub (K_rub = 10 MN/m, mu = 0.01), the
+    backward-whirl component of the disk motion in the compiled transient grows at the rate of the
+    unstable eigenvalue of the multi-blade model with the skew friction terms (within 25 %)."""
+    from dataclasses import replace as rep
+
+    from pipeline.build import linear_model
+    from pipeline.stages.transient import simulate
+    from solvers import modal, stability
+    from tests.conftest import compose_config
+
+    cfg = compose_config(["rub=full_360", "transient.speed_profile=constant", "clearance=20",
+                          "transient.duration=6.0", "transient.step=4e-5", "transient.decimate=5"])
+    cfg.rotor.unbalance.moment = 0.0
+    res, rotor, disc, _ = simulate(cfg, progress=False)
+    model = stability.with_full_rub(linear_model(rotor, rep(disc, blade_angles="coleman")),
+                                    float(cfg.rub.filler_stiffness), float(cfg.rub.friction_dynamic))
+    ms = modal.modes(model, W0)
+    k = int(np.argmax(ms.eigenvalues.real))
+    lam, backward = ms.eigenvalues[k], ms.whirl[k] < 0
+    assert lam.real > 0 and backward
+    c = res.disk_centre()
+    q, t = c[:, 0] + 1j * c[:, 1], res.time
+    centres, amps = [], []
+    for a in np.arange(0.5, 5.6, 0.5):
+        sel = (t >= a) & (t < a + 0.5)
+        centres.append(a + 0.25)
+        amps.append(np.abs(np.mean(q[sel] * np.exp(1j * lam.imag * t[sel]))))
+    rate = np.polyfit(centres, np.log(amps), 1)[0]
+    assert rate == pytest.approx(lam.real, rel=0.25)
