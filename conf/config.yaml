@@ -8,6 +8,7 @@ defaults:
 stage: [modal, transient]  # stage(s) to run: modal, stability, transient (a name or a list of names)
 clearance: 5.0        # radial blade-tip clearance to the rigid case [cm]
 fit_bearings: false   # stage=modal: refit the free bearing stiffnesses to the paper's system modes
+sweep_dir: null       # stage=stiffness: the sweep directory to aggregate (Figs. 13-15)
 
 model:
   shaft_modes: 6              # m: flexible shaft functions W_1..W_m (Eqs. 26-27), >= 1
@@ -89,6 +90,9 @@ transient:
   bearing_failure: true       # a bearing whose load exceeds its capacity fails and is removed
 
 hydra:
+  callbacks:
+    aggregate:
+      _target_: pipeline.callbacks.AggregateSweep
   job:
     name: tiprub
     chdir: false

@@ -26,6 +26,11 @@ def stages_of(cfg: DictConfig) -> list[str]:
 def run_job(cfg: DictConfig, out_dir) -> Job:
     """Validate, then run the selected stages into ``out_dir`` (also used by tests)."""
     validate(cfg)
+    if stages_of(cfg) == ["stiffness"]:
+        from .aggregate import aggregate
+
+        aggregate(cfg.sweep_dir)
+        return Job(cfg=cfg, out_dir=out_dir)
     job = Job(cfg=cfg, out_dir=out_dir)
     for name in stages_of(cfg):
         t0 = time.perf_counter()
@@ -44,7 +49,14 @@ def main(cfg: DictConfig) -> None:
         log.error("invalid config: %s", err)
         print(f"tiprub: invalid config: {err}", file=sys.stderr)
         sys.exit(2)
-    job = run_job(cfg, out_dir)
+    try:
+        job = run_job(cfg, out_dir)
+    except Exception:
+        # a failed job has written its status.json; in a sweep the other jobs go on, a single run fails
+        log.exception("job failed")
+        if HydraConfig.get().mode.name == "MULTIRUN":
+            return
+        raise
     log.info("wrote %d files to %s", len(job.written), out_dir)
 
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from omegaconf import DictConfig, ListConfig, OmegaConf
@@ -14,7 +15,7 @@ from solvers.bases import BLADE_BASES, ROOT_SLOPES, SHAFT_BASES
 from solvers.system import BLADE_ANGLE_TREATMENTS
 from solvers.transient import SPEED_PROFILES
 
-STAGES = ("modal", "stability", "transient")
+STAGES = ("modal", "stability", "transient", "stiffness")
 
 
 class ConfigError(ValueError):
@@ -223,6 +224,11 @@ def validate(cfg: DictConfig) -> None:
     _check(isinstance(stages, list) and len(stages) > 0, f"stage = {stage!r}: must be a stage name or a list of them")
     for s in stages:
         Choice(STAGES).check("stage", s)
+    if "stiffness" in stages:
+        _check(stages == ["stiffness"], f"stage = {stage!r}: stiffness runs alone, on an existing sweep_dir")
+        sd = _get(cfg, "sweep_dir")
+        _check(isinstance(sd, str) and Path(sd).is_dir(),
+               f"sweep_dir = {sd!r}: must be an existing sweep directory for stage=stiffness")
 
     r = cfg.rotor
     _check(r.shaft.inner_radius < r.shaft.outer_radius,

@@ -257,8 +257,7 @@ def run(job: Job) -> None:
         job.table("events", events_table(res, ts), EVENT_UNITS,
                   "Events of the transient: contact start/end per blade, bearing failures, divergence, peaks.")
         summary = summary_row(cfg, res, ts, rotor, disc)
-        summary["wall_time"] = elapsed
-        job.table("summary", pd.DataFrame([summary]), {**SUMMARY_UNITS, "wall_time": "s",
+        job.table("summary", pd.DataFrame([summary]), {**SUMMARY_UNITS,
                                                        **{k: "N" for k in summary if k.startswith("peak_bearing")}},
                   "Summary of the transient (one row): peaks, first contact and the inputs of Figs. 13-15.")
         record(job, res, ts, rotor, disc)

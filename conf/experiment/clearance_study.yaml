@@ -1,0 +1,9 @@
+# @package _global_
+# The study of Section 8.1: clearances of Fig. 13 with and without filler (Figs. 13-15).
+#   python -m pipeline -m +experiment=clearance_study hydra/launcher=joblib
+stage: transient
+hydra:
+  sweeper:
+    params:
+      clearance: 1,2,4,5,7,10,12
+      rub: air_gap,filler_10,filler_20

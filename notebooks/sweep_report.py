@@ -1,0 +1,59 @@
+# %% [markdown]
+# # Clearance study: Figs. 13-15 next to the paper
+# Reads a sweep directory aggregated by `python -m pipeline -m ...` (or
+# `python -m pipeline stage=stiffness sweep_dir=...`). Set `TIPRUB_SWEEP_DIR` (default: the newest
+# `outputs/sweeps/*` holding a `sweep_summary.parquet`).
+
+# %%
+import json
+import os
+from glob import glob
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import pandas as pd
+import pyarrow.parquet as pq
+
+candidates = sorted(glob("outputs/sweeps/*/sweep_summary.parquet"))
+SWEEP_DIR = Path(os.environ.get("TIPRUB_SWEEP_DIR") or (Path(candidates[-1]).parent if candidates else "."))
+print("sweep:", SWEEP_DIR)
+
+# %%
+summary = pd.read_parquet(SWEEP_DIR / "sweep_summary.parquet")
+fig13, fig14, fig15 = (pd.read_parquet(SWEEP_DIR / f"{n}.parquet") for n in ("fig13", "fig14", "fig15"))
+meta = pq.read_schema(SWEEP_DIR / "fig14.parquet").metadata
+peak = json.loads(meta[b"tiprub.clearance_ratio_of_peak"])
+print("jobs:", len(summary), "| not ok:", summary[summary.job_status != "ok"].job.tolist())
+summary[["job", "job_status", "clearance", "filler_stiffness", "peak_disk_radial", "peak_contact_load"]]
+
+# %% [markdown]
+# The paper's values (Section 8.1): effective stiffness peaks at clearance/R = 0.013; at
+# clearance/R = 0.03 the non-dimensional peak load falls from 11.5 (air gap) to 6.5 (K_rub = 20 MN/m);
+# 1749 MN/m (elastic) and 190 MN/m (with the air gap) at 5 cm.
+
+# %%
+paper = pd.DataFrame({"quantity": ["clearance/R of peak stiffness", "load ratio at 0.03, air gap",
+                                   "load ratio at 0.03, K_rub = 20 MN/m"], "paper": [0.013, 11.5, 6.5]})
+paper["ours"] = [peak, float("nan"), float("nan")]
+for i, k in ((1, 0.0), (2, 2e7)):
+    g = fig15[fig15.filler_stiffness == k].sort_values("clearance_ratio")
+    if len(g) >= 2:
+        paper.loc[i, "ours"] = float(pd.Series(g.load_ratio.values, index=g.clearance_ratio.values)
+                                     .reindex(sorted(set(g.clearance_ratio) | {0.03})).interpolate("index")[0.03])
+paper
+
+# %%
+fig, ax = plt.subplots(1, 3, figsize=(15, 4))
+ax[0].plot(fig13.clearance_ratio, fig13.load_ratio, "o-", label="contact load / unbalance force")
+ax[0].plot(fig13.clearance_ratio, fig13.movement_ratio * 100, "s--", label="100 x movement / R")
+ax[0].set(title="Fig. 13", xlabel="clearance / R")
+ax[0].legend()
+ax[1].plot(fig14.clearance_ratio, fig14.effective_stiffness / 1e6, "o-")
+ax[1].axvline(0.013, color="grey", ls=":", label="paper: 0.013")
+ax[1].set(title="Fig. 14", xlabel="clearance / R", ylabel="effective stiffness [MN/m]")
+ax[1].legend()
+for k, g in fig15.groupby("filler_stiffness"):
+    ax[2].plot(g.clearance_ratio, g.load_ratio, "o-", label=f"K_rub = {k / 1e6:g} MN/m")
+ax[2].set(title="Fig. 15", xlabel="clearance / R", ylabel="peak load / unbalance force")
+ax[2].legend()
+fig.tight_layout()

@@ -1,0 +1,57 @@
+# %% [markdown]
+# # Blade-loss transient: one run
+# Reads a job directory written by `python -m pipeline stage=transient ...` (Parquet tables) and
+# shows the time series, the disk orbit (Fig. 12), the tip loads and the events.
+# Set `TIPRUB_RUN_DIR` (default: the newest `outputs/runs/*` holding a `timeseries.parquet`).
+# Open as a notebook with `jupytext --to ipynb notebooks/transient_report.py`.
+
+# %%
+import json
+import os
+from glob import glob
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import pandas as pd
+import pyarrow.parquet as pq
+
+candidates = sorted(glob("outputs/runs/*/timeseries.parquet")) + sorted(glob("outputs/sweeps/*/*/timeseries.parquet"))
+RUN_DIR = Path(os.environ.get("TIPRUB_RUN_DIR") or (Path(candidates[-1]).parent if candidates else "."))
+print("run:", RUN_DIR)
+
+# %%
+ts = pd.read_parquet(RUN_DIR / "timeseries.parquet")
+events = pd.read_parquet(RUN_DIR / "events.parquet")
+summary = pd.read_parquet(RUN_DIR / "summary.parquet").iloc[0]
+status = json.loads((RUN_DIR / "status.json").read_text())
+units = {f.name: (f.metadata or {}).get(b"unit", b"").decode() for f in pq.read_schema(RUN_DIR / "timeseries.parquet")}
+print(status)
+summary.to_frame("value")
+
+# %%
+fig, ax = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
+ax[0].plot(ts.time, ts.disk_radial * 100)
+ax[0].axhline(summary.clearance * 100, color="r", ls="--", label="clearance")
+ax[0].set_ylabel("disk radial [cm]")
+ax[0].legend()
+ax[1].plot(ts.time, ts.total_contact_load / 1e6)
+ax[1].set_ylabel("total contact load [MN]")
+ax[2].plot(ts.time, ts.speed_rpm)
+ax[2].set(ylabel=f"speed [{units['speed_rpm']}]", xlabel="time [s]")
+fig.tight_layout()
+
+# %%
+fig, ax = plt.subplots(1, 2, figsize=(11, 5))
+ax[0].plot(ts.disk_u * 100, ts.disk_v * 100, lw=0.6)
+ax[0].set(aspect="equal", xlabel="u [cm]", ylabel="v [cm]", title="disk-centre orbit (Fig. 12)")
+tips = ts[[c for c in ts.columns if c.startswith("tip_load_")]].to_numpy() / 1e6
+im = ax[1].imshow(tips.T, aspect="auto", origin="lower", extent=[ts.time.iloc[0], ts.time.iloc[-1], 1, tips.shape[1]])
+ax[1].set(xlabel="time [s]", ylabel="blade", title="tip load [MN]")
+fig.colorbar(im, ax=ax[1])
+fig.tight_layout()
+
+# %%
+events.groupby("kind").size().to_frame("count")
+
+# %%
+events.head(20)

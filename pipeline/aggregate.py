@@ -1,0 +1,241 @@
+"""Sweep aggregation and the stiffness post-processing of Section 8.1 (Figs. 13-15).
+
+Collects every job's ``summary.parquet`` and ``status.json`` of a Hydra sweep directory into
+``sweep_summary.parquet`` (the job's overrides as columns; failed or incomplete jobs listed with
+their status, not dropped), then derives the tables of Figs. 13-15 and the effective blade-segment
+stiffness, each as Parquet, PNG and one ``stiffness.rrd``. Idempotent: it only reads the job
+directories and rewrites its own outputs."""
+
+from __future__ import annotations
+
+import json
+import logging
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from .io.atomic import atomic_path
+from .io.tables import write_table
+from .provenance import _version, git_commit
+
+log = logging.getLogger(__name__)
+
+OUTPUTS = ("sweep_summary", "fig13", "fig14", "fig15", "effective_stiffness")
+
+
+def _job_number(path: Path) -> tuple[int, str]:
+    head = path.name.split("_", 1)[0]
+    return (int(head) if head.isdigit() else 1 << 30, path.name)
+
+
+def job_dirs(sweep_dir: Path) -> list[Path]:
+    """Job directories of a sweep (subdirectories holding Hydra's ``.hydra`` folder), by job number."""
+    return sorted((p for p in Path(sweep_dir).iterdir() if p.is_dir() and (p / ".hydra").is_dir()), key=_job_number)
+
+
+def _overrides(job: Path) -> dict[str, Any]:
+    path = job / ".hydra" / "overrides.yaml"
+    if not path.exists():
+        return {}
+    out = {}
+    for item in yaml.safe_load(path.read_text()) or []:
+        if "=" in item and not item.startswith("hydra"):
+            key, value = item.split("=", 1)
+            key = key.lstrip("+~")
+            try:
+                out[key] = yaml.safe_load(value)
+            except yaml.YAMLError:
+                out[key] = value
+    return out
+
+
+def _status(job: Path) -> dict[str, Any]:
+    path = job / "status.json"
+    if not path.exists():
+        return {"status": "missing", "reason": "no status.json (job did not finish)"}
+    try:
+        return json.loads(path.read_text())
+    except json.JSONDecodeError as err:
+        return {"status": "failed", "reason": f"unreadable status.json: {err}"}
+
+
+def collect(sweep_dir: Path) -> pd.DataFrame:
+    """One row per job: job name, overrides (prefixed 'override.'), job status and the summary."""
+    rows = []
+    for job in job_dirs(sweep_dir):
+        row: dict[str, Any] = {"job": job.name}
+        row.update({f"override.{k}": v for k, v in _overrides(job).items()})
+        st = _status(job)
+        row["job_status"] = st.get("status", "missing")
+        row["job_reason"] = st.get("reason", "")
+        summary = job / "summary.parquet"
+        if summary.exists():
+            try:
+                s = pd.read_parquet(summary).iloc[0].to_dict()
+                row.update(s)
+            except Exception as err:  # a half-written or foreign file is reported, not trusted
+                row["job_status"], row["job_reason"] = "failed", f"unreadable summary.parquet: {err}"
+        elif row["job_status"] in ("ok", "diverged"):
+            row["job_status"], row["job_reason"] = "missing", "no summary.parquet"
+        rows.append(row)
+    df = pd.DataFrame(rows)
+    if not df.empty:
+        for col in df.columns:
+            if col.startswith("override."):
+                df[col] = df[col].astype(str)
+    return df
+
+
+def _units_of(df: pd.DataFrame, known: dict[str, str]) -> dict[str, str]:
+    return {c: known.get(c, "-") for c in df.columns}
+
+
+SUMMARY_UNITS = {"clearance": "m", "filler_stiffness": "N/m", "peak_disk_radial": "m", "peak_contact_load": "N",
+                 "time_at_peak": "s", "time_end": "s", "speed_at_peak_rpm": "rpm", "time_at_peak_contact": "s",
+                 "speed_at_peak_contact_rpm": "rpm", "max_tip_load": "N", "first_contact_time": "s",
+                 "first_contact_duration": "s", "critical_tip_load_rotating": "N", "max_tip_deflection": "m",
+                 "unbalance_force": "N", "tip_radius": "m"}
+
+
+def figures(summary: pd.DataFrame) -> dict[str, pd.DataFrame]:
+    """Figs. 13-15 and the effective stiffness from the usable jobs (status ok or diverged with data)."""
+    ok = summary[summary.job_status.isin(["ok", "diverged"])].copy() if not summary.empty else summary
+    out: dict[str, pd.DataFrame] = {}
+    cols = ["clearance", "tip_radius", "peak_contact_load", "peak_disk_radial", "unbalance_force",
+            "filler_stiffness", "job", "job_status"]
+    if ok.empty or not set(cols) <= set(ok.columns):
+        empty = pd.DataFrame(columns=["job", "clearance_ratio"])
+        return {"fig13": empty, "fig14": empty, "fig15": empty, "effective_stiffness": empty}
+    ok = ok[cols].astype({"clearance": float, "tip_radius": float, "peak_contact_load": float,
+                          "peak_disk_radial": float, "unbalance_force": float, "filler_stiffness": float})
+    ok["clearance_ratio"] = ok.clearance / ok.tip_radius
+    ok["load_ratio"] = ok.peak_contact_load / ok.unbalance_force
+    ok["movement_ratio"] = ok.peak_disk_radial / ok.tip_radius
+    air = ok[ok.filler_stiffness == 0.0].sort_values("clearance_ratio")
+    out["fig13"] = air[["job", "job_status", "clearance_ratio", "load_ratio", "movement_ratio", "clearance",
+                        "peak_contact_load", "peak_disk_radial"]].reset_index(drop=True)
+    stiff = air.copy()
+    beyond = stiff.peak_disk_radial - stiff.clearance
+    stiff["effective_stiffness"] = np.where((beyond > 0) & (stiff.peak_contact_load > 0),
+                                            stiff.peak_contact_load / beyond.where(beyond > 0, np.nan), np.nan)
+    out["fig14"] = stiff[["job", "job_status", "clearance_ratio", "clearance", "effective_stiffness"]] \
+        .reset_index(drop=True)
+    out["fig15"] = ok.sort_values(["filler_stiffness", "clearance_ratio"])[
+        ["job", "job_status", "filler_stiffness", "clearance_ratio", "load_ratio", "peak_contact_load"]] \
+        .reset_index(drop=True)
+    eff = air.copy()
+    eff["stiffness_elastic"] = eff.peak_contact_load / (eff.peak_disk_radial - eff.clearance).where(
+        eff.peak_disk_radial > eff.clearance, np.nan)
+    eff["stiffness_with_air_gap"] = eff.peak_contact_load / eff.peak_disk_radial.where(eff.peak_disk_radial > 0,
+                                                                                      np.nan)
+    out["effective_stiffness"] = eff[["job", "job_status", "clearance", "peak_contact_load", "peak_disk_radial",
+                                      "stiffness_elastic", "stiffness_with_air_gap"]].reset_index(drop=True)
+    return out
+
+
+def stiffness_peak(fig14: pd.DataFrame) -> float:
+    """Clearance ratio of the interior maximum of the effective stiffness, by a parabola through the
+    largest grid value and its neighbours; NaN without an interior maximum."""
+    d = fig14.dropna(subset=["effective_stiffness"]).sort_values("clearance_ratio")
+    if len(d) < 3:
+        return float("nan")
+    y, x = d.effective_stiffness.to_numpy(), d.clearance_ratio.to_numpy()
+    i = int(np.argmax(y))
+    if i == 0 or i == len(y) - 1:
+        return float("nan")
+    c = np.polyfit(x[i - 1:i + 2], y[i - 1:i + 2], 2)
+    return float(-c[1] / (2 * c[0])) if c[0] < 0 else float(x[i])
+
+
+def _plot(figs: dict[str, pd.DataFrame], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
+    f13, f14, f15 = figs["fig13"], figs["fig14"], figs["fig15"]
+    if len(f13):
+        ax[0].plot(f13.clearance_ratio, f13.load_ratio, "o-", label="contact load / unbalance force")
+        a2 = ax[0].twinx()
+        a2.plot(f13.clearance_ratio, f13.movement_ratio, "s--", color="C1", label="disk movement / R")
+        a2.set_ylabel("disk movement / R")
+    ax[0].set(title="Fig. 13 (no filler)", xlabel="clearance / R", ylabel="peak contact load / unbalance force")
+    if len(f14):
+        ax[1].plot(f14.clearance_ratio, f14.effective_stiffness / 1e6, "o-")
+    ax[1].set(title="Fig. 14: effective stiffness", xlabel="clearance / R", ylabel="MN/m")
+    for k, g in f15.groupby("filler_stiffness") if len(f15) else []:
+        ax[2].plot(g.clearance_ratio, g.load_ratio, "o-", label=f"K_rub = {k / 1e6:g} MN/m")
+    ax[2].set(title="Fig. 15", xlabel="clearance / R", ylabel="peak tip-rub load / unbalance force")
+    if len(f15):
+        ax[2].legend()
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png", dpi=110)
+    plt.close(fig)
+
+
+def _record(figs: dict[str, pd.DataFrame], path: Path) -> None:
+    import rerun as rr
+    import rerun.blueprint as rrb
+
+    from .io.recording import recording
+
+    bp = rrb.Blueprint(rrb.Horizontal(*[rrb.TimeSeriesView(origin=f"/{k}", name=k) for k in ("fig13", "fig14",
+                                                                                             "fig15")]))
+    with recording(path, "tiprub", "stiffness", bp) as rec:
+        for name, cols in (("fig13", ("load_ratio", "movement_ratio")), ("fig14", ("effective_stiffness",)),
+                           ("fig15", ("load_ratio",))):
+            df = figs[name]
+            if df.empty:
+                continue
+            groups = df.groupby("filler_stiffness") if name == "fig15" else [("all", df)]
+            for key, g in groups:
+                seq = np.round(g.clearance_ratio.to_numpy() * 1e4).astype(np.int64)
+                for col in cols:
+                    index = rr.TimeColumn("clearance_ratio_x1e4", sequence=seq)
+                    rec.send_columns(f"{name}/{col}/{key}", indexes=[index],
+                                     columns=rr.Scalars.columns(scalars=g[col].to_numpy(dtype=float)))
+
+
+def aggregate(sweep_dir: str | Path) -> dict[str, pd.DataFrame]:
+    """Write sweep_summary and the Figs. 13-15 tables (Parquet), stiffness.png and stiffness.rrd into
+    ``sweep_dir``; returns the tables."""
+    sweep_dir = Path(sweep_dir)
+    summary = collect(sweep_dir)
+    meta = {"sweep_dir": str(sweep_dir), "version": _version("tiprub"), "git_commit": git_commit(),
+            "jobs": len(summary), "failed_jobs": summary[~summary.job_status.isin(["ok"])].job.tolist()
+            if not summary.empty else []}
+    units = {**SUMMARY_UNITS, **{c: "N" for c in summary.columns if str(c).startswith("peak_bearing_load")}}
+    write_table(summary, sweep_dir / "sweep_summary.parquet", units=_units_of(summary, units),
+                description="Every job of the sweep: overrides (override.*), status, and its summary row; failed "
+                            "and incomplete jobs are listed with their status.", provenance=meta)
+    figs = figures(summary)
+    fig_units = {"clearance_ratio": "-", "load_ratio": "-", "movement_ratio": "-", "clearance": "m",
+                 "peak_contact_load": "N", "peak_disk_radial": "m", "effective_stiffness": "N/m",
+                 "filler_stiffness": "N/m", "stiffness_elastic": "N/m", "stiffness_with_air_gap": "N/m"}
+    norm = "forces / m_r Omega_0^2 (the unbalance force of the lost blade at the start); lengths / R"
+    descriptions = {
+        "fig13": "Fig. 13: peak radial contact load and peak disk-centre movement vs clearance / R (no filler); "
+                 f"{norm}.",
+        "fig14": "Fig. 14: effective stiffness = peak contact load / (peak movement - clearance) (no filler).",
+        "fig15": f"Fig. 15: peak tip-rub load vs clearance / R for each filler stiffness K_rub; {norm}.",
+        "effective_stiffness": "Effective blade-segment stiffness: peak contact load / (movement - clearance) "
+                               "(elastic) and / movement (with the air-gap travel) (paper: 1749 and 190 MN/m at 5 cm).",
+    }
+    for name, df in figs.items():
+        extra = {"normalisation": norm}
+        if name == "fig14":
+            extra["clearance_ratio_of_peak"] = stiffness_peak(df)
+        write_table(df, sweep_dir / f"{name}.parquet", units=_units_of(df, fig_units), description=descriptions[name],
+                    provenance=meta, extra=extra)
+    try:
+        _plot(figs, sweep_dir / "stiffness.png")
+    except ImportError:
+        log.warning("matplotlib is not installed: no stiffness.png")
+    _record(figs, sweep_dir / "stiffness.rrd")
+    log.info("aggregated %d jobs of %s (%d not ok)", len(summary), sweep_dir, len(meta["failed_jobs"]))
+    return {"sweep_summary": summary, **figs}

@@ -1,0 +1,121 @@
+"""Sweep aggregation (Figs. 13-15): a hand-built sweep directory with a failed job and a job with
+missing files gives exactly the expected tables, twice."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from pipeline.aggregate import aggregate, stiffness_peak
+from pipeline.io.tables import read_metadata, write_table
+from tests.conftest import ROOT
+
+UNB = 1.0e6
+R = 1.5
+
+
+def _job(root, name, overrides, status=None, summary=None):
+    d = root / name
+    (d / ".hydra").mkdir(parents=True)
+    (d / ".hydra" / "overrides.yaml").write_text("".join(f"- {o}\n" for o in overrides))
+    if status is not None:
+        (d / "status.json").write_text(json.dumps({"status": status, "reason": "", "simulated_time": 1.0}))
+    if summary is not None:
+        row = {"status": status, "clearance": summary[0], "filler_stiffness": summary[1], "rub": "x",
+               "peak_disk_radial": summary[2], "peak_contact_load": summary[3], "unbalance_force": UNB,
+               "tip_radius": R}
+        write_table(pd.DataFrame([row]), d / "summary.parquet", units={k: "-" for k in row}, description="t",
+                    provenance={})
+    return d
+
+
+@pytest.fixture()
+def sweep(tmp_path):
+    root = tmp_path / "sweep"
+    # clearance [m], K_rub [N/m], peak movement [m], peak contact load [N]
+    _job(root, "0_clearance=2", ["clearance=2"], "ok", (0.02, 0.0, 0.030, 20e6))
+    _job(root, "1_clearance=5", ["clearance=5"], "ok", (0.05, 0.0, 0.060, 30e6))
+    _job(root, "2_clearance=12", ["clearance=12"], "ok", (0.12, 0.0, 0.125, 4e6))
+    _job(root, "3_clearance=5,rub=filler_10", ["clearance=5", "rub=filler_10"], "ok", (0.05, 1e7, 0.058, 15e6))
+    _job(root, "4_clearance=7", ["clearance=7"], "failed")
+    _job(root, "5_clearance=9", ["clearance=9"])  # killed: no status, no summary
+    return root
+
+
+def test_aggregation_of_a_hand_built_sweep(sweep):
+    out = aggregate(sweep)
+    s = pd.read_parquet(sweep / "sweep_summary.parquet")
+    assert list(s.job) == ["0_clearance=2", "1_clearance=5", "2_clearance=12", "3_clearance=5,rub=filler_10",
+                           "4_clearance=7", "5_clearance=9"]
+    assert list(s.job_status) == ["ok", "ok", "ok", "ok", "failed", "missing"]
+    assert s["override.rub"].tolist()[3] == "filler_10"
+    meta = read_metadata(sweep / "sweep_summary.parquet")
+    assert json.loads(meta["failed_jobs"]) == ["4_clearance=7", "5_clearance=9"]
+    f13 = pd.read_parquet(sweep / "fig13.parquet")
+    np.testing.assert_allclose(f13.clearance_ratio, [0.02 / R, 0.05 / R, 0.12 / R])
+    np.testing.assert_allclose(f13.load_ratio, [20.0, 30.0, 4.0])
+    np.testing.assert_allclose(f13.movement_ratio, [0.03 / R, 0.06 / R, 0.125 / R])
+    f14 = pd.read_parquet(sweep / "fig14.parquet")
+    np.testing.assert_allclose(f14.effective_stiffness, [20e6 / 0.01, 30e6 / 0.01, 4e6 / 0.005])
+    f15 = pd.read_parquet(sweep / "fig15.parquet")
+    assert sorted(set(f15.filler_stiffness)) == [0.0, 1e7]
+    eff = pd.read_parquet(sweep / "effective_stiffness.parquet").set_index("job")
+    assert eff.stiffness_with_air_gap["1_clearance=5"] == pytest.approx(30e6 / 0.06)
+    assert (sweep / "stiffness.png").stat().st_size > 1000 and (sweep / "stiffness.rrd").exists()
+    assert stiffness_peak(out["fig14"]) == pytest.approx(0.05 / R, rel=0.5)
+
+
+def test_aggregation_is_idempotent(sweep):
+    aggregate(sweep)
+    first = {n: pd.read_parquet(sweep / f"{n}.parquet") for n in ("sweep_summary", "fig13", "fig14", "fig15")}
+    aggregate(sweep)
+    for n, df in first.items():
+        pd.testing.assert_frame_equal(df, pd.read_parquet(sweep / f"{n}.parquet"))
+
+
+def test_standalone_stiffness_stage(sweep):
+    out = subprocess.run([sys.executable, "-m", "pipeline", "stage=stiffness", f"sweep_dir={sweep}",
+                          f"hydra.run.dir={sweep.parent / 'agg'}"], cwd=ROOT, capture_output=True, text=True,
+                         timeout=120)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert (sweep / "fig14.parquet").exists()
+
+
+FAST = ["stage=transient", "transient.duration=0.04", "transient.step=4e-5", "transient.replay_frames=5",
+        "model.blade_modes=2"]
+
+
+def _sweep(tmp_path, name, launcher):
+    d = tmp_path / name
+    cmd = [sys.executable, "-m", "pipeline", "-m", "clearance=4,8,12", *FAST, f"hydra.sweep.dir={d}"]
+    if launcher:
+        cmd.append(f"hydra/launcher={launcher}")
+    out = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
+    assert out.returncode == 0, out.stderr[-3000:]
+    return pd.read_parquet(d / "sweep_summary.parquet")
+
+
+@pytest.mark.skipif(shutil.which("true") is None, reason="needs a POSIX shell")
+def test_joblib_and_basic_launchers_give_identical_summaries(tmp_path):
+    pytest.importorskip("hydra_plugins.hydra_joblib_launcher")
+    basic = _sweep(tmp_path, "basic", None)
+    joblib = _sweep(tmp_path, "joblib", "joblib")
+    pd.testing.assert_frame_equal(basic, joblib)
+    assert (basic.job_status == "ok").all() or set(basic.job_status) <= {"ok", "diverged"}
+
+
+def test_submitit_local_launcher_runs_the_same_code_path(tmp_path):
+    pytest.importorskip("hydra_plugins.hydra_submitit_launcher")
+    d = tmp_path / "submitit"
+    cmd = [sys.executable, "-m", "pipeline", "-m", "clearance=4,12", *FAST, f"hydra.sweep.dir={d}",
+           "hydra/launcher=submitit_local", "hydra.launcher.timeout_min=10"]
+    out = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
+    assert out.returncode == 0, out.stderr[-3000:]
+    s = pd.read_parquet(d / "sweep_summary.parquet")
+    assert len(s) == 2 and set(s.job_status) <= {"ok", "diverged"}

@@ -1,0 +1,48 @@
+"""The report notebooks execute on a small real sweep (jupytext percent scripts, run as Python)."""
+
+from __future__ import annotations
+
+import os
+import runpy
+import subprocess
+import sys
+
+import pytest
+
+from tests.conftest import ROOT
+
+FAST = ["stage=transient", "transient.duration=0.04", "transient.step=4e-5", "transient.replay_frames=5",
+        "model.blade_modes=2"]
+
+
+@pytest.fixture(scope="module")
+def sweep(tmp_path_factory):
+    d = tmp_path_factory.mktemp("nb") / "sweep"
+    out = subprocess.run([sys.executable, "-m", "pipeline", "-m", "clearance=3,6,12", *FAST, f"hydra.sweep.dir={d}"],
+                         cwd=ROOT, capture_output=True, text=True, timeout=900)
+    assert out.returncode == 0, out.stderr[-3000:]
+    return d
+
+
+def _run(notebook, env, monkeypatch):
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+    for k, v in env.items():
+        monkeypatch.setenv(k, str(v))
+    runpy.run_path(str(ROOT / "notebooks" / notebook), run_name="__main__")
+
+
+def test_transient_report_runs(sweep, monkeypatch):
+    job = sorted(p for p in sweep.iterdir() if p.is_dir())[0]
+    _run("transient_report.py", {"TIPRUB_RUN_DIR": job}, monkeypatch)
+
+
+def test_sweep_report_runs(sweep, monkeypatch):
+    _run("sweep_report.py", {"TIPRUB_SWEEP_DIR": sweep}, monkeypatch)
+
+
+def test_notebooks_convert_with_jupytext():
+    jupytext = pytest.importorskip("jupytext")
+    for name in ("transient_report.py", "sweep_report.py"):
+        nb = jupytext.read(ROOT / "notebooks" / name)
+        assert sum(c.cell_type == "code" for c in nb.cells) >= 3
+    assert os.path.isdir(ROOT / "notebooks")
