@@ -9,6 +9,12 @@ stage: [modal, transient]  # stage(s) to run: modal, stability, transient (a nam
 clearance: 5.0        # radial blade-tip clearance to the rigid case [cm]
 fit_bearings: false   # stage=modal: refit the free bearing stiffnesses to the paper's system modes
 sweep_dir: null       # stage=stiffness: the sweep directory to aggregate (Figs. 13-15)
+resume: false         # skip a job whose outputs are complete for the same config hash (rerun a sweep with
+                      # the same hydra.sweep.dir=... to finish only the missing or failed jobs)
+debug:
+  fault: none         # fault injection for the fault-tolerance tests: none | sigterm | sigkill | raise
+  fault_at: 0.5       # ... at this fraction of the transient's duration
+  fault_job: null     # ... only in the sweep job with this number (null: every job)
 
 model:
   shaft_modes: 6              # m: flexible shaft functions W_1..W_m (Eqs. 26-27), >= 1
@@ -96,6 +102,9 @@ hydra:
   job:
     name: tiprub
     chdir: false
+    config:
+      override_dirname:
+        exclude_keys: [resume, debug.fault, debug.fault_at, debug.fault_job]
   run:
     dir: outputs/runs/${now:%Y-%m-%d_%H-%M-%S}
   sweep:

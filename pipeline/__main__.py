@@ -2,47 +2,95 @@
 
 from __future__ import annotations
 
+import json
 import logging
+import signal
 import sys
 import time
+from pathlib import Path
 
 import hydra
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig
 
 from .context import Job
+from .io.atomic import write_text
+from .provenance import config_hash
 from .schema import ConfigError, validate
-from .stages import modal, stability, transient
 
 log = logging.getLogger("tiprub")
 
-STAGE_RUNNERS = {"modal": modal.run, "stability": stability.run, "transient": transient.run}
+#: stage name -> module under pipeline.stages with a run(job) (imported when used: bad input fails fast)
+STAGE_RUNNERS = {"modal": "modal", "stability": "stability", "transient": "transient"}
+
+
+def stage_runner(name: str):
+    import importlib
+
+    return importlib.import_module(f"pipeline.stages.{STAGE_RUNNERS[name]}").run
 
 
 def stages_of(cfg: DictConfig) -> list[str]:
     return [cfg.stage] if isinstance(cfg.stage, str) else list(cfg.stage)
 
 
+class Terminated(RuntimeError):
+    """The job received SIGTERM (e.g. a cluster pre-empting the node)."""
+
+
+def _on_sigterm(signum, frame) -> None:
+    raise Terminated("terminated by SIGTERM")
+
+
+def completed(out_dir: Path, cfg: DictConfig) -> bool:
+    """True if ``out_dir`` holds a finished job (status ok or diverged) of the same config hash whose
+    listed outputs all exist (``resume=true`` skips it)."""
+    path = Path(out_dir) / "job.json"
+    if not path.exists():
+        return False
+    try:
+        info = json.loads(path.read_text())
+    except json.JSONDecodeError:
+        return False
+    return (info.get("status") == "done" and info.get("config_hash") == config_hash(cfg)
+            and all((Path(out_dir) / f).exists() for f in info.get("files", [])))
+
+
 def run_job(cfg: DictConfig, out_dir) -> Job:
-    """Validate, then run the selected stages into ``out_dir`` (also used by tests)."""
+    """Validate, then run the selected stages into ``out_dir`` (also used by tests). The job's
+    ``job.json`` says running / done / failed with the config hash and the files written."""
     validate(cfg)
     if stages_of(cfg) == ["stiffness"]:
         from .aggregate import aggregate
 
         aggregate(cfg.sweep_dir)
         return Job(cfg=cfg, out_dir=out_dir)
+    out_dir = Path(out_dir)
+    if cfg.resume and completed(out_dir, cfg):
+        log.info("resume: %s is complete for config %s, skipped", out_dir, config_hash(cfg)[:12])
+        return Job(cfg=cfg, out_dir=out_dir)
     job = Job(cfg=cfg, out_dir=out_dir)
-    for name in stages_of(cfg):
-        t0 = time.perf_counter()
-        log.info("stage %s: start", name)
-        STAGE_RUNNERS[name](job)
-        log.info("stage %s: done in %.2f s", name, time.perf_counter() - t0)
+    state = {"status": "running", "config_hash": job.meta["config_hash"], "stages": stages_of(cfg), "files": []}
+    write_text(out_dir / "job.json", json.dumps(state, indent=2))
+    try:
+        for name in stages_of(cfg):
+            t0 = time.perf_counter()
+            log.info("stage %s: start", name)
+            stage_runner(name)(job)
+            log.info("stage %s: done in %.2f s", name, time.perf_counter() - t0)
+    except BaseException as err:
+        state.update(status="failed", reason=f"{type(err).__name__}: {err}")
+        write_text(out_dir / "job.json", json.dumps(state, indent=2))
+        raise
+    state.update(status="done", files=sorted({p.name for p in job.written}))
+    write_text(out_dir / "job.json", json.dumps(state, indent=2))
     return job
 
 
 @hydra.main(version_base="1.3", config_path="../conf", config_name="config")
 def main(cfg: DictConfig) -> None:
     out_dir = HydraConfig.get().runtime.output_dir
+    signal.signal(signal.SIGTERM, _on_sigterm)
     try:
         validate(cfg)
     except ConfigError as err:
@@ -51,7 +99,7 @@ def main(cfg: DictConfig) -> None:
         sys.exit(2)
     try:
         job = run_job(cfg, out_dir)
-    except Exception:
+    except (Exception, Terminated):
         # a failed job has written its status.json; in a sweep the other jobs go on, a single run fails
         log.exception("job failed")
         if HydraConfig.get().mode.name == "MULTIRUN":

@@ -55,6 +55,14 @@ def _overrides(job: Path) -> dict[str, Any]:
 def _status(job: Path) -> dict[str, Any]:
     path = job / "status.json"
     if not path.exists():
+        info = job / "job.json"
+        if info.exists():
+            try:
+                state = json.loads(info.read_text())
+            except json.JSONDecodeError:
+                state = {}
+            if state.get("status") in ("running", "failed"):
+                return {"status": "failed", "reason": state.get("reason", "killed: job.json still says running")}
         return {"status": "missing", "reason": "no status.json (job did not finish)"}
     try:
         return json.loads(path.read_text())

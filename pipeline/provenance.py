@@ -20,9 +20,16 @@ def config_yaml(cfg: DictConfig) -> str:
     return OmegaConf.to_yaml(cfg, resolve=True, sort_keys=True)
 
 
+#: keys that steer how a job runs, not what it computes: left out of the config hash
+RUN_KEYS = ("resume", "debug", "sweep_dir")
+
+
 def config_hash(cfg: DictConfig) -> str:
-    """SHA-256 of the resolved config, sorted keys: equal configs give equal hashes."""
+    """SHA-256 of the resolved config (sorted keys, without the run-control keys ``RUN_KEYS``):
+    equal physics and discretisation give equal hashes."""
     data = OmegaConf.to_container(cfg, resolve=True)
+    for key in RUN_KEYS:
+        data.pop(key, None)
     return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()
 
 

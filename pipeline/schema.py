@@ -12,8 +12,7 @@ from typing import Any
 from omegaconf import DictConfig, ListConfig, OmegaConf
 
 from solvers.bases import BLADE_BASES, ROOT_SLOPES, SHAFT_BASES
-from solvers.system import BLADE_ANGLE_TREATMENTS
-from solvers.transient import SPEED_PROFILES
+from solvers.params import BLADE_ANGLE_TREATMENTS, SPEED_PROFILES
 
 STAGES = ("modal", "stability", "transient", "stiffness")
 
@@ -81,6 +80,9 @@ NONNEG = Number("-", ge=0)
 RULES: dict[str, Any] = {
     "clearance": Number("cm", ge=0),
     "fit_bearings": Flag(),
+    "resume": Flag(),
+    "debug.fault": Choice(("none", "sigterm", "sigkill", "raise")),
+    "debug.fault_at": Number("-", ge=0, le=1),
     "model.shaft_modes": Number("-", ge=1, le=60, integer=True),
     "model.blade_modes": Number("-", ge=1, le=20, integer=True),
     "model.shaft_basis": Choice(SHAFT_BASES),

@@ -10,6 +10,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+#: how the blade angles enter the eigenvalue problems (see system.BladedRotor.linear_model)
+BLADE_ANGLE_TREATMENTS = ("frozen", "coleman")
+#: spin-speed laws of the transient (see transient.SpeedProfile)
+SPEED_PROFILES = ("constant", "constant_deceleration", "exponential", "table", "torque_balance")
+
 
 @dataclass(frozen=True)
 class Shaft:

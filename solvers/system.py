@@ -23,7 +23,7 @@ from .blades import BladeForms, blade_forms
 from .coupling import BladeIndex, DiskOperators, periodic_blade_terms
 from .floquet import state_matrix_of
 from .multiblade import harmonic_labels, transform
-from .params import Rotor
+from .params import BLADE_ANGLE_TREATMENTS, Rotor
 
 
 @dataclass(frozen=True)
@@ -138,9 +138,6 @@ def assemble_shaft_disk(rotor: Rotor, basis: ShaftBasis, *, rigid_blades: bool =
 # --------------------------------------------------------------------------------------------
 # The bladed rotor: shaft, disk and N flexible blades (Sections 2 and 5)
 # --------------------------------------------------------------------------------------------
-
-BLADE_ANGLE_TREATMENTS = ("frozen", "coleman")
-
 
 def blade_coordinate_names(count: int, per_blade: int) -> list[str]:
     """Blade by blade, as the paper's f: X<mode>_<blade>, e.g. X1_1, X2_1, ..., X1_2, ..."""

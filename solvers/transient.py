@@ -27,6 +27,7 @@ import numpy as np
 from numba import njit
 
 from .contact import filler_force, friction_coefficient, penalty_force, plough_torque
+from .params import SPEED_PROFILES
 from .system import BladedRotor
 
 # --------------------------------------------------------------------------------------------
@@ -65,8 +66,6 @@ TABLEAUX = {"rk4": RK4, "rk6": RK6}
 # --------------------------------------------------------------------------------------------
 # Inputs
 # --------------------------------------------------------------------------------------------
-
-SPEED_PROFILES = ("constant", "constant_deceleration", "exponential", "table", "torque_balance")
 
 
 @dataclass(frozen=True)

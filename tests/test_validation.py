@@ -34,6 +34,25 @@ BAD = [
     ("modal.unbalance_station=b7", "modal.unbalance_station", "allowed: b1, b2, b3"),
     ("modal.campbell_points=1", "modal.campbell_points", ">= 2"),
     ("fit_bearings=maybe", "fit_bearings", "true or false"),
+    ("transient.step=0", "transient.step", "> 0"),
+    ("transient.duration=-1", "transient.duration", "> 0"),
+    ("transient.method=euler", "transient.method", "allowed: rk4, rk6"),
+    ("transient.speed_profile=magic", "transient.speed_profile", "allowed"),
+    ("transient.table_rpm=[3000,2000,1000]", "transient.table_rpm", "as many values"),
+    ("transient.table_time=[0,0]", "transient.table_time", "increase strictly"),
+    ("stability.parameter=colour", "stability.parameter", "allowed"),
+    ("stability.speed_points=1", "stability.speed_points", ">= 2"),
+    ("stability.speed_rpm_max=-5", "stability.speed_rpm_max", "> 0"),
+    ("model.blade_angles=wrong", "model.blade_angles", "allowed: frozen, coleman"),
+    ("rub.friction_static=-0.1", "rub.friction_static", ">= 0"),
+    ("bearing.b2.kxx=abc", "bearing.b2.kxx", "must be a number"),
+    ("rotor.disk.mass=-5", "rotor.disk.mass", ">= 0"),
+    ("rotor.blades.stagger_deg=120", "rotor.blades.stagger_deg", "<= 90"),
+    ("stage=[modal,stiffness]", "stage", "stiffness runs alone"),
+    ("stage=stiffness", "sweep_dir", "existing sweep directory"),
+    ("debug.fault=meteor", "debug.fault", "allowed"),
+    ("rotor.blades.count=2.5", "rotor.blades.count", "integer"),
+    ("transient.decimate=0", "transient.decimate", ">= 1"),
 ]
 
 
@@ -57,13 +76,24 @@ def test_unknown_options_and_keys_are_rejected_by_hydra(override):
         compose_config([override])
 
 
-@pytest.mark.parametrize("override,key", [("rotor.shaft.length=-1.0", "rotor.shaft.length"),
-                                          ("bearing.b3.position=9", "bearing.b3.position")])
-def test_cli_exits_nonzero_and_writes_nothing(tmp_path, override, key):
+MALFORMED = [("clearance=[1,2", "[1,2"), ("rotor=nonexistent", "rotor"), ("rotor.shaft.colour=red", "colour")]
+
+
+@pytest.mark.parametrize("override,key", [(b[0], b[1]) for b in BAD] + MALFORMED,
+                         ids=[b[0] for b in BAD] + [m[0] for m in MALFORMED])
+def test_cli_exits_nonzero_fast_and_writes_nothing(tmp_path, override, key):
+    """Every bad input through the real command line: non-zero exit in under 5 s, the key in the
+    message, nothing under the job dir but Hydra's own files and log."""
+    import time
+
     run_dir = tmp_path / "run"
+    t0 = time.perf_counter()
     out = subprocess.run([sys.executable, "-m", "pipeline", override, f"hydra.run.dir={run_dir}"], cwd=ROOT,
                          capture_output=True, text=True, timeout=120)
+    elapsed = time.perf_counter() - t0
     assert out.returncode != 0
     assert key in out.stderr
-    written = [p for p in run_dir.rglob("*") if p.is_file() and ".hydra" not in p.parts and p.suffix != ".log"]
+    assert elapsed < 5.0, f"took {elapsed:.1f} s"
+    written = [p for p in run_dir.rglob("*") if p.is_file() and ".hydra" not in p.parts and p.suffix != ".log"] \
+        if run_dir.exists() else []
     assert written == [], written

@@ -79,13 +79,38 @@ def simulate(cfg, progress: bool = True):
     bar = tqdm(total=opts.duration, unit="s sim", desc="transient", disable=not progress,
                bar_format="{l_bar}{bar}| {n:.3f}/{total:.3f} s simulated [{elapsed}<{remaining}]")
 
+    fault = cfg.debug.fault
+    fault_here = fault != "none" and (cfg.debug.fault_job is None or cfg.debug.fault_job == _job_number())
+
     def tick(t: float, total: float) -> None:
         bar.n = min(t, total)
         bar.refresh()
+        if fault_here and t >= float(cfg.debug.fault_at) * total:
+            inject_fault(fault)
 
     res = transient.run(model, y0, opts, progress=tick)
     bar.close()
     return res, rotor, disc, br
+
+
+def _job_number() -> int | None:
+    from hydra.core.hydra_config import HydraConfig
+
+    try:
+        return HydraConfig.get().job.get("num")
+    except ValueError:
+        return None
+
+
+def inject_fault(kind: str) -> None:
+    """Fault injection for the fault-tolerance tests (debug.fault)."""
+    import os
+    import signal
+
+    if kind == "raise":
+        raise RuntimeError("injected fault (debug.fault=raise)")
+    os.kill(os.getpid(), signal.SIGTERM if kind == "sigterm" else signal.SIGKILL)
+    time.sleep(5)
 
 
 def timeseries_table(res, rotor) -> tuple[pd.DataFrame, dict[str, str]]:

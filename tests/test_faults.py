@@ -1,0 +1,52 @@
+"""Faults mid-sweep: SIGTERM, SIGKILL and divergence are isolated, reported, and resumable."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pandas as pd
+
+from tests.conftest import ROOT
+
+FAST = ["stage=transient", "transient.duration=0.04", "transient.step=4e-5", "transient.replay_frames=5",
+        "model.blade_modes=2", "clearance=1"]
+
+
+def _pipeline(args, timeout=900):
+    return subprocess.run([sys.executable, "-m", "pipeline", *args], cwd=ROOT, capture_output=True, text=True,
+                          timeout=timeout)
+
+
+def test_sweep_survives_sigterm_and_divergence_and_resumes_only_the_failed_job(tmp_path):
+    sweep = tmp_path / "sweep"
+    grid = ["-m", "transient.divergence_limit=0.5,0.5,0.5,0.002", *FAST, f"hydra.sweep.dir={sweep}"]
+    out = _pipeline(grid + ["debug.fault=sigterm", "debug.fault_job=1"])
+    assert out.returncode == 0, out.stderr[-3000:]
+    s = pd.read_parquet(sweep / "sweep_summary.parquet")
+    assert list(s.job_status) == ["ok", "failed", "ok", "diverged"]
+    assert "SIGTERM" in s.job_reason.iloc[1]
+    jobs = [p for p in sorted(sweep.iterdir()) if p.is_dir()]
+    stamps = {p.name: (p / "summary.parquet").stat().st_mtime_ns for p in jobs if (p / "summary.parquet").exists()}
+    out = _pipeline(grid + ["resume=true"])
+    assert out.returncode == 0, out.stderr[-3000:]
+    s = pd.read_parquet(sweep / "sweep_summary.parquet")
+    assert list(s.job_status) == ["ok", "ok", "ok", "diverged"]
+    for p in jobs:
+        if p.name in stamps:
+            assert (p / "summary.parquet").stat().st_mtime_ns == stamps[p.name], f"{p.name} was rerun"
+    assert "skipped" in (out.stderr + out.stdout)
+
+
+def test_sigkill_leaves_no_trusted_partial_output_and_resume_reruns(tmp_path):
+    run = tmp_path / "run"
+    out = _pipeline([*FAST, "debug.fault=sigkill", f"hydra.run.dir={run}"])
+    assert out.returncode != 0
+    assert json.loads((run / "job.json").read_text())["status"] == "running"
+    assert not (run / "summary.parquet").exists()
+    assert not [p for p in run.iterdir() if p.suffix in (".parquet", ".rrd") and not p.name.startswith(".tmp-")]
+    out = _pipeline([*FAST, "resume=true", f"hydra.run.dir={run}"])
+    assert out.returncode == 0, out.stderr[-3000:]
+    assert json.loads((run / "job.json").read_text())["status"] == "done"
+    assert (run / "summary.parquet").exists()
