@@ -165,3 +165,13 @@ def test_stability_stage_writes_maps_and_boundaries(tmp_path):
         out = subprocess.run(["rerun", "rrd", "verify", str(tmp_path / "stability.rrd")], capture_output=True,
                              text=True, timeout=60)
         assert out.returncode == 0, out.stderr
+
+
+def test_recordings_carry_provenance(modal_job):
+    out = subprocess.run(["rerun", "rrd", "print", str(modal_job / "modal.rrd")], capture_output=True, text=True,
+                         timeout=60) if shutil.which("rerun") else None
+    from rerun.chunk import RrdReader
+
+    paths = {str(c.entity_path) for c in RrdReader(str(modal_job / "modal.rrd")).stream().to_chunks()}
+    assert any("properties" in p and "provenance" in p for p in paths), sorted(paths)[:10]
+    assert out is None or out.returncode == 0

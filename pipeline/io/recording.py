@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 from collections.abc import Iterator
 from pathlib import Path
@@ -14,14 +15,19 @@ from .atomic import TMP_PREFIX
 
 
 @contextlib.contextmanager
-def recording(path: str | Path, app_id: str, recording_id: str, blueprint) -> Iterator[rr.RecordingStream]:
+def recording(path: str | Path, app_id: str, recording_id: str, blueprint,
+              provenance: dict | None = None) -> Iterator[rr.RecordingStream]:
     """A RecordingStream saving to a temporary .rrd next to ``path``; on success the stream is
-    flushed and closed (footer written) and the file renamed into place."""
+    flushed and closed (footer written) and the file renamed into place. ``provenance`` (resolved
+    config, hash, versions) goes in the recording's properties as 'provenance'."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f"{TMP_PREFIX}{path.name}.{os.getpid()}")
     rec = rr.RecordingStream(app_id, recording_id=recording_id)
     rec.save(tmp, default_blueprint=blueprint)
+    if provenance:
+        rec.send_property("provenance", rr.AnyValues(**{k: json.dumps(v) if not isinstance(v, str) else v
+                                                        for k, v in provenance.items()}))
     try:
         yield rec
         rec.flush()

@@ -169,6 +169,7 @@ def table4(job: Job, rotor: Rotor, disc: Discretisation) -> pd.DataFrame:
     p0m = _pad(critical_tip_loads(forms, 0.0), MODES)
     prm = _pad(critical_tip_loads(forms, speed, disc.spin_softening), MODES)
     ptl = _pad(critical_tip_loads_tipload_basis(b, n, speed, disc.spin_softening), MODES)
+    ptl0 = _pad(critical_tip_loads_tipload_basis(b, n, 0.0), MODES)
     p0_exact = np.array([((2 * k - 1) * np.pi / (2 * b.length)) ** 2 * b.bending_stiffness
                          for k in range(1, MODES + 1)])
     xi_exact = cantilever_tip_body_xi(0.0, 0.0, MODES)
@@ -183,7 +184,8 @@ def table4(job: Job, rotor: Rotor, disc: Discretisation) -> pd.DataFrame:
             "xi_rotating_reference_inplane": ref["w_inplane"][k] / scale, "xi_rotating_paper": pv[2],
             "hz_rotating_model": wrm[k] / (2 * np.pi), "hz_rotating_reference_flapwise": ref["w_flap"][k] / (2 * np.pi),
             "hz_rotating_paper": pv[3],
-            "buckling_stationary_model": p0m[k], "buckling_stationary_exact": p0_exact[k],
+            "buckling_stationary_model": p0m[k], "buckling_stationary_tipload_basis": ptl0[k],
+            "buckling_stationary_exact": p0_exact[k],
             "buckling_stationary_paper": pv[4] * 1e6,
             "buckling_rotating_model": prm[k], "buckling_rotating_tipload_basis": ptl[k],
             "buckling_rotating_reference": ref["p_rot"][k], "buckling_rotating_paper": pv[5] * 1e6,
@@ -319,7 +321,8 @@ def record(job: Job, model: LinearModel, rotor: Rotor, disc: Discretisation, cam
            unb: pd.DataFrame) -> None:
     """Curves on the 'speed_rpm' timeline and mode shapes as 3D line strips, one .rrd."""
     path = job.out_dir / "modal.rrd"
-    with recording(path, "tiprub", job.recording_id, blueprint(int(job.cfg.modal.mode_shape_count))) as rec:
+    bp = blueprint(int(job.cfg.modal.mode_shape_count))
+    with recording(path, "tiprub", job.recording_id, bp, job.meta) as rec:
         for (fam, mode), g in camp.groupby(["family", "mode"]):
             send_series(rec, f"campbell/{fam}_{mode}", "speed_rpm", g.speed_rpm.round().to_numpy(),
                         g.frequency_hz.to_numpy(), sequence=True)

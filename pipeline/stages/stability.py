@@ -176,7 +176,7 @@ def record(job: Job, data: dict, par: pd.DataFrame) -> None:
                      rrb.TimeSeriesView(origin="/locus/log_decrement", name="Root locus: log decrement"))),
         collapse_panels=True)
     path = job.out_dir / "stability.rrd"
-    with recording(path, "tiprub", job.recording_id, bp) as rec:
+    with recording(path, "tiprub", job.recording_id, bp, job.meta) as rec:
         rec.log("map/min_log_decrement", rr.Tensor(data["dmin"], dim_names=["parameter", "speed"]), static=True)
         rpm = np.round(data["speeds"] / RPM).astype(int)
         for value, tr in data["tracks"].items():

@@ -211,7 +211,7 @@ def _load_colours(loads: np.ndarray, scale: float) -> np.ndarray:
 def record(job: Job, res, ts: pd.DataFrame, rotor, disc: Discretisation) -> None:
     path = job.out_dir / "transient.rrd"
     t = ts.time.to_numpy()
-    with recording(path, "tiprub", job.recording_id, blueprint()) as rec:
+    with recording(path, "tiprub", job.recording_id, blueprint(), job.meta) as rec:
         send_series(rec, "series/disk/radial", "time", t, ts.disk_radial.to_numpy())
         send_series(rec, "series/disk/u", "time", t, ts.disk_u.to_numpy())
         send_series(rec, "series/disk/v", "time", t, ts.disk_v.to_numpy())
