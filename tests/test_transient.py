@@ -184,3 +184,101 @@ def test_full_rub_instability_grows_in_the_time_domain_as_the_eigenvalue_says():
         amps.append(np.abs(np.mean(q[sel] * np.exp(1j * lam.imag * t[sel]))))
     rate = np.polyfit(centres, np.log(amps), 1)[0]
     assert rate == pytest.approx(lam.real, rel=0.25)
+
+
+def _lagrangian(br, theta):
+    """M, N1, P2, K (stiffness incl. bearings, blades' strain) and g of the fixed-frame Lagrangian
+    L = 1/2 qd'M qd + W qd'N1 q + 1/2 W^2 q'P2 q - 1/2 q'K q + W^2 g.q at rotor angle theta,
+    assembled blade by blade from coupling.blade_lagrangian."""
+    from solvers.coupling import blade_angles, blade_lagrangian, real_part
+
+    idx, forms = br.index, br.forms
+    n, ns = idx.size, idx.shaft
+    m = np.zeros((n, n))
+    n1 = np.zeros((n, n))
+    p2 = np.zeros((n, n))
+    k = np.zeros((n, n))
+    g = np.zeros(n)
+    m[:ns, :ns] = br.base.mass
+    k[:ns, :ns] = br.base.stiffness
+    f = slice(0, ns)
+    for j, th in enumerate(blade_angles(idx.count, theta)):
+        b = real_part(blade_lagrangian(br.ops, forms, th))
+        x = idx.blade(j)
+        m[f, f] += b.mass_ff
+        m[x, f] += b.mass_xf
+        m[f, x] += b.mass_xf.T
+        m[x, x] += forms.mass
+        n1[f, f] += b.gyro_ff
+        n1[f, x] += b.gyro_fx
+        n1[x, f] += b.gyro_xf
+        p2[f, f] += b.spin_ff
+        p2[x, f] += b.spin_xf
+        p2[f, x] += b.spin_xf.T
+        p2[x, x] -= forms.centrifugal
+        k[x, x] += forms.bending
+        g[f] += b.unbalance_f
+    return m, n1, p2, k, g
+
+
+def test_energy_balance_of_the_full_model(rotor):
+    """Constant speed, blade-loss unbalance, bearing and internal damping, no contact: the energy
+    function h = 1/2 qd'M qd + 1/2 q'(K - W^2 P2) q - W^2 g.q changes by the work of the unbalance,
+    the damping, the circulatory forces and the drive (-W dL/dtheta), within 1 %."""
+    r, _ = _small(rotor)
+    brs = tuple(replace(b, damping=np.eye(2) * 2e4) if i else b for i, b in enumerate(r.bearings))
+    r = replace(r.with_bearings(brs), shaft=replace(r.shaft, internal_damping_ratio=0.01))
+    br = assemble_bladed_rotor(r, ShaftBasis("paper", r.shaft.length, 2), BladeBasis("geometric", 1.0, 1))
+    mr, phi = 10.0, 0.4
+    tm = _model(br, r, loss=transient.BladeLoss(moment=mr, angle=phi))
+    y0 = np.zeros(2 * tm.size + 2)
+    y0[-1] = W0
+    res = transient.run(tm, y0, transient.RunOptions(duration=0.12, step=1e-5, decimate=2))
+    n = tm.size
+    h_theta = 1e-30
+    energy, power = [], []
+    for y in res.state:
+        q, qd, theta = y[:n], y[n:2 * n], y[2 * n]
+        m, n1, p2, k, g = _lagrangian(br, theta)
+        energy.append(0.5 * qd @ m @ qd + 0.5 * q @ (k - W0**2 * p2) @ q - W0**2 * g @ q)
+        # explicit theta-derivative of L by the complex step
+        mc, n1c, p2c, _, gc = _lagrangian_complex(br, theta + 1j * h_theta)
+        dl = (0.5 * qd @ mc @ qd + W0 * qd @ n1c @ q + 0.5 * W0**2 * q @ p2c @ q + W0**2 * gc @ q).imag / h_theta
+        drive = -W0 * dl
+        ang = theta + phi
+        fu = mr * W0**2 * np.array([np.cos(ang), np.sin(ang)])
+        unb = fu @ (br.ops.centre @ qd[: tm.ns])
+        damp = -qd[: tm.ns] @ (br.base.damping @ qd[: tm.ns]) - W0 * qd[: tm.ns] @ (br.base.circulatory @ q[: tm.ns])
+        power.append(drive + unb + damp)
+    energy, power = np.array(energy), np.array(power)
+    work = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * np.diff(res.time))])
+    change = energy - energy[0]
+    assert np.abs(change).max() > 0
+    np.testing.assert_allclose(change, work, atol=1e-2 * np.abs(change).max())
+
+
+def _lagrangian_complex(br, theta):
+    """The theta-dependent Lagrangian blocks evaluated at a complex angle (for the complex step)."""
+    from solvers.coupling import blade_angles, blade_lagrangian
+
+    idx, forms = br.index, br.forms
+    n, ns = idx.size, idx.shaft
+    m = np.zeros((n, n), dtype=complex)
+    n1 = np.zeros((n, n), dtype=complex)
+    p2 = np.zeros((n, n), dtype=complex)
+    g = np.zeros(n, dtype=complex)
+    f = slice(0, ns)
+    for j, th in enumerate(blade_angles(idx.count, theta)):
+        b = blade_lagrangian(br.ops, forms, th)
+        x = idx.blade(j)
+        m[f, f] += b.mass_ff
+        m[x, f] += b.mass_xf
+        m[f, x] += b.mass_xf.T
+        n1[f, f] += b.gyro_ff
+        n1[f, x] += b.gyro_fx
+        n1[x, f] += b.gyro_xf
+        p2[f, f] += b.spin_ff
+        p2[x, f] += b.spin_xf
+        p2[f, x] += b.spin_xf.T
+        g[f] += b.unbalance_f
+    return m, n1, p2, None, g
