@@ -282,3 +282,21 @@ def _lagrangian_complex(br, theta):
         p2[f, x] += b.spin_xf.T
         g[f] += b.unbalance_f
     return m, n1, p2, None, g
+
+
+def test_halving_the_step_changes_peaks_by_less_than_one_percent():
+    """2 cm clearance (the disk is held by the rub): peak contact load and peak disk movement at the
+    default step and at half of it agree within 1 %."""
+    from pipeline.stages.transient import simulate, summary_row, timeseries_table
+    from tests.conftest import compose_config
+
+    out = []
+    for step in ("2e-5", "1e-5"):
+        cfg = compose_config(["stage=transient", "clearance=2", "transient.duration=0.3", f"transient.step={step}"])
+        res, rotor, disc, _ = simulate(cfg, progress=False)
+        ts, _ = timeseries_table(res, rotor)
+        s = summary_row(cfg, res, ts, rotor, disc)
+        assert s["peak_contact_load"] > 1e6 and res.status == "ok"
+        out.append((s["peak_contact_load"], s["peak_disk_radial"]))
+    assert out[1][0] == pytest.approx(out[0][0], rel=1e-2)
+    assert out[1][1] == pytest.approx(out[0][1], rel=1e-2)
