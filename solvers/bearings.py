@@ -38,14 +38,3 @@ def station_operator(basis: ShaftBasis, z: float) -> np.ndarray:
     """(2, 2n) matrix mapping shaft coordinates to (u(z), v(z)) [m]."""
     return np.kron(basis.evaluate(z, 0)[:, 0][None, :], np.eye(2))
 
-
-def bearing_loads(basis: ShaftBasis, bearings: tuple[Bearing, ...], f: np.ndarray,
-                  fdot: np.ndarray) -> np.ndarray:
-    """Reaction force magnitudes [N] of every bearing for state (f, fdot); shape (nb, ...)."""
-    out = []
-    for b in bearings:
-        op = station_operator(basis, b.position)
-        d, v = op @ f, op @ fdot
-        force = b.stiffness @ d + b.damping @ v
-        out.append(np.hypot(force[0], force[1]))
-    return np.array(out)

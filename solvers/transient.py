@@ -115,9 +115,10 @@ class RubCase:
 
 @dataclass(frozen=True)
 class BladeLoss:
-    """At ``time`` [s] an unbalance ``moment`` m_r [kg m] appears at ``angle`` [rad] from the blade
-    that is at... measured in the rotor frame (the fixed-frame angle at the loss instant is
-    theta(t_loss) + angle). With ``remove_blade`` >= 0 that blade's mass and stiffness go instead."""
+    """At ``time`` [s] an unbalance ``moment`` m_r [kg m] appears at ``angle`` [rad] in the rotor frame
+    (its fixed-frame angle is theta(t) + angle, so theta(t_loss) + angle at the loss instant), applied
+    ``axial_offset`` [m] from the disk centre. With ``remove_blade`` >= 0 that blade (0-based) loses its
+    mass and stiffness instead, and its rigid-blade unbalance appears by itself."""
 
     time: float = 0.0
     moment: float = 0.0

@@ -188,22 +188,20 @@ def test_full_rub_instability_grows_in_the_time_domain_as_the_eigenvalue_says():
 
 def _lagrangian(br, theta):
     """M, N1, P2, K (stiffness incl. bearings, blades' strain) and g of the fixed-frame Lagrangian
-    L = 1/2 qd'M qd + W qd'N1 q + 1/2 W^2 q'P2 q - 1/2 q'K q + W^2 g.q at rotor angle theta,
-    assembled blade by blade from coupling.blade_lagrangian."""
-    from solvers.coupling import blade_angles, blade_lagrangian, real_part
+    L = 1/2 qd'M qd + W qd'N1 q + 1/2 W^2 q'P2 q - 1/2 q'K q + W^2 g.q at rotor angle theta (complex
+    allowed, for the complex step), assembled blade by blade from coupling.blade_lagrangian."""
+    from solvers.coupling import blade_angles, blade_lagrangian
 
     idx, forms = br.index, br.forms
     n, ns = idx.size, idx.shaft
-    m = np.zeros((n, n))
-    n1 = np.zeros((n, n))
-    p2 = np.zeros((n, n))
-    k = np.zeros((n, n))
-    g = np.zeros(n)
+    dtype = complex if np.iscomplexobj(theta) else float
+    m, n1, p2, k = (np.zeros((n, n), dtype=dtype) for _ in range(4))
+    g = np.zeros(n, dtype=dtype)
     m[:ns, :ns] = br.base.mass
     k[:ns, :ns] = br.base.stiffness
     f = slice(0, ns)
     for j, th in enumerate(blade_angles(idx.count, theta)):
-        b = real_part(blade_lagrangian(br.ops, forms, th))
+        b = blade_lagrangian(br.ops, forms, th)
         x = idx.blade(j)
         m[f, f] += b.mass_ff
         m[x, f] += b.mass_xf
@@ -242,7 +240,7 @@ def test_energy_balance_of_the_full_model(rotor):
         m, n1, p2, k, g = _lagrangian(br, theta)
         energy.append(0.5 * qd @ m @ qd + 0.5 * q @ (k - W0**2 * p2) @ q - W0**2 * g @ q)
         # explicit theta-derivative of L by the complex step
-        mc, n1c, p2c, _, gc = _lagrangian_complex(br, theta + 1j * h_theta)
+        mc, n1c, p2c, _, gc = _lagrangian(br, theta + 1j * h_theta)
         dl = (0.5 * qd @ mc @ qd + W0 * qd @ n1c @ q + 0.5 * W0**2 * q @ p2c @ q + W0**2 * gc @ q).imag / h_theta
         drive = -W0 * dl
         ang = theta + phi
@@ -255,33 +253,6 @@ def test_energy_balance_of_the_full_model(rotor):
     change = energy - energy[0]
     assert np.abs(change).max() > 0
     np.testing.assert_allclose(change, work, atol=1e-2 * np.abs(change).max())
-
-
-def _lagrangian_complex(br, theta):
-    """The theta-dependent Lagrangian blocks evaluated at a complex angle (for the complex step)."""
-    from solvers.coupling import blade_angles, blade_lagrangian
-
-    idx, forms = br.index, br.forms
-    n, ns = idx.size, idx.shaft
-    m = np.zeros((n, n), dtype=complex)
-    n1 = np.zeros((n, n), dtype=complex)
-    p2 = np.zeros((n, n), dtype=complex)
-    g = np.zeros(n, dtype=complex)
-    f = slice(0, ns)
-    for j, th in enumerate(blade_angles(idx.count, theta)):
-        b = blade_lagrangian(br.ops, forms, th)
-        x = idx.blade(j)
-        m[f, f] += b.mass_ff
-        m[x, f] += b.mass_xf
-        m[f, x] += b.mass_xf.T
-        n1[f, f] += b.gyro_ff
-        n1[f, x] += b.gyro_fx
-        n1[x, f] += b.gyro_xf
-        p2[f, f] += b.spin_ff
-        p2[x, f] += b.spin_xf
-        p2[f, x] += b.spin_xf.T
-        g[f] += b.unbalance_f
-    return m, n1, p2, None, g
 
 
 def test_halving_the_step_changes_peaks_by_less_than_one_percent():
