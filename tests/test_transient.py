@@ -271,3 +271,18 @@ def test_halving_the_step_changes_peaks_by_less_than_one_percent():
         out.append((s["peak_contact_load"], s["peak_disk_radial"]))
     assert out[1][0] == pytest.approx(out[0][0], rel=1e-2)
     assert out[1][1] == pytest.approx(out[0][1], rel=1e-2)
+
+
+def test_air_gap_free_movement_after_the_loss_is_the_papers_order():
+    """Paper (Section 8.1, Fig. 9): the free radial movement of the disk centre after the loss 'wants to
+    be 12 cm', first peak at 450 m/s tip speed (2865 rpm). Ours: the first peak of the air-gap run."""
+    from pipeline.stages.transient import simulate, summary_row, timeseries_table
+    from tests.conftest import compose_config
+
+    cfg = compose_config(["stage=transient", "clearance=100", "transient.duration=0.12"])
+    res, rotor, disc, _ = simulate(cfg, progress=False)
+    ts, _ = timeseries_table(res, rotor)
+    s = summary_row(cfg, res, ts, rotor, disc)
+    assert 0.10 < s["first_peak_disk_radial"] < 0.18
+    assert 2650 < s["speed_at_first_peak_rpm"] < 3000
+    assert s["peak_contact_load"] == 0.0

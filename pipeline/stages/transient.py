@@ -137,6 +137,18 @@ def timeseries_table(res, rotor) -> tuple[pd.DataFrame, dict[str, str]]:
     return pd.DataFrame(data), units
 
 
+def first_peak(time: np.ndarray, radial: np.ndarray) -> int:
+    """Index of the first clear maximum of the disk-centre radius after the loss (the 'free movement'
+    right after the blade loss, Fig. 9's first peak): the first local maximum whose prominence is at
+    least a tenth of the largest radius; the global maximum if there is none."""
+    from scipy.signal import find_peaks
+
+    if radial.size < 3:
+        return int(np.argmax(radial))
+    peaks, _ = find_peaks(radial, prominence=0.1 * float(radial.max()))
+    return int(peaks[0]) if peaks.size else int(np.argmax(radial))
+
+
 def summary_row(cfg, res, ts: pd.DataFrame, rotor, disc: Discretisation) -> dict:
     """Peaks and the inputs of Figs. 13-15 for one job."""
     i = int(np.argmax(ts.disk_radial.to_numpy()))
@@ -152,12 +164,15 @@ def summary_row(cfg, res, ts: pd.DataFrame, rotor, disc: Discretisation) -> dict
     forms = blade_forms(rotor.blades, blade_basis_for(disc, rotor))
     p_cr = critical_tip_loads(forms, float(cfg.rotor.speed_rpm) * RPM)[0]
     tip_loads = res.diag[:, :, 0]
+    fp = first_peak(ts.time.to_numpy(), ts.disk_radial.to_numpy())
     return {
         "status": res.status, "clearance": float(cfg.clearance) * CM,
         "filler_stiffness": float(cfg.rub.filler_stiffness),
         "rub": str(cfg.rub.name), "time_end": float(ts.time.iloc[-1]),
         "peak_disk_radial": float(ts.disk_radial.iloc[i]), "time_at_peak": float(ts.time.iloc[i]),
         "speed_at_peak_rpm": float(ts.speed_rpm.iloc[i]),
+        "first_peak_disk_radial": float(ts.disk_radial.iloc[fp]), "time_at_first_peak": float(ts.time.iloc[fp]),
+        "speed_at_first_peak_rpm": float(ts.speed_rpm.iloc[fp]),
         "peak_contact_load": float(f[k]) if f.size else 0.0, "time_at_peak_contact": float(ts.time.iloc[k]),
         "speed_at_peak_contact_rpm": float(ts.speed_rpm.iloc[k]),
         "max_tip_load": float(tip_loads.max()), "first_contact_time": float(first),
@@ -175,7 +190,8 @@ def summary_row(cfg, res, ts: pd.DataFrame, rotor, disc: Discretisation) -> dict
 
 SUMMARY_UNITS = {
     "status": "-", "clearance": "m", "filler_stiffness": "N/m", "rub": "-", "time_end": "s", "peak_disk_radial": "m",
-    "time_at_peak": "s", "speed_at_peak_rpm": "rpm", "peak_contact_load": "N", "time_at_peak_contact": "s",
+    "time_at_peak": "s", "speed_at_peak_rpm": "rpm", "first_peak_disk_radial": "m", "time_at_first_peak": "s",
+    "speed_at_first_peak_rpm": "rpm", "peak_contact_load": "N", "time_at_peak_contact": "s",
     "speed_at_peak_contact_rpm": "rpm", "max_tip_load": "N", "first_contact_time": "s",
     "first_contact_duration": "s", "blades_beyond_critical_load": "-", "critical_tip_load_rotating": "N",
     "max_tip_deflection": "m", "bearings_failed": "-", "unbalance_force": "N", "tip_radius": "m",
