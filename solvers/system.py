@@ -184,7 +184,9 @@ class BladedRotor:
         with 'mass_rate' = dM/dtheta and 'gyro_rate' = dN1/dtheta."""
         pb = periodic_blade_terms(self.ops, self.forms, self.index, theta,
                                   None if self.present is None else np.array(self.present))
-        soft = -np.cos(self.forms.stagger) ** 2 * self.forms.mass if self.spin_softening else 0 * self.forms.mass
+        soft = np.zeros_like(self.forms.mass)
+        if self.spin_softening:
+            soft = -np.cos(self.forms.stagger) ** 2 * self.forms.mass
         return {
             "mass": self._embed(self.base.mass) + pb.mass,
             "damping": self._embed(self.base.damping) + self._blade_constant(self.forms.damping),

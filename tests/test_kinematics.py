@@ -106,8 +106,7 @@ def test_coupling_matches_exact_kinematics(rotor, theta):
         args = (eps * f, eps * x, eps * fd, eps * xd)
         t = exact.kinetic(*args, theta, SPEED) - t0 - exact.g_rate(*args, theta, SPEED)
         lm = _model_lagrangian(br, theta, SPEED, *args)
-        lin = SPEED**2 * rotor.blades.mass_per_length * 0  # linear terms are inside lm
-        residuals.append(t - lm - lin)
+        residuals.append(t - lm)
         quadratic.append(abs(lm))
     assert abs(residuals[0]) < 2e-3 * quadratic[0]
     # what is left is third order: halving eps divides it by ~8

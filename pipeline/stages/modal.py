@@ -27,11 +27,6 @@ log = logging.getLogger(__name__)
 MODES = 6
 
 
-def assemble(rotor: Rotor, disc: Discretisation) -> LinearModel:
-    """The configured time-invariant rotor model (flexible or rigid blades)."""
-    return linear_model(rotor, disc)
-
-
 def _nearest_row(value: float, mode: int, exact: dict[float, np.ndarray]) -> float:
     """The mass ratio whose exact xi of this mode is nearest a printed value."""
     keys = list(exact)
@@ -285,7 +280,7 @@ def unbalance(job: Job, model: LinearModel, rotor: Rotor) -> pd.DataFrame:
 
 def fit(job: Job, rotor: Rotor, disc: Discretisation) -> tuple[Rotor, pd.DataFrame]:
     cfg = job.cfg.modal
-    res = fit_bearing_stiffness(rotor, lambda r: assemble(r, disc), list(cfg.fit_free), list(cfg.fit_targets_hz),
+    res = fit_bearing_stiffness(rotor, lambda r: linear_model(r, disc), list(cfg.fit_free), list(cfg.fit_targets_hz),
                                 float(cfg.min_shaft_share))
     before = {b.name: b.stiffness[0, 0] for b in rotor.bearings}
     rows = [{"bearing": b.name, "position": b.position, "stiffness_before": before[b.name],
@@ -389,7 +384,7 @@ def run(job: Job) -> None:
     table3(job, rotor, disc)
     table4(job, rotor, disc)
     convergence(job, rotor)
-    model = assemble(rotor, disc)
+    model = linear_model(rotor, disc)
     system_modes(job, model, float(cfg.rotor.speed_rpm) * RPM)
     camp, _ = campbell(job, model)
     unb = unbalance(job, model, rotor)
