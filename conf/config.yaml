@@ -1,7 +1,7 @@
 # tiprub main config: compose a rotor, its bearings and a rub scenario, then run stages.
 defaults:
   - rotor: sinha_fan
-  - bearing: rolling_element
+  - bearing: damped
   - rub: air_gap
   - _self_
 

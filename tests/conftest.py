@@ -32,3 +32,10 @@ def rotor(cfg):
 @pytest.fixture(scope="session")
 def disc(cfg):
     return discretisation_from(cfg)
+
+
+@pytest.fixture(scope="session")
+def undamped_rotor():
+    """The rotor on the paper's undamped rolling-element bearings (bearing=rolling_element), for the
+    checks whose closed form or premise needs a conservative rotor."""
+    return rotor_from(compose_config(["bearing=rolling_element"]))

@@ -113,9 +113,10 @@ def test_rigid_disk_on_massless_cantilever_critical_speed(rotor):
     assert crit[0][1] == pytest.approx(w_ref, rel=1e-8)
 
 
-def test_unbalance_response_is_forward_circular_and_matches_complex_reduction(rotor):
+def test_unbalance_response_is_forward_circular_and_matches_complex_reduction(undamped_rotor):
     """Undamped isotropic rotor: q = u + iv obeys (K - W^2 M + W^2 G) Q = F (one complex plane),
     a reduction derived independently of the 2-plane solve; u = Re(Q e^{iWt}), v = Re(-iQ e^{iWt})."""
+    rotor = undamped_rotor
     model = _model(rotor)
     ub = rotor.unbalance
     speeds = np.array([300.0, 1200.0, 2500.0]) * np.pi / 30

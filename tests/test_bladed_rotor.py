@@ -35,7 +35,8 @@ def test_coordinate_names_follow_the_paper(rotor):
     assert names == ("U_0", "V_0", "U_1", "V_1", "X1_1", "X2_1", "X1_2", "X2_2", "X1_3", "X2_3")
 
 
-def test_frozen_model_structure_and_conservative_spectrum(rotor):
+def test_frozen_model_structure_and_conservative_spectrum(undamped_rotor):
+    rotor = undamped_rotor
     lm = _bladed(rotor).linear_model("frozen", theta=0.3)
     m, g = lm.mass, lm.gyroscopic
     k = lm.stiffness + SPEED**2 * lm.spin_stiffness

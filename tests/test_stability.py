@@ -50,7 +50,8 @@ def test_damped_mathieu_first_tongue_harmonic_balance_vs_floquet(eps):
     assert hb[1] - hb[0] == pytest.approx(eps, rel=0.3)
 
 
-def test_undamped_conservative_spectrum_is_imaginary(rotor):
+def test_undamped_conservative_spectrum_is_imaginary(undamped_rotor):
+    rotor = undamped_rotor
     model = assemble_shaft_disk(rotor, ShaftBasis("paper", rotor.shaft.length, 6))
     lam = modal.modes(model, 300.0).eigenvalues
     assert np.all(np.abs(lam.real) < 1e-9 * np.abs(lam.imag))
@@ -66,9 +67,10 @@ def test_mode_tracking_keeps_branches_continuous(rotor):
     assert np.all(np.sign(tr.whirl[2:]) == np.sign(tr.whirl[2]))
 
 
-def test_full_rub_with_friction_destabilises_backward_whirl(rotor):
+def test_full_rub_with_friction_destabilises_backward_whirl(undamped_rotor):
     """360 deg rub (Fig. 16): mu K_rub skew terms make an undamped rotor unstable at 3000 rpm; the
     growing mode whirls backward; without friction it stays neutral."""
+    rotor = undamped_rotor
     base = assemble_shaft_disk(rotor, ShaftBasis("paper", rotor.shaft.length, 6))
     speed = 100 * np.pi
     ms = modal.modes(stability.with_full_rub(base, 1e7, 0.01), speed)

@@ -106,9 +106,10 @@ def test_friction_coefficient_law():
     assert friction_coefficient(0.3, 0.1, 0.01, 0.1, 1.0) == pytest.approx(expected, rel=1e-12)
 
 
-def test_run_down_matches_a_converged_scipy_reference(rotor):
+def test_run_down_matches_a_converged_scipy_reference(undamped_rotor):
     """Constant deceleration with the blade-loss unbalance: the compiled RK4 run against DOP853 at
     tight tolerances on the matrix form of the same equations."""
+    rotor = undamped_rotor
     r, br = _small(rotor)
     decel = 300.0
     loss = transient.BladeLoss(moment=10.0, angle=np.pi)
@@ -154,36 +155,65 @@ def test_divergence_stops_the_run_with_its_data(rotor):
     assert np.all(np.isfinite(res.state))
 
 
-def test_full_rub_instability_grows_in_the_time_domain_as_the_eigenvalue_says():
-    """Fig. 16 cross-check: at constant 3000 rpm with a 360 deg rub (K_rub = 10 MN/m, mu = 0.01), the
-    backward-whirl component of the disk motion in the compiled transient grows at the rate of the
-    unstable eigenvalue of the multi-blade model with the skew friction terms (within 25 %)."""
-    from dataclasses import replace as rep
-
-    from pipeline.build import linear_model
-    from pipeline.stages.transient import simulate
-    from solvers import modal, stability
-    from tests.conftest import compose_config
-
-    cfg = compose_config(["rub=full_360", "transient.speed_profile=constant", "clearance=20",
-                          "transient.duration=6.0", "transient.step=4e-5", "transient.decimate=5"])
-    cfg.rotor.unbalance.moment = 0.0
-    res, rotor, disc, _ = simulate(cfg, progress=False)
-    model = stability.with_full_rub(linear_model(rotor, rep(disc, blade_angles="coleman")),
-                                    float(cfg.rub.filler_stiffness), float(cfg.rub.friction_dynamic))
-    ms = modal.modes(model, W0)
-    k = int(np.argmax(ms.eigenvalues.real))
-    lam, backward = ms.eigenvalues[k], ms.whirl[k] < 0
-    assert lam.real > 0 and backward
+def _component_growth(res, frequency: float) -> float:
+    """Growth rate [1/s] of the disk-centre motion's component at ``frequency`` [rad/s] (backward whirl
+    for a positive value: the e^{-i w t} part of u + iv), from its amplitude in half-second windows."""
     c = res.disk_centre()
     q, t = c[:, 0] + 1j * c[:, 1], res.time
     centres, amps = [], []
-    for a in np.arange(0.5, 5.6, 0.5):
+    for a in np.arange(0.5, t[-1] - 0.45, 0.5):
         sel = (t >= a) & (t < a + 0.5)
         centres.append(a + 0.25)
-        amps.append(np.abs(np.mean(q[sel] * np.exp(1j * lam.imag * t[sel]))))
-    rate = np.polyfit(centres, np.log(amps), 1)[0]
-    assert rate == pytest.approx(lam.real, rel=0.25)
+        amps.append(np.abs(np.mean(q[sel] * np.exp(1j * frequency * t[sel]))))
+    return float(np.polyfit(centres, np.log(amps), 1)[0])
+
+
+def _full_rub_eigenvalue():
+    """The least stable eigenvalue of the multi-blade model with the 360 deg rub's skew friction terms
+    (K_rub, mu_dyn of +experiment=full_rub) at 3000 rpm, and the composed config."""
+    from dataclasses import replace as rep
+
+    from pipeline.build import discretisation_from, linear_model, rotor_from
+    from solvers import modal, stability
+    from tests.conftest import compose_config
+
+    cfg = compose_config(["+experiment=full_rub"])
+    model = stability.with_full_rub(linear_model(rotor_from(cfg), rep(discretisation_from(cfg), blade_angles="coleman")),
+                                    float(cfg.rub.filler_stiffness), float(cfg.rub.friction_dynamic))
+    ms = modal.modes(model, W0)
+    k = int(np.argmax(ms.eigenvalues.real))
+    return ms.eigenvalues[k], ms.whirl[k] < 0
+
+
+def test_full_rub_instability_grows_in_the_time_domain_as_the_eigenvalue_says():
+    """Fig. 16 cross-check: at constant 3000 rpm with a 360 deg rub (K_rub = 10 MN/m, mu = 0.01) on the
+    paper's undamped bearings, the backward-whirl component of the disk motion in the compiled transient
+    grows at the rate of the unstable eigenvalue of the multi-blade model with the skew friction terms
+    (within 25 %)."""
+    from pipeline.stages.transient import simulate
+    from tests.conftest import compose_config
+
+    lam, backward = _full_rub_eigenvalue()
+    assert lam.real > 0 and backward
+    res, *_ = simulate(compose_config(["+experiment=full_rub"]), progress=False)
+    assert _component_growth(res, lam.imag) == pytest.approx(lam.real, rel=0.25)
+
+
+def test_local_rub_rides_through_where_the_full_rub_grows():
+    """Section 8.1: 'an occasional hard local rub against the case may not be destabilizing'. The same
+    rotor, speed and nominal unbalance as the 360 deg rub, with the rigid case at 0.5 mm (inside the
+    0.58 mm nominal orbit: the tips on the heavy side rub every revolution): the orbit stays bounded
+    and the backward whirl grows at less than half the 360 deg rub's rate (measured 0.07 vs 0.26 1/s)."""
+    from pipeline.stages.transient import simulate
+    from tests.conftest import compose_config
+
+    lam, _ = _full_rub_eigenvalue()
+    res, *_ = simulate(compose_config(["+experiment=full_rub", "rub=air_gap", "clearance=0.05"]), progress=False)
+    assert res.status == "ok" and res.diag[:, :, 0].sum(axis=1).max() > 1e5
+    c = res.disk_centre()
+    r, t = np.hypot(c[:, 0], c[:, 1]), res.time
+    assert r[t > t[-1] - 1.0].max() < 1.1 * r[t < 1.0].max()
+    assert _component_growth(res, lam.imag) < 0.5 * lam.real
 
 
 def _lagrangian(br, theta):
