@@ -304,15 +304,52 @@ def test_halving_the_step_changes_peaks_by_less_than_one_percent():
 
 
 def test_air_gap_free_movement_after_the_loss_is_the_papers_order():
-    """Paper (Section 8.1, Fig. 9): the free radial movement of the disk centre after the loss 'wants to
-    be 12 cm', first peak at 450 m/s tip speed (2865 rpm). Ours: the first peak of the air-gap run."""
+    """Paper (Section 8.1, Figs. 9-10): the free radial movement of the disk centre after the loss
+    'wants to be 12 cm'; the first peak comes at 450 m/s tip speed (2865 rpm) and the run-down peak
+    below the 44.49 Hz (2669.5 rpm) mode. Ours: the default run-down with the case out of reach."""
     from pipeline.stages.transient import simulate, summary_row, timeseries_table
     from tests.conftest import compose_config
 
-    cfg = compose_config(["stage=transient", "clearance=100", "transient.duration=0.12"])
+    cfg = compose_config(["stage=transient", "clearance=100"])
     res, rotor, disc, _ = simulate(cfg, progress=False)
     ts, _ = timeseries_table(res, rotor)
     s = summary_row(cfg, res, ts, rotor, disc)
-    assert 0.10 < s["first_peak_disk_radial"] < 0.18
-    assert 2650 < s["speed_at_first_peak_rpm"] < 3000
-    assert s["peak_contact_load"] == 0.0
+    assert res.status == "ok" and s["peak_contact_load"] == 0.0
+    assert 0.10 < s["peak_disk_radial"] < 0.15
+    assert s["speed_at_peak_rpm"] < 44.49 * 60
+    assert 2700 < s["speed_at_first_peak_rpm"] < 3000
+    assert s["first_peak_disk_radial"] < s["peak_disk_radial"]
+
+
+def _summary(overrides: list[str]) -> dict:
+    from pipeline.stages.transient import simulate, summary_row, timeseries_table
+    from tests.conftest import compose_config
+
+    cfg = compose_config(["stage=transient", *overrides])
+    res, rotor, disc, _ = simulate(cfg, progress=False)
+    ts, _ = timeseries_table(res, rotor)
+    return summary_row(cfg, res, ts, rotor, disc)
+
+
+def test_hard_rub_at_5_cm_buckles_blades_and_the_disk_passes_the_clearance():
+    """Paper (Section 8.1, Figs. 10-11), default config at 5 cm: the rubbing blades pulse-buckle (tip
+    load beyond their rotating Euler load), the disk centre moves beyond the clearance (paper 6.5 cm),
+    the total contact load is several times the unbalance force (paper 30 MN, ours about 6 MN: see
+    docs/paper-notes.md) and the first contact lasts a fraction of a tenth of a second (paper 0.06 s)."""
+    s = _summary(["clearance=5", "transient.duration=0.3"])
+    assert s["status"] == "ok"
+    assert s["blades_beyond_critical_load"] >= 3
+    assert s["max_tip_load"] > 2 * s["critical_tip_load_rotating"]
+    assert 0.05 < s["peak_disk_radial"] < 0.12
+    assert s["peak_contact_load"] > 3 * s["unbalance_force"]
+    assert s["first_contact_time"] < 0.06
+    assert 0.02 < s["first_contact_duration"] < 0.2
+
+
+def test_filler_lowers_the_movement():
+    """Fig. 9: a stiffer filler lining (K_rub = 0, 5, 10, 20 MN/m) lowers the peak disk movement
+    (at 5 cm from the tips to the rigid case; at the paper's 7 cm the effect is within 0.5 cm and not
+    monotone, docs/paper-notes.md)."""
+    peaks = [_summary(["clearance=5", "transient.duration=0.3", f"rub={r}"])["peak_disk_radial"]
+             for r in ("air_gap", "filler_5", "filler_10", "filler_20")]
+    assert np.all(np.diff(peaks) < 0), peaks
