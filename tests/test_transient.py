@@ -249,40 +249,100 @@ def _lagrangian(br, theta):
     return m, n1, p2, k, g
 
 
-def test_energy_balance_of_the_full_model(rotor):
-    """Constant speed, blade-loss unbalance, bearing and internal damping, no contact: the energy
-    function h = 1/2 qd'M qd + 1/2 q'(K - W^2 P2) q - W^2 g.q changes by the work of the unbalance,
-    the damping, the circulatory forces and the drive (-W dL/dtheta), within 1 %."""
+def _contact_potential(br, q, theta, clearance: float, stiffness: float):
+    """Penalty potential V = sum_j 1/2 k (d_j - clearance)_+^2 of the rigid case, with the tip reach
+    d_j = e_r(theta_j) . c - 1/2 X_j' G X_j, and its explicit theta-derivative."""
+    from solvers.coupling import blade_angles
+
+    c = br.ops.centre @ q[: br.index.shaft]
+    v = dv = 0.0
+    for j, th in enumerate(blade_angles(br.index.count, theta)):
+        x = q[br.index.blade(j)]
+        gap = np.cos(th) * c[0] + np.sin(th) * c[1] - 0.5 * x @ br.forms.geometric @ x - clearance
+        if gap > 0:
+            v += 0.5 * stiffness * gap**2
+            dv += stiffness * gap * (-np.sin(th) * c[0] + np.cos(th) * c[1])
+    return v, dv
+
+
+def _energy_balance(br, tm, res, mr, phi, free=None, clearance=0.0, stiffness=0.0):
+    """Change of the energy function h (+ the contact potential) and the work done on the rotor along
+    a constant-speed run: h = 1/2 qd'M qd + 1/2 q'(K - W^2 P2) q - W^2 g.q, whose rate is the power of
+    the unbalance, the damping and circulatory forces, the friction and the drive (-W dL/dtheta).
+    ``free``: the same model without friction; the friction's generalised force is M (a - a_free)."""
+    n = tm.size
+    h_theta = 1e-30
+    energy, power, friction = [], [], []
+    for t, y in zip(res.time, res.state):
+        q, qd, theta = y[:n], y[n:2 * n], y[2 * n]
+        m, n1, p2, k, g = _lagrangian(br, theta)
+        v, dv = _contact_potential(br, q, theta, clearance, stiffness) if stiffness else (0.0, 0.0)
+        energy.append(0.5 * qd @ m @ qd + 0.5 * q @ (k - W0**2 * p2) @ q - W0**2 * g @ q + v)
+        # explicit theta-derivative of L by the complex step (and of -V)
+        mc, n1c, p2c, _, gc = _lagrangian(br, theta + 1j * h_theta)
+        dl = (0.5 * qd @ mc @ qd + W0 * qd @ n1c @ q + 0.5 * W0**2 * q @ p2c @ q + W0**2 * gc @ q).imag / h_theta
+        drive = -W0 * (dl - dv)
+        ang = theta + phi
+        fu = mr * W0**2 * np.array([np.cos(ang), np.sin(ang)])
+        unb = fu @ (br.ops.centre @ qd[: tm.ns])
+        damp = -qd[: tm.ns] @ (br.base.damping @ qd[: tm.ns]) - W0 * qd[: tm.ns] @ (br.base.circulatory @ q[: tm.ns])
+        fr = 0.0
+        if free is not None:
+            a, _ = transient.rhs(tm, t, y)
+            a0, _ = transient.rhs(free, t, y)
+            fr = (m @ (a[n:2 * n] - a0[n:2 * n])) @ qd
+        friction.append(fr)
+        power.append(drive + unb + damp + fr)
+
+    def integral(p):
+        p = np.asarray(p)
+        return np.concatenate([[0.0], np.cumsum(0.5 * (p[1:] + p[:-1]) * np.diff(res.time))])
+
+    energy = np.array(energy)
+    return energy - energy[0], integral(power), integral(friction)
+
+
+def _damped_small(rotor, blade_modes=1):
     r, _ = _small(rotor)
     brs = tuple(replace(b, damping=np.eye(2) * 2e4) if i else b for i, b in enumerate(r.bearings))
     r = replace(r.with_bearings(brs), shaft=replace(r.shaft, internal_damping_ratio=0.01))
-    br = assemble_bladed_rotor(r, ShaftBasis("paper", r.shaft.length, 2), BladeBasis("geometric", 1.0, 1))
+    return r, assemble_bladed_rotor(r, ShaftBasis("paper", r.shaft.length, 2), BladeBasis("geometric", 1.0, blade_modes))
+
+
+def test_energy_balance_of_the_full_model(rotor):
+    """Constant speed, blade-loss unbalance, bearing and internal damping, no contact: the energy
+    function changes by the work of the unbalance, the damping, the circulatory forces and the drive,
+    within 1 %."""
+    r, br = _damped_small(rotor)
     mr, phi = 10.0, 0.4
     tm = _model(br, r, loss=transient.BladeLoss(moment=mr, angle=phi))
     y0 = np.zeros(2 * tm.size + 2)
     y0[-1] = W0
     res = transient.run(tm, y0, transient.RunOptions(duration=0.12, step=1e-5, decimate=2))
-    n = tm.size
-    h_theta = 1e-30
-    energy, power = [], []
-    for y in res.state:
-        q, qd, theta = y[:n], y[n:2 * n], y[2 * n]
-        m, n1, p2, k, g = _lagrangian(br, theta)
-        energy.append(0.5 * qd @ m @ qd + 0.5 * q @ (k - W0**2 * p2) @ q - W0**2 * g @ q)
-        # explicit theta-derivative of L by the complex step
-        mc, n1c, p2c, _, gc = _lagrangian(br, theta + 1j * h_theta)
-        dl = (0.5 * qd @ mc @ qd + W0 * qd @ n1c @ q + 0.5 * W0**2 * q @ p2c @ q + W0**2 * gc @ q).imag / h_theta
-        drive = -W0 * dl
-        ang = theta + phi
-        fu = mr * W0**2 * np.array([np.cos(ang), np.sin(ang)])
-        unb = fu @ (br.ops.centre @ qd[: tm.ns])
-        damp = -qd[: tm.ns] @ (br.base.damping @ qd[: tm.ns]) - W0 * qd[: tm.ns] @ (br.base.circulatory @ q[: tm.ns])
-        power.append(drive + unb + damp)
-    energy, power = np.array(energy), np.array(power)
-    work = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * np.diff(res.time))])
-    change = energy - energy[0]
+    change, work, _ = _energy_balance(br, tm, res, mr, phi)
     assert np.abs(change).max() > 0
     np.testing.assert_allclose(change, work, atol=1e-2 * np.abs(change).max())
+
+
+def test_energy_balance_with_contact_and_friction(rotor):
+    """The same with the rigid case 1 cm from the tips (penalty 1 GN/m: the tips hit it hard, the
+    contact load enters the blades' geometric stiffness) and Coulomb friction (mu 0.1 static, 0.01
+    dynamic): the energy function plus the penalty potential changes by the work of the unbalance,
+    damping, friction and drive, within 1 % of the largest change; the friction work on the lateral
+    motion is not zero, and the contact is the conservative -grad V of the penalty potential."""
+    r, br = _damped_small(rotor, blade_modes=2)
+    mr, phi, clearance, k = 10.0, 0.4, 0.01, 1e9
+    loss = transient.BladeLoss(moment=mr, angle=phi)
+    tm = _model(br, r, loss=loss, clearance=clearance, penalty_stiffness=k)
+    free = _model(br, r, loss=loss, clearance=clearance, penalty_stiffness=k, mu_static=0.0, mu_dynamic=0.0)
+    y0 = np.zeros(2 * tm.size + 2)
+    y0[-1] = W0
+    res = transient.run(tm, y0, transient.RunOptions(duration=0.08, step=5e-6, decimate=2))
+    loads = res.diag[:, :, 0].sum(axis=1)
+    assert res.status == "ok" and loads.max() > 1e5
+    change, work, friction = _energy_balance(br, tm, res, mr, phi, free, clearance, k)
+    np.testing.assert_allclose(change, work, atol=1e-2 * np.abs(change).max())
+    assert np.abs(friction).max() > 1e-3 * np.abs(change).max()
 
 
 def test_halving_the_step_changes_peaks_by_less_than_one_percent():
