@@ -148,7 +148,8 @@ def test_sweep_over_clearance_runs_every_job(tmp_path):
 
 
 def test_stability_stage_writes_maps_and_boundaries(tmp_path):
-    run_job(compose_config(["stage=stability", "bearing=rolling_element", "stability.speed_points=9", "stability.parameter_values=[0.0,0.005]",
+    run_job(compose_config(["stage=stability", "bearing=rolling_element", "stability.speed_points=9",
+                            "stability.parameter_values=[0.0,0.005]",
                             "stability.modes=4", "stability.parametric.speed_points=5",
                             "stability.parametric.floquet_checks=2", "model.blade_modes=2"]), tmp_path)
     for name in ("stability_map", "boundaries", "parametric"):

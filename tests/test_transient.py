@@ -178,8 +178,8 @@ def _full_rub_eigenvalue():
     from tests.conftest import compose_config
 
     cfg = compose_config(["+experiment=full_rub"])
-    model = stability.with_full_rub(linear_model(rotor_from(cfg), rep(discretisation_from(cfg), blade_angles="coleman")),
-                                    float(cfg.rub.filler_stiffness), float(cfg.rub.friction_dynamic))
+    base = linear_model(rotor_from(cfg), rep(discretisation_from(cfg), blade_angles="coleman"))
+    model = stability.with_full_rub(base, float(cfg.rub.filler_stiffness), float(cfg.rub.friction_dynamic))
     ms = modal.modes(model, W0)
     k = int(np.argmax(ms.eigenvalues.real))
     return ms.eigenvalues[k], ms.whirl[k] < 0
@@ -306,7 +306,8 @@ def _damped_small(rotor, blade_modes=1):
     r, _ = _small(rotor)
     brs = tuple(replace(b, damping=np.eye(2) * 2e4) if i else b for i, b in enumerate(r.bearings))
     r = replace(r.with_bearings(brs), shaft=replace(r.shaft, internal_damping_ratio=0.01))
-    return r, assemble_bladed_rotor(r, ShaftBasis("paper", r.shaft.length, 2), BladeBasis("geometric", 1.0, blade_modes))
+    basis = BladeBasis("geometric", 1.0, blade_modes)
+    return r, assemble_bladed_rotor(r, ShaftBasis("paper", r.shaft.length, 2), basis)
 
 
 def test_energy_balance_of_the_full_model(rotor):
