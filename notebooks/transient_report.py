@@ -50,6 +50,20 @@ ax[1].set(xlabel="time [s]", ylabel="blade", title="tip load [MN]")
 fig.colorbar(im, ax=ax[1])
 fig.tight_layout()
 
+# %% [markdown]
+# Fig. 8: the vertical response v at bearing 3 against speed, and the bearing loads.
+
+# %%
+fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+ax[0].plot(ts.speed_rpm, ts.bearing_v_b3 * 1000, lw=0.6)
+ax[0].set(xlabel="speed [rpm]", ylabel="v at bearing 3 [mm]", title="Fig. 8: bearing 3, vertical")
+ax[0].invert_xaxis()
+for c in [c for c in ts.columns if c.startswith("bearing_load_")]:
+    ax[1].plot(ts.time, ts[c] / 1e6, label=c.removeprefix("bearing_load_"))
+ax[1].set(xlabel="time [s]", ylabel="bearing load [MN]")
+ax[1].legend()
+fig.tight_layout()
+
 # %%
 events.groupby("kind").size().to_frame("count")
 

@@ -638,11 +638,24 @@ class TransientResult:
         """(rows, 2) disk-centre displacement (u, v)(l) [m]."""
         return self.shaft() @ self.model.sc.T
 
+    def bearing_displacement(self) -> np.ndarray:
+        """(rows, bearings, 2) shaft displacement (u, v) at each bearing [m] (Fig. 8: v at bearing 3)."""
+        return np.einsum("bik,tk->tbi", self.model.stations, self.shaft())
+
     def speed(self) -> np.ndarray:
         return self.state[:, -1]
 
     def angle(self) -> np.ndarray:
         return self.state[:, -2]
+
+
+def bearing_loads(model: TransientModel, y: np.ndarray) -> np.ndarray:
+    """|S_i (u, v) + D_i (u', v')| [N] of every bearing at state y (all bearings intact)."""
+    n = model.size
+    uv = model.stations @ y[: model.ns]
+    uvd = model.stations @ y[n:n + model.ns]
+    f = np.einsum("bij,bj->bi", model.bear_k, uv) + np.einsum("bij,bj->bi", model.bear_c, uvd)
+    return np.hypot(f[:, 0], f[:, 1])
 
 
 def _rhs_model(m: TransientModel) -> tuple:
@@ -695,6 +708,7 @@ def run(model: TransientModel, y0: np.ndarray, options: RunOptions,
     rm = _rhs_model(model)
     _rhs(0.0, y, out, rm, p, present, alive, wear, diag)
     rec_t[0], rec_y[0], rec_diag[0] = 0.0, y, diag
+    rec_bear[0] = bearing_loads(model, y)
     row, nev, t, done, status = 1, 0, 0.0, 0, 0
     per_chunk = max(1, -(-nsteps // max(options.chunks, 1)))
     per_chunk = max(options.decimate, (per_chunk // options.decimate) * options.decimate)

@@ -414,3 +414,19 @@ def test_filler_lowers_the_movement():
     peaks = [_summary(["clearance=5", "transient.duration=0.3", f"rub={r}"])["peak_disk_radial"]
              for r in ("air_gap", "filler_5", "filler_10", "filler_20")]
     assert np.all(np.diff(peaks) < 0), peaks
+
+
+def test_bearing_load_is_the_bearing_stiffness_times_its_displacement():
+    """On the undamped rolling-element bearings the recorded load of each bearing is k |(u, v)| at
+    the bearing (Fig. 8 shows v at bearing 3); the recorded displacement is the shaft's there."""
+    from pipeline.stages.transient import simulate, timeseries_table
+    from tests.conftest import compose_config
+
+    cfg = compose_config(["stage=transient", "bearing=rolling_element", "clearance=5", "transient.duration=0.05"])
+    res, rotor, _, _ = simulate(cfg, progress=False)
+    ts, _ = timeseries_table(res, rotor)
+    for b in rotor.bearings:
+        k = b.stiffness[0, 0]
+        radial = np.hypot(ts[f"bearing_u_{b.name}"], ts[f"bearing_v_{b.name}"]).to_numpy()
+        np.testing.assert_allclose(ts[f"bearing_load_{b.name}"], k * radial, rtol=1e-9, atol=1e-9 * k * radial.max())
+        assert radial.max() > 0

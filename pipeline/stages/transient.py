@@ -131,9 +131,13 @@ def timeseries_table(res, rotor) -> tuple[pd.DataFrame, dict[str, str]]:
     for j in range(n_blades):
         data[f"tip_deflection_{j + 1}"] = res.diag[:, j, 3]
         units[f"tip_deflection_{j + 1}"] = "m"
+    disp = res.bearing_displacement()
     for i, name in enumerate(res.model.bearing_names):
         data[f"bearing_load_{name}"] = res.bearing_load[:, i]
         units[f"bearing_load_{name}"] = "N"
+        for a, axis in enumerate("uv"):
+            data[f"bearing_{axis}_{name}"] = disp[:, i, a]
+            units[f"bearing_{axis}_{name}"] = "m"
     return pd.DataFrame(data), units
 
 
@@ -183,7 +187,10 @@ def summary_row(cfg, res, ts: pd.DataFrame, rotor, disc: Discretisation) -> dict
         "bearings_failed": int((~res.bearings_alive).sum()),
         "unbalance_force": float(rotor.unbalance.moment * (float(cfg.rotor.speed_rpm) * RPM) ** 2),
         "tip_radius": float(rotor.blades.tip_radius),
+        "max_tip_deflection_ratio": float(np.abs(res.diag[:, :, 3]).max() / rotor.blades.length),
         **{f"peak_bearing_load_{n}": float(res.bearing_load[:, j].max())
+           for j, n in enumerate(res.model.bearing_names)},
+        **{f"peak_bearing_displacement_{n}": float(np.hypot(*res.bearing_displacement()[:, j].T).max())
            for j, n in enumerate(res.model.bearing_names)},
     }
 
@@ -194,8 +201,14 @@ SUMMARY_UNITS = {
     "speed_at_first_peak_rpm": "rpm", "peak_contact_load": "N", "time_at_peak_contact": "s",
     "speed_at_peak_contact_rpm": "rpm", "max_tip_load": "N", "first_contact_time": "s",
     "first_contact_duration": "s", "blades_beyond_critical_load": "-", "critical_tip_load_rotating": "N",
-    "max_tip_deflection": "m", "bearings_failed": "-", "unbalance_force": "N", "tip_radius": "m",
+    "max_tip_deflection": "m", "max_tip_deflection_ratio": "-", "bearings_failed": "-", "unbalance_force": "N",
+    "tip_radius": "m",
 }
+
+
+#: lateral tip deflection / blade length beyond which the linear blade (second-order shortening) is
+#: outside its range: the shortening 1/2 int eta'^2 is then off by more than a few per cent
+LINEAR_BLADE_LIMIT = 0.2
 
 
 def blueprint() -> rrb.Blueprint:
@@ -205,7 +218,8 @@ def blueprint() -> rrb.Blueprint:
                 rrb.TimeSeriesView(origin="/series/disk", name="Disk centre [m]"),
                 rrb.TimeSeriesView(origin="/series/contact", name="Contact load [N]"),
                 rrb.TimeSeriesView(origin="/series/speed", name="Speed [rpm]"),
-                rrb.TimeSeriesView(origin="/series/bearings", name="Bearing loads [N]"),
+                rrb.TimeSeriesView(origin="/series/bearings/loads", name="Bearing loads [N]"),
+                rrb.TimeSeriesView(origin="/series/bearings/displacement", name="Bearing displacement [m] (Fig. 8)"),
             ),
             rrb.Vertical(
                 rrb.Spatial3DView(origin="/replay", name="3D replay"),
@@ -235,6 +249,8 @@ def record(job: Job, res, ts: pd.DataFrame, rotor, disc: Discretisation) -> None
         send_series(rec, "series/contact/tip_loads", "time", t, res.diag[:, :, 0])
         send_series(rec, "series/speed/rpm", "time", t, ts.speed_rpm.to_numpy())
         send_series(rec, "series/bearings/loads", "time", t, res.bearing_load)
+        for name in res.model.bearing_names:
+            send_series(rec, f"series/bearings/displacement/{name}_v", "time", t, ts[f"bearing_v_{name}"].to_numpy())
         c = res.disk_centre()
         rec.log("orbit/path", rr.LineStrips2D([c * 100.0 / rotor.blades.tip_radius]), static=True)
         clr = float(job.cfg.clearance) * CM
@@ -298,14 +314,19 @@ def run(job: Job) -> None:
         job.table("events", events_table(res, ts), EVENT_UNITS,
                   "Events of the transient: contact start/end per blade, bearing failures, divergence, peaks.")
         summary = summary_row(cfg, res, ts, rotor, disc)
-        job.table("summary", pd.DataFrame([summary]), {**SUMMARY_UNITS,
-                                                       **{k: "N" for k in summary if k.startswith("peak_bearing")}},
+        job.table("summary", pd.DataFrame([summary]),
+                  {**SUMMARY_UNITS, **{k: "N" for k in summary if k.startswith("peak_bearing_load")},
+                   **{k: "m" for k in summary if k.startswith("peak_bearing_displacement")}},
                   "Summary of the transient (one row): peaks, first contact and the inputs of Figs. 13-15.")
         record(job, res, ts, rotor, disc)
         status = {"status": res.status, "reason": res.reason, "simulated_time": float(res.time[-1]),
                   "steps": int(res.steps), "wall_time": elapsed}
         log.info("transient: %s, %.3f s simulated in %.2f s, peak disk radial %.4f m, peak contact %.3f MN",
                  res.status, res.time[-1], elapsed, summary["peak_disk_radial"], summary["peak_contact_load"] / 1e6)
+        if summary["max_tip_deflection_ratio"] > LINEAR_BLADE_LIMIT:
+            status["warnings"] = [f"blade tip deflection {summary['max_tip_deflection_ratio']:.2f} L is beyond the "
+                                  f"range of the linear blade with second-order shortening ({LINEAR_BLADE_LIMIT} L)"]
+            log.warning(status["warnings"][0])
     except Exception as err:  # a failed job writes what it has and a status, then the sweep goes on
         status["reason"] = f"{type(err).__name__}: {err}"
         log.exception("transient failed")
