@@ -88,6 +88,8 @@ transient:
   gas_torque: 1.5e5           # torque_balance: fan load torque at rotor.speed_rpm [N m], scales as Omega^2 (Eq. 25); not in the paper
   drive_torque: 0.0           # torque_balance: drive after the loss [N m] (0: the engine stalls)
   min_rpm: 0.0                # the run-down stops decelerating at this speed [rpm]
+  spin_reaction: false        # torque_balance: add the unbalances' reaction on the spin, -m_r e_t . c'' (not in
+                              # the paper's Eq. 25; see docs/paper-notes.md, "Spin reaction")
   penalty_stiffness: 1.0e9    # rigid-case contact penalty [N/m]
   penalty_damping: 0.0        # rigid-case contact damping [N s/m]
   friction_velocity: 0.1      # Coulomb friction regularisation velocity [m/s]

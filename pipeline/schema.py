@@ -170,6 +170,7 @@ RULES: dict[str, Any] = {
     "transient.stribeck_velocity": Number("m/s", gt=0),
     "transient.divergence_limit": Number("m", gt=0),
     "transient.bearing_failure": Flag(),
+    "transient.spin_reaction": Flag(),
     "modal.table2_mass_ratios": ListOf(Number("-", ge=0)),
     "modal.table3_mass_ratio": Number("-", ge=0),
     "modal.table3_inertia_ratios": ListOf(Number("-", ge=0)),

@@ -74,7 +74,10 @@ class SpeedProfile:
     slows down, < 0 accelerates); ``exponential``: dOmega/dt = -Omega / ``time_constant`` [s];
     ``table``: piecewise-linear Omega(t) through (``table_time`` [s], ``table_speed`` [rad/s]);
     ``torque_balance``: J dOmega/dt = drive - gas_coefficient Omega^2 - friction and ploughing
-    torques (Eq. 25), J = ``polar_inertia`` [kg m^2], gas_coefficient [N m s^2]."""
+    torques (Eq. 25), J = ``polar_inertia`` [kg m^2], gas_coefficient [N m s^2]; with
+    ``spin_reaction`` the unbalances' reaction on the spin, - sum_k m_k e_t . (c'' + offset phi''),
+    joins the torques (not in the paper; the blades' and the disk tilt's own reactions, quadratic in
+    the lateral motion, are left out)."""
 
     kind: str = "constant"
     deceleration: float = 0.0
@@ -85,6 +88,7 @@ class SpeedProfile:
     gas_coefficient: float = 0.0
     drive_torque: float = 0.0
     min_speed: float = 0.0
+    spin_reaction: bool = False
 
     def code(self) -> int:
         return SPEED_PROFILES.index(self.kind)
@@ -145,8 +149,8 @@ class RunOptions:
 # parameter vector layout of the kernel
 (P_CB, P_SB, P_J0, P_J1, P_J2, P_SOFT, P_R, P_CLR, P_KPEN, P_CPEN, P_KF, P_GAPF, P_TAU, P_RHOC, P_CHORD,
  P_MUS, P_MUD, P_VEPS, P_VS, P_PROF, P_DECEL, P_TAU_EXP, P_JP, P_KGAS, P_TDRIVE, P_WMIN, P_TLOSS, P_MR,
- P_PHI, P_OFFSET, P_MR0, P_PHI0, P_T0, P_NBINS, P_DIVERGE, P_FAILURE, P_REMOVE) = range(37)
-NPARAM = 37
+ P_PHI, P_OFFSET, P_MR0, P_PHI0, P_T0, P_NBINS, P_DIVERGE, P_FAILURE, P_REMOVE, P_REACT) = range(38)
+NPARAM = 38
 
 
 @dataclass
@@ -212,6 +216,7 @@ def build(br: BladedRotor, rotor, case: RubCase, speed: SpeedProfile, loss: Blad
                                                   speed.min_speed)
     p[P_TLOSS], p[P_MR], p[P_PHI], p[P_OFFSET] = loss.time, loss.moment, loss.angle, loss.axial_offset
     p[P_REMOVE] = loss.remove_blade
+    p[P_REACT] = 1.0 if speed.spin_reaction else 0.0
     p[P_MR0], p[P_PHI0] = residual_unbalance[0], residual_unbalance[1]
     p[P_T0] = base.torque
     p[P_NBINS] = case.wear_bins
@@ -304,17 +309,16 @@ def _cholesky_solve(a, b, work):
 
 
 @njit(cache=True)
-def _rhs(t, y, out, m, p, present, alive, wear, diag):
-    """dy/dt for y = (f, X, f', X', theta, Omega); fills ``diag`` per blade: [0] contact force F_j,
-    [1] filler part, [2] cutting flag, [3] tip deflection eta_j(L), [4] friction torque, [5] plough torque."""
+def _contacts(t, y, m, p, present, wear, diag):
+    """Contact, filler, friction and ploughing per blade at (t, y): fills ``diag`` (see ``_rhs``) and
+    returns the total rub torque [N m] (friction + ploughing)."""
     (ns, nb, count, sc, sp, m0, c0, g0, k0, ki, kt, stations, bear_k, bear_c, capacity, mb, mb_inv, y1, yr, kb,
      kcf, geo, cbl, ytip, a2, table_t, table_w, scsc, work) = m
-    rs, meff, chol, kw, vx, rb, tmpb = work
+    rs, meff, chol, kw, vx, rb, tmpb, spare = work
     n = ns + count * nb
     theta = y[2 * n]
     w = y[2 * n + 1]
-    cb, sb = p[P_CB], p[P_SB]
-    j1, j2 = p[P_J1], p[P_J2]
+    cb = p[P_CB]
     R = p[P_R]
     nbins = int(p[P_NBINS])
     two_pi = 2.0 * np.pi
@@ -370,7 +374,29 @@ def _rhs(t, y, out, m, p, present, alive, wear, diag):
         if cutting:
             diag[j, 5] = plough_torque(f_fill, w, R, np.arccos(cb), p[P_RHOC], p[P_TAU])
         torque_rub += diag[j, 4] + diag[j, 5]
-    wdot = _speed_rate(t, w, int(p[P_PROF]), p, table_t, table_w, torque_rub)
+    return torque_rub
+
+
+@njit(cache=True)
+def _lateral(t, y, out, m, p, present, alive, diag, wdot):
+    """dy/dt of the lateral (shaft and blade) coordinates for a given spin acceleration wdot [rad/s^2],
+    with the contact forces already in ``diag``; out[2n] = Omega, out[2n+1] = wdot."""
+    (ns, nb, count, sc, sp, m0, c0, g0, k0, ki, kt, stations, bear_k, bear_c, capacity, mb, mb_inv, y1, yr, kb,
+     kcf, geo, cbl, ytip, a2, table_t, table_w, scsc, work) = m
+    rs, meff, chol, kw, vx, rb, tmpb, spare = work
+    n = ns + count * nb
+    theta = y[2 * n]
+    w = y[2 * n + 1]
+    cb, sb = p[P_CB], p[P_SB]
+    j1, j2 = p[P_J1], p[P_J2]
+    R = p[P_R]
+    two_pi = 2.0 * np.pi
+    phx = phy = pdx = pdy = 0.0
+    for k in range(ns):
+        phx += sp[0, k] * y[k]
+        phy += sp[1, k] * y[k]
+        pdx += sp[0, k] * y[n + k]
+        pdy += sp[1, k] * y[n + k]
 
     # -- shaft right-hand side without the blades --
     qs = y[:ns]
@@ -392,7 +418,7 @@ def _rhs(t, y, out, m, p, present, alive, wear, diag):
             fy = bear_k[i, 1, 0] * u + bear_k[i, 1, 1] * v + bear_c[i, 1, 0] * ud + bear_c[i, 1, 1] * vd
             for k in range(ns):
                 rs[k] -= stations[i, 0, k] * fx + stations[i, 1, k] * fy
-    # unbalances: residual (always) and the lost blade's (after the loss), F = m_r (W^2 e_u + dW e_t)
+    # unbalances: residual (always) and the lost blade's (after the loss), F = m_r (W^2 e_u - dW e_t)
     fux = fuy = 0.0
     for kk in range(2):
         if kk == 0:
@@ -401,8 +427,8 @@ def _rhs(t, y, out, m, p, present, alive, wear, diag):
             if t < p[P_TLOSS]:
                 continue
             mr, ang = p[P_MR], theta + p[P_PHI]
-        fux += mr * (w * w * np.cos(ang) - wdot * np.sin(ang))
-        fuy += mr * (w * w * np.sin(ang) + wdot * np.cos(ang))
+        fux += mr * (w * w * np.cos(ang) + wdot * np.sin(ang))
+        fuy += mr * (w * w * np.sin(ang) - wdot * np.cos(ang))
     # blade loads collected as coefficients of S_c^T (ac) and S_phi^T (apc); 2x2 sums for the mass
     acx, acy = fux, fuy
     apx, apy = p[P_OFFSET] * fux, p[P_OFFSET] * fuy
@@ -511,6 +537,68 @@ def _rhs(t, y, out, m, p, present, alive, wear, diag):
         _mv(mb_inv, vx, out[base:base + nb], 1.0, False)
     out[2 * n] = w
     out[2 * n + 1] = wdot
+
+
+@njit(cache=True)
+def _unbalance_reaction(t, y, out, m, p):
+    """sum_k m_k e_t(theta + phi_k) . (c'' + offset phi'') [N m]: the torque the unbalances' lateral
+    acceleration exerts against the spin (the theta equation of the unbalance's kinetic energy
+    m_k Omega e_t . (c' + offset phi')); c'', phi'' from ``out``."""
+    ns, count, nb = m[0], m[2], m[1]
+    sc, sp = m[3], m[4]
+    n = ns + count * nb
+    theta = y[2 * n]
+    cx = cy = px = py = 0.0
+    for k in range(ns):
+        a = out[n + k]
+        cx += sc[0, k] * a
+        cy += sc[1, k] * a
+        px += sp[0, k] * a
+        py += sp[1, k] * a
+    total = 0.0
+    for kk in range(2):
+        if kk == 0:
+            mr, ang = p[P_MR0], theta + p[P_PHI0]
+        else:
+            if t < p[P_TLOSS]:
+                continue
+            mr, ang = p[P_MR], theta + p[P_PHI]
+        et0, et1 = -np.sin(ang), np.cos(ang)
+        total += mr * (et0 * (cx + p[P_OFFSET] * px) + et1 * (cy + p[P_OFFSET] * py))
+    return total
+
+
+@njit(cache=True)
+def _rhs(t, y, out, m, p, present, alive, wear, diag):
+    """dy/dt for y = (f, X, f', X', theta, Omega); fills ``diag`` per blade: [0] contact force F_j,
+    [1] filler part, [2] cutting flag, [3] tip deflection eta_j(L), [4] friction torque, [5] plough torque.
+    With ``P_REACT`` in torque-balance mode the spin equation carries the unbalances' reaction,
+    J Omega' = T - sum_k m_k e_t . (c'' + offset phi''), solved with the lateral equations at once
+    (both are affine in Omega': two lateral solves)."""
+    ns, nb, count = m[0], m[1], m[2]
+    table_t, table_w = m[25], m[26]
+    spare = m[28][7]
+    n = ns + count * nb
+    w = y[2 * n + 1]
+    torque_rub = _contacts(t, y, m, p, present, wear, diag)
+    prof = int(p[P_PROF])
+    wdot = _speed_rate(t, w, prof, p, table_t, table_w, torque_rub)
+    held = w <= p[P_WMIN] and wdot == 0.0
+    if p[P_REACT] == 0.0 or prof != 4 or held:
+        _lateral(t, y, out, m, p, present, alive, diag, wdot)
+        return
+    _lateral(t, y, spare, m, p, present, alive, diag, wdot)
+    r0 = _unbalance_reaction(t, y, spare, m, p)
+    _lateral(t, y, out, m, p, present, alive, diag, wdot + 1.0)
+    slope = _unbalance_reaction(t, y, out, m, p) - r0
+    jp = p[P_JP]
+    wd = (jp * wdot - r0 + wdot * slope) / (jp + slope)
+    if w <= p[P_WMIN] and wd < 0.0:
+        wd = 0.0
+    for k in range(2 * n):
+        out[k] = spare[k] + (wd - wdot) * (out[k] - spare[k])
+    out[2 * n] = w
+    out[2 * n + 1] = wd
 
 
 @njit(cache=True)
@@ -661,7 +749,7 @@ def bearing_loads(model: TransientModel, y: np.ndarray) -> np.ndarray:
 def _rhs_model(m: TransientModel) -> tuple:
     """The model as the kernel's tuple (order matters: see ``_rhs``), with its scratch arrays."""
     work = (np.zeros(m.ns), np.zeros((m.ns, m.ns)), np.zeros((m.ns, m.ns)), np.zeros((m.nb, m.nb)), np.zeros(m.nb),
-            np.zeros((m.count, m.nb)), np.zeros(m.nb))
+            np.zeros((m.count, m.nb)), np.zeros(m.nb), np.zeros(2 * m.size + 2))
     return (m.ns, m.nb, m.count, m.sc, m.sp, m.m0, m.c0, m.g0, m.k0, m.ki, m.kt, m.stations, m.bear_k, m.bear_c,
             m.capacity, m.mb, m.mb_inv, m.y1, m.yr, m.kb, m.kcf, m.geo, m.cbl, m.ytip, m.a2, m.table_t, m.table_w,
             m.sc.T @ m.sc, work)

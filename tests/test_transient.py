@@ -40,7 +40,7 @@ def _matrix_rhs(br, t, y, wdot, loss_moment=0.0, loss_angle=0.0, offset=0.0):
     f = w**2 * p["spin_load"] + wdot * p["accel_load"]
     if loss_moment:
         ang = theta + loss_angle
-        fu = loss_moment * np.array([w**2 * np.cos(ang) - wdot * np.sin(ang), w**2 * np.sin(ang) + wdot * np.cos(ang)])
+        fu = loss_moment * np.array([w**2 * np.cos(ang) + wdot * np.sin(ang), w**2 * np.sin(ang) - wdot * np.cos(ang)])
         f[: br.index.shaft] += br.ops.centre.T @ fu + offset * br.ops.slope.T @ fu
     return np.concatenate([qd, np.linalg.solve(m, f - c @ qd - k @ q), [w, wdot]])
 
@@ -55,6 +55,31 @@ def test_compiled_equations_match_the_matrix_model(rotor):
     y = np.concatenate([rng.normal(size=n) * 1e-3, rng.normal(size=n) * 1e-1, [0.7, 280.0]])
     ours, _ = transient.rhs(tm, 0.5, y)
     ref = _matrix_rhs(br, 0.5, y, -decel, 10.0, 1.1, 0.125)
+    np.testing.assert_allclose(ours, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
+
+
+def test_spin_reaction_solves_the_spin_and_lateral_equations_together(rotor):
+    """With ``spin_reaction`` the compiled right-hand side satisfies J W' = -gas W^2 - m_r e_t.(c'' +
+    offset phi'') together with the matrix model's lateral equations at that W' (solved here from the
+    assembled matrices, where the lateral accelerations are affine in W')."""
+    br = assemble_bladed_rotor(rotor, ShaftBasis("paper", rotor.shaft.length, 4), BladeBasis("geometric", 1.0, 3))
+    polar, gas, mr, phi, off = 342.0, 1.5e-3, 10.0, 1.1, 0.125
+    speed = transient.SpeedProfile("torque_balance", polar_inertia=polar, gas_coefficient=gas, spin_reaction=True)
+    tm = _model(br, rotor, speed, loss=transient.BladeLoss(moment=mr, angle=phi, axial_offset=off))
+    rng = np.random.default_rng(5)
+    n, ns = tm.size, tm.ns
+    y = np.concatenate([rng.normal(size=n) * 1e-3, rng.normal(size=n) * 1e-1, [0.7, 280.0]])
+    ours, _ = transient.rhs(tm, 0.5, y)
+    et = np.array([-np.sin(0.7 + phi), np.cos(0.7 + phi)])
+
+    def reaction(wdot):
+        a = _matrix_rhs(br, 0.5, y, wdot, mr, phi, off)[n:n + ns]
+        return mr * et @ (br.ops.centre @ a + off * br.ops.slope @ a)
+
+    r0, r1 = reaction(0.0), reaction(1.0)
+    wdot = (-gas * 280.0**2 - r0) / (polar + r1 - r0)
+    ref = _matrix_rhs(br, 0.5, y, wdot, mr, phi, off)
+    assert ours[-1] == pytest.approx(wdot, rel=1e-9)
     np.testing.assert_allclose(ours, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
 
 
@@ -344,6 +369,51 @@ def test_energy_balance_with_contact_and_friction(rotor):
     change, work, friction = _energy_balance(br, tm, res, mr, phi, free, clearance, k)
     np.testing.assert_allclose(change, work, atol=1e-2 * np.abs(change).max())
     assert np.abs(friction).max() > 1e-3 * np.abs(change).max()
+
+
+def _run_down_energy(br, tm, res, mr, phi, offset, polar, gas):
+    """Change of the rotor's energy H = T2 + V with the spin a coordinate (T2 = 1/2 qd'M qd + W qd'N1 q +
+    1/2 W^2 q'P2 q + W^2 g.q + 1/2 J W^2 + W m_r e_t.(c' + offset phi'), V = 1/2 q'K q) and the work of
+    the damping, circulatory forces and gas torque -gas W^2 along a torque-balance run-down."""
+    n, ns = tm.size, tm.ns
+    energy, power = [], []
+    for y in res.state:
+        q, qd, theta, w = y[:n], y[n:2 * n], y[2 * n], y[2 * n + 1]
+        m, n1, p2, k, g = _lagrangian(br, theta)
+        ang = theta + phi
+        et = np.array([-np.sin(ang), np.cos(ang)])
+        unb = mr * w * et @ (br.ops.centre @ qd[:ns] + offset * br.ops.slope @ qd[:ns])
+        energy.append(0.5 * qd @ m @ qd + w * qd @ n1 @ q + 0.5 * w**2 * q @ p2 @ q + w**2 * g @ q
+                      + 0.5 * polar * w**2 + unb + 0.5 * q @ k @ q)
+        damp = -qd[:ns] @ (br.base.damping @ qd[:ns]) - w * qd[:ns] @ (br.base.circulatory @ q[:ns])
+        power.append(damp - gas * w * abs(w) * w)
+    energy, power = np.array(energy), np.array(power)
+    work = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * np.diff(res.time))])
+    return energy - energy[0], work
+
+
+def test_spin_reaction_closes_the_run_down_energy_balance(rotor):
+    """Torque-balance run-down after a blade loss (no drive, gas torque ~ W^2): with
+    ``spin_reaction`` the spin pays for the lateral vibration the unbalance drives, and the energy of
+    rotor and spin changes by the work of damping and gas torque within 1 % (the blades' and the
+    tilt's own reactions on the spin, quadratic in the lateral motion, are the rest: 0.24 % here);
+    without it the balance is off by more than 5 % (the unbalance works on the lateral motion for
+    free). The reaction also makes the rotor run down faster through the resonance."""
+    r, br = _damped_small(rotor, blade_modes=2)
+    mr, phi, offset, polar, gas = 3.0, 0.4, 0.125, 342.0, 1.5e5 / W0**2
+    errors, speeds = [], []
+    for reaction in (True, False):
+        speed = transient.SpeedProfile("torque_balance", polar_inertia=polar, gas_coefficient=gas,
+                                       spin_reaction=reaction)
+        tm = _model(br, r, speed, loss=transient.BladeLoss(moment=mr, angle=phi, axial_offset=offset))
+        y0 = np.zeros(2 * tm.size + 2)
+        y0[-1] = W0
+        res = transient.run(tm, y0, transient.RunOptions(duration=0.4, step=1e-5, decimate=4))
+        change, work = _run_down_energy(br, tm, res, mr, phi, offset, polar, gas)
+        errors.append(np.abs(change - work).max() / np.abs(change).max())
+        speeds.append(res.speed()[-1])
+    assert errors[0] < 1e-2 < 5e-2 < errors[1]
+    assert speeds[0] < speeds[1]
 
 
 def test_halving_the_step_changes_peaks_by_less_than_one_percent():

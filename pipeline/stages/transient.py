@@ -34,7 +34,8 @@ def speed_profile(cfg, br, omega0: float) -> transient.SpeedProfile:
         time_constant=float(tc.time_constant), table_time=tuple(float(x) for x in tc.table_time),
         table_speed=tuple(float(x) * RPM for x in tc.table_rpm), polar_inertia=polar,
         gas_coefficient=float(tc.gas_torque) / omega0**2 if omega0 > 0 else 0.0,
-        drive_torque=float(tc.drive_torque), min_speed=float(tc.min_rpm) * RPM)
+        drive_torque=float(tc.drive_torque), min_speed=float(tc.min_rpm) * RPM,
+        spin_reaction=bool(tc.spin_reaction))
 
 
 def rotor_polar_inertia(cfg) -> float:
