@@ -500,3 +500,34 @@ def test_bearing_load_is_the_bearing_stiffness_times_its_displacement():
         radial = np.hypot(ts[f"bearing_u_{b.name}"], ts[f"bearing_v_{b.name}"]).to_numpy()
         np.testing.assert_allclose(ts[f"bearing_load_{b.name}"], k * radial, rtol=1e-9, atol=1e-9 * k * radial.max())
         assert radial.max() > 0
+
+
+def test_a_bearing_beyond_its_capacity_fails_and_is_removed():
+    """Section 7: a bearing whose load exceeds its capacity fails at that instant and is out of the
+    analysis from then on: one bearing_failure event at the first sample beyond the capacity, no load
+    afterwards, and the shaft there moves more than with the bearing intact (6.9 against 6.4 cm)."""
+    from pipeline.stages.transient import events_table, simulate, timeseries_table
+    from tests.conftest import compose_config
+
+    def run(capacity):
+        cfg = compose_config(["stage=transient", "clearance=100", "transient.duration=0.1",
+                              f"bearing.b3.capacity={capacity}"])
+        res, rotor, _, _ = simulate(cfg, progress=False)
+        ts, _ = timeseries_table(res, rotor)
+        return res, ts
+
+    intact, ts0 = run(2e7)
+    failed, ts = run(1e5)
+    ev = events_table(failed, ts)
+    fails = ev[ev.kind == "bearing_failure"]
+    assert len(fails) == 1 and fails.name.iloc[0] == "b3" and fails.value.iloc[0] > 1e5
+    t_fail = fails.time.iloc[0]
+    assert (ts0.bearing_load_b3 > 1e5).any() and not (intact.events and any(
+        e["kind"] == "bearing_failure" for e in intact.events))
+    assert ts.bearing_load_b3[ts.time <= t_fail - 1e-3].max() <= 1e5 * 1.05
+    assert (ts.bearing_load_b3[ts.time > t_fail] == 0).all()
+    assert not failed.bearings_alive[2] and intact.bearings_alive.all()
+    after = ts0.time > t_fail + 0.02
+    r_failed = np.hypot(ts.bearing_u_b3, ts.bearing_v_b3)[after].max()
+    r_intact = np.hypot(ts0.bearing_u_b3, ts0.bearing_v_b3)[after].max()
+    assert r_failed > 1.05 * r_intact  # softer support: b3 carried 7.5 MN/m of 45 MN/m
