@@ -602,11 +602,24 @@ def _rhs(t, y, out, m, p, present, alive, wear, diag):
 
 
 @njit(cache=True)
+def _leave_cell(wear, cut_cell, cut_depth, j):
+    """Blade j leaves the lining cell it was cutting: the cell keeps the deepest incursion."""
+    c = cut_cell[j]
+    if c >= 0 and cut_depth[j] > wear[c]:
+        wear[c] = cut_depth[j]
+    cut_cell[j] = -1
+
+
+@njit(cache=True)
 def _integrate(y, t0, nsteps, h, tab_a, tab_b, tab_c, m, p, present, alive, wear, decimate, rec_t, rec_y,
-               rec_diag, rec_bear, rec_start, events, ev_start, diag, contact_state):
+               rec_diag, rec_bear, rec_start, events, ev_start, diag, contact_state, cut_cell, cut_depth):
     """Advance ``nsteps`` fixed steps from (t0, y); records every ``decimate`` steps into rec_* from
     row rec_start; events rows (time, kind, index, value): kind 1 contact start, 2 contact end,
-    3 bearing failure, 4 divergence. Returns (t, steps done, rows recorded, events, status)."""
+    3 bearing failure, 4 divergence. Returns (t, steps done, rows recorded, events, status).
+
+    Wear of a cut lining: blade j cutting in lining cell ``cut_cell[j]`` keeps its deepest incursion
+    there in ``cut_depth[j]`` and leaves it in ``wear`` when it moves on (or stops cutting), so that a
+    tip cuts against the groove of the blades before it, not against its own last step."""
     ns, nb, count = m[0], m[1], m[2]
     stations, bear_k, bear_c = m[11], m[12], m[13]
     ny = y.shape[0]
@@ -645,15 +658,21 @@ def _integrate(y, t0, nsteps, h, tab_a, tab_b, tab_c, m, p, present, alive, wear
                     events[nev, 3] = diag[j, 0]
                     nev += 1
                 contact_state[j] = 1 if incontact else 0
-            if diag[j, 2] > 0.0:  # cutting: the lining keeps the incursion
+            if diag[j, 2] > 0.0:  # cutting: the lining keeps the incursion once the tip moves on
                 th = y[2 * n] + 2.0 * np.pi * (j + 1) / count
                 cell = int((th % (2.0 * np.pi)) / (2.0 * np.pi) * cap) % int(cap)
                 x = y[ns + j * nb: ns + (j + 1) * nb]
                 c = m[3] @ y[:ns]
                 reach = np.cos(th) * c[0] + np.sin(th) * c[1] - 0.5 * (x @ (m[21] @ x))
                 inc = reach - p[P_GAPF]
-                if inc > wear[cell]:
-                    wear[cell] = inc
+                if cell != cut_cell[j]:
+                    _leave_cell(wear, cut_cell, cut_depth, j)
+                    cut_cell[j] = cell
+                    cut_depth[j] = inc
+                elif inc > cut_depth[j]:
+                    cut_depth[j] = inc
+            elif cut_cell[j] >= 0:
+                _leave_cell(wear, cut_cell, cut_depth, j)
         qs = y[:ns]
         qsd = y[n:n + ns]
         for i in range(stations.shape[0]):
@@ -790,6 +809,8 @@ def run(model: TransientModel, y0: np.ndarray, options: RunOptions,
     wear = np.zeros(int(p[P_NBINS]))
     diag = np.zeros((model.count, 6))
     contact_state = np.zeros(model.count, dtype=np.int64)
+    cut_cell = np.full(model.count, -1, dtype=np.int64)
+    cut_depth = np.zeros(model.count)
     y = np.array(y0, dtype=float)
     # first row: the initial state
     out = np.zeros(ny)
@@ -804,10 +825,12 @@ def run(model: TransientModel, y0: np.ndarray, options: RunOptions,
         todo = min(per_chunk, nsteps - done)
         t, steps, row, nev, status = _integrate(y, t, todo, options.step, tab.a, tab.b, tab.c, rm, p, present,
                                                 alive, wear, options.decimate, rec_t, rec_y, rec_diag, rec_bear,
-                                                row, events, nev, diag, contact_state)
+                                                row, events, nev, diag, contact_state, cut_cell, cut_depth)
         done += steps
         if progress is not None:
             progress(t, options.duration)
+    for j in range(model.count):  # the cells still being cut keep their groove
+        _leave_cell(wear, cut_cell, cut_depth, j)
     ev = [{"time": float(e[0]), "kind": EVENT_KINDS[int(e[1])], "index": int(e[2]), "value": float(e[3])}
           for e in events[:nev]]
     reason = "" if status == 0 else f"disk-centre radius beyond {options.divergence_limit} m or non-finite state"

@@ -11,7 +11,7 @@ from scipy.integrate import solve_ivp
 
 from solvers import rk, transient
 from solvers.bases import BladeBasis, ShaftBasis
-from solvers.contact import friction_coefficient, penalty_force
+from solvers.contact import filler_force, friction_coefficient, penalty_force, plough_torque
 from solvers.system import assemble_bladed_rotor
 
 W0 = 100 * np.pi
@@ -129,6 +129,39 @@ def test_friction_coefficient_law():
     assert abs(friction_coefficient(0.0, 0.1, 0.01, 0.1, 1.0)) == 0.0
     expected = (0.01 + 0.09 * np.exp(-0.3)) * np.tanh(3.0)
     assert friction_coefficient(0.3, 0.1, 0.01, 0.1, 1.0) == pytest.approx(expected, rel=1e-12)
+
+
+def test_filler_skates_or_cuts_and_ploughs():
+    """Section 4: a tip skates on the lining if its stiffness k_f < 2 tau c (elastic force k_f eps) and
+    cuts it otherwise (force 2 tau eps c); a cutting tip ploughs with the torque of Eq. (23),
+    1/2 rho_c (Omega R cos b)^2 (F_a / 2 tau) cos b R."""
+    tau, c = 5e6, 0.35
+    assert filler_force(0.01, 1e6, tau, c) == (pytest.approx(1e4), False)
+    assert filler_force(0.01, 1e8, tau, c) == (pytest.approx(2 * tau * c * 0.01), True)
+    assert filler_force(-0.01, 1e8, tau, c) == (0.0, False)
+    w, R, b, rho, f = 314.0, 1.5, np.radians(60), 500.0, 3e4
+    expected = 0.5 * rho * (w * R * np.cos(b)) ** 2 * (f / (2 * tau)) * np.cos(b) * R
+    assert plough_torque(f, w, R, b, rho, tau) == pytest.approx(expected, rel=1e-12)
+
+
+def test_cutting_the_lining_is_independent_of_the_step():
+    """A lining stiff enough to be cut (K_rub = 200 MN/m: 14 MN/m per tip > 2 tau c = 3.5 MN/m): the
+    tips cut grooves that stay (wear), plough only while cutting, and the mean cutting force and
+    ploughing torque do not depend on the time step (each tip cuts against the groove of the blades
+    before it, not against its own last step)."""
+    from pipeline.stages.transient import simulate
+    from tests.conftest import compose_config
+
+    out = []
+    for step in ("2e-5", "1e-5"):
+        cfg = compose_config(["stage=transient", "clearance=5", "rub=filler_20", "rub.filler_stiffness=2e8",
+                              "transient.duration=0.15", f"transient.step={step}", "transient.decimate=1"])
+        res, *_ = simulate(cfg, progress=False)
+        cutting = res.diag[:, :, 2] > 0
+        assert cutting.any() and res.wear.max() > 0.01
+        assert (res.diag[:, :, 5][~cutting] == 0).all() and (res.diag[:, :, 5][cutting] > 0).any()
+        out.append((res.diag[:, :, 1][cutting].mean(), res.diag[:, :, 5].sum(axis=1).mean()))
+    np.testing.assert_allclose(out[1], out[0], rtol=2e-2)
 
 
 def test_run_down_matches_a_converged_scipy_reference(undamped_rotor):
