@@ -312,9 +312,8 @@ def _cholesky_solve(a, b, work):
 def _contacts(t, y, m, p, present, wear, diag):
     """Contact, filler, friction and ploughing per blade at (t, y): fills ``diag`` (see ``_rhs``) and
     returns the total rub torque [N m] (friction + ploughing)."""
-    (ns, nb, count, sc, sp, m0, c0, g0, k0, ki, kt, stations, bear_k, bear_c, capacity, mb, mb_inv, y1, yr, kb,
-     kcf, geo, cbl, ytip, a2, table_t, table_w, scsc, work) = m
-    rs, meff, chol, kw, vx, rb, tmpb, spare = work
+    ns, nb, count, sc, sp = m[0], m[1], m[2], m[3], m[4]
+    geo, ytip = m[21], m[23]
     n = ns + count * nb
     theta = y[2 * n]
     w = y[2 * n + 1]
@@ -378,6 +377,28 @@ def _contacts(t, y, m, p, present, wear, diag):
 
 
 @njit(cache=True)
+def _unbalance(t, theta, p, kk):
+    """(m_r [kg m], fixed-frame angle [rad]) of unbalance kk: 0 the residual one (always), 1 the lost
+    blade's (m_r = 0 before the loss)."""
+    if kk == 0:
+        return p[P_MR0], theta + p[P_PHI0]
+    return (p[P_MR] if t >= p[P_TLOSS] else 0.0), theta + p[P_PHI]
+
+
+@njit(cache=True)
+def _disk_acceleration(out, sc, sp, n, ns):
+    """(c''_x, c''_y, phi''_x, phi''_y) of the disk from the shaft accelerations out[n:n+ns]."""
+    cx = cy = px = py = 0.0
+    for k in range(ns):
+        a = out[n + k]
+        cx += sc[0, k] * a
+        cy += sc[1, k] * a
+        px += sp[0, k] * a
+        py += sp[1, k] * a
+    return cx, cy, px, py
+
+
+@njit(cache=True)
 def _lateral(t, y, out, m, p, present, alive, diag, wdot):
     """dy/dt of the lateral (shaft and blade) coordinates for a given spin acceleration wdot [rad/s^2],
     with the contact forces already in ``diag``; out[2n] = Omega, out[2n+1] = wdot."""
@@ -421,12 +442,7 @@ def _lateral(t, y, out, m, p, present, alive, diag, wdot):
     # unbalances: residual (always) and the lost blade's (after the loss), F = m_r (W^2 e_u - dW e_t)
     fux = fuy = 0.0
     for kk in range(2):
-        if kk == 0:
-            mr, ang = p[P_MR0], theta + p[P_PHI0]
-        else:
-            if t < p[P_TLOSS]:
-                continue
-            mr, ang = p[P_MR], theta + p[P_PHI]
+        mr, ang = _unbalance(t, theta, p, kk)
         fux += mr * (w * w * np.cos(ang) + wdot * np.sin(ang))
         fuy += mr * (w * w * np.sin(ang) - wdot * np.cos(ang))
     # blade loads collected as coefficients of S_c^T (ac) and S_phi^T (apc); 2x2 sums for the mass
@@ -513,13 +529,7 @@ def _lateral(t, y, out, m, p, present, alive, diag, wdot):
     for k in range(ns):
         out[n + k] = rs[k]
     _cholesky_solve(meff, out[n:n + ns], chol)
-    cddx = cddy = pddx = pddy = 0.0
-    for k in range(ns):
-        a = out[n + k]
-        cddx += sc[0, k] * a
-        cddy += sc[1, k] * a
-        pddx += sp[0, k] * a
-        pddy += sp[1, k] * a
+    cddx, cddy, pddx, pddy = _disk_acceleration(out, sc, sp, n, ns)
     for k in range(n):
         out[k] = y[n + k]
     for j in range(count):
@@ -548,21 +558,10 @@ def _unbalance_reaction(t, y, out, m, p):
     sc, sp = m[3], m[4]
     n = ns + count * nb
     theta = y[2 * n]
-    cx = cy = px = py = 0.0
-    for k in range(ns):
-        a = out[n + k]
-        cx += sc[0, k] * a
-        cy += sc[1, k] * a
-        px += sp[0, k] * a
-        py += sp[1, k] * a
+    cx, cy, px, py = _disk_acceleration(out, sc, sp, n, ns)
     total = 0.0
     for kk in range(2):
-        if kk == 0:
-            mr, ang = p[P_MR0], theta + p[P_PHI0]
-        else:
-            if t < p[P_TLOSS]:
-                continue
-            mr, ang = p[P_MR], theta + p[P_PHI]
+        mr, ang = _unbalance(t, theta, p, kk)
         et0, et1 = -np.sin(ang), np.cos(ang)
         total += mr * (et0 * (cx + p[P_OFFSET] * px) + et1 * (cy + p[P_OFFSET] * py))
     return total
