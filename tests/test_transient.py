@@ -564,3 +564,18 @@ def test_a_bearing_beyond_its_capacity_fails_and_is_removed():
     r_failed = np.hypot(ts.bearing_u_b3, ts.bearing_v_b3)[after].max()
     r_intact = np.hypot(ts0.bearing_u_b3, ts0.bearing_v_b3)[after].max()
     assert r_failed > 1.05 * r_intact  # softer support: b3 carried 7.5 MN/m of 45 MN/m
+
+
+def test_hard_rub_movement_converges_with_the_mode_counts():
+    """Physics first: in the converged discretisation (+experiment=converged: Legendre shaft basis,
+    bearings refitted) the 5 cm peak disk movement changes by less than 1 % from m = 6 to 8 shaft
+    functions and from n = 6 to 8 blade functions (benchmarks/mode_study.py has the full study; the
+    peak contact load is not converged in n, docs/paper-notes.md)."""
+    def peak(*overrides):
+        return _summary(["+experiment=converged", "clearance=5", "transient.duration=0.2", *overrides])
+
+    shaft = [peak(f"model.shaft_modes={m}", "model.blade_modes=4")["peak_disk_radial"] for m in (6, 8)]
+    blade = [peak("model.shaft_modes=8", f"model.blade_modes={n}")["peak_disk_radial"] for n in (6, 8)]
+    assert shaft[1] == pytest.approx(shaft[0], rel=1e-2)
+    assert blade[1] == pytest.approx(blade[0], rel=1e-2)
+    assert 0.10 < shaft[0] < 0.13
