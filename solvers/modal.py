@@ -31,6 +31,40 @@ def state_matrix(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray) -
     return a
 
 
+def coupled_blocks(*mats: np.ndarray, tol: float = 1e-12) -> list[np.ndarray]:
+    """Index sets of the coordinates that the matrices couple (connected components of the graph
+    of entries above ``tol`` times each matrix's largest), each ascending."""
+    from scipy.sparse.csgraph import connected_components
+
+    link = np.zeros(mats[0].shape, dtype=bool)
+    for a in mats:
+        scale = np.abs(a).max()
+        if scale > 0:
+            link |= np.abs(a) > tol * scale
+    count, labels = connected_components(link, directed=False)
+    return [np.flatnonzero(labels == i) for i in range(count)]
+
+
+def eigen_blockwise(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray,
+                    transform: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Eigenvalues and displacement eigenvectors (n, 2n) of M f'' + C f' + K f = 0, solved block by
+    block where the matrices (after the orthogonal ``transform`` T, f = T z) decouple: the same
+    spectrum as one solve of the whole state matrix, at a fraction of the cost."""
+    if transform is not None:
+        mass, damping, stiffness = (transform.T @ a @ transform for a in (mass, damping, stiffness))
+    n = mass.shape[0]
+    lams, vecs = [], []
+    for idx in coupled_blocks(mass, damping, stiffness):
+        sub = np.ix_(idx, idx)
+        lam, v = sla.eig(state_matrix(mass[sub], damping[sub], stiffness[sub]))
+        full = np.zeros((n, lam.size), dtype=complex)
+        full[idx] = v[: idx.size]
+        lams.append(lam)
+        vecs.append(full)
+    vec = np.hstack(vecs)
+    return np.concatenate(lams), (vec if transform is None else transform @ vec)
+
+
 @dataclass(frozen=True)
 class ModeSet:
     """Oscillatory modes at one operating point, ascending in damped frequency.
@@ -105,6 +139,9 @@ def _circularise(model: LinearModel, lam: np.ndarray, vec: np.ndarray, tol: floa
             qp, qm = 0.5 * (u + 1j * v), 0.5 * (u - 1j * v)
             hp = qp.conj().T @ mp @ qp
             hm = qm.conj().T @ mp @ qm
+            if np.linalg.eigvalsh(hp + hm).min() <= 1e-12 * max(np.trace(hp + hm).real, 1e-300):
+                i += 2  # no whirl to sort (e.g. two blade modes that do not move the shaft)
+                continue
             mu, x = sla.eigh(hp, hp + hm)
             vec[:, i : i + 2] = pair @ x[:, ::-1]
             i += 2
@@ -118,9 +155,9 @@ def modes(model: LinearModel, speed: float, torque: float | None = None,
     """Complex modes at spin speed Omega [rad/s] (Eqs. 42-44); a mode counts as shaft-dominated
     (and gets a whirl family) when its shaft share is at least ``min_shaft_share``."""
     m, c, k = model.matrices(speed, torque, axial_load)
-    lam, vec = sla.eig(state_matrix(m, c, k))
+    lam, vec = eigen_blockwise(m, c, k, model.decoupling)
     keep = lam.imag > 1e-9 * np.maximum(np.abs(lam), 1.0)
-    lam, vec = lam[keep], vec[: m.shape[0], keep]
+    lam, vec = lam[keep], vec[:, keep]
     order = np.argsort(lam.imag)
     lam, vec = lam[order], vec[:, order]
     vec = _circularise(model, lam, vec)

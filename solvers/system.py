@@ -45,6 +45,9 @@ class LinearModel:
     blade_count: int = 0
     blade_modes: int = 0
     to_physical: np.ndarray | None = None
+    #: a constant orthogonal transform T under which the matrices are block diagonal (the multi-blade
+    #: transform of a frozen model: only the 1-ND pair couples to the shaft), used to split eigenproblems
+    decoupling: np.ndarray | None = None
 
     def physical_blades(self, shapes: np.ndarray) -> np.ndarray:
         """Blade deflection coordinates X (N, n, modes) of each mode in the physical (per-blade)
@@ -214,14 +217,19 @@ class BladedRotor:
         p = self.parts(theta)
         names = self.names
         to_physical = None
+        decoupling = None
+        full_set = self.index.count >= 3 and (self.present is None or all(self.present))
         if angles == "coleman":
             p, names = self._coleman(p, theta)
             to_physical = transform(self.index.shaft, self.index.per_blade, self.index.count, theta)
+        elif full_set:
+            decoupling = transform(self.index.shaft, self.index.per_blade, self.index.count, theta)
         keep = {k: p[k] for k in ("mass", "damping", "gyroscopic", "stiffness", "spin_stiffness",
                                   "circulatory", "torque_stiffness", "axial_stiffness")}
         return LinearModel(names=tuple(names), basis=self.base.basis, torque=self.base.torque,
                            parts={"tip_geometric": p["tip_geometric"]}, blade_count=self.index.count,
-                           blade_modes=self.index.per_blade, to_physical=to_physical, **keep)
+                           blade_modes=self.index.per_blade, to_physical=to_physical, decoupling=decoupling,
+                           **keep)
 
     def _coleman(self, p: dict[str, np.ndarray], theta: float) -> tuple[dict[str, np.ndarray], list[str]]:
         if self.index.count < 3:
