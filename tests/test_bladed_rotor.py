@@ -97,3 +97,23 @@ def test_first_system_modes_converge_with_shaft_and_blade_modes(rotor):
         d = np.abs(np.diff(seq, axis=0))
         assert np.all(d[-1] <= d[0] + 1e-9)
         np.testing.assert_allclose(seq[-1], seq[-2], rtol=2e-3)
+
+
+@pytest.mark.parametrize("angles, blocks", [("frozen", 27), ("coleman", 15)])
+def test_blockwise_eigenproblem_is_the_whole_one(rotor, angles, blocks):
+    """The eigenproblem split where the multi-blade transform decouples it (only the 1-ND pair couples
+    to the shaft) has the spectrum of one solve of the whole state matrix, and its vectors satisfy
+    (lambda^2 M + lambda C + K) f = 0. Blocks for 28 blades: shaft + 1-ND pair, collective, differential
+    and each other nodal-diameter column (frozen) or pair (multi-blade, where the pair's columns couple)."""
+    lm = _bladed(rotor, n=3).linear_model(angles, theta=0.4)
+    m, c, k = lm.matrices(SPEED)
+    transformed = [lm.decoupling.T @ a @ lm.decoupling for a in (m, c, k)] if lm.decoupling is not None else [m, c, k]
+    assert len(modal.coupled_blocks(*transformed)) == blocks
+    lam, vec = modal.eigen_blockwise(m, c, k, lm.decoupling)
+    whole = np.linalg.eigvals(modal.state_matrix(m, c, k))
+    key = lambda x: (np.round(x.imag, 6), np.round(x.real, 6))  # noqa: E731
+    np.testing.assert_allclose(sorted(lam, key=key), sorted(whole, key=key), rtol=1e-8, atol=1e-8)
+    for i in range(0, lam.size, 7):
+        v = vec[:, i]
+        residual = (lam[i] ** 2 * m + lam[i] * c + k) @ v
+        assert np.linalg.norm(residual) <= 1e-8 * np.linalg.norm(k) * np.linalg.norm(v)
