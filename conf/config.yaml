@@ -90,7 +90,8 @@ transient:
   min_rpm: 0.0                # the run-down stops decelerating at this speed [rpm]
   spin_reaction: false        # torque_balance: add the unbalances' reaction on the spin, -m_r e_t . c'' (not in
                               # the paper's Eq. 25; see docs/paper-notes.md, "Spin reaction")
-  penalty_stiffness: 1.0e9    # rigid-case contact penalty [N/m]
+  penalty_stiffness: 1.0e9    # rigid-case contact penalty [N/m^e]: F = k delta^e
+  penalty_exponent: 1.0       # e: 1 linear penalty, 1.5 Hertzian contact (the paper's concluding remark)
   penalty_damping: 0.0        # rigid-case contact damping [N s/m]
   friction_velocity: 0.1      # Coulomb friction regularisation velocity [m/s]
   stribeck_velocity: 1.0      # static-to-dynamic friction decay velocity [m/s]

@@ -4,7 +4,8 @@ of the state that the transient integrator calls per blade.
 Radial reach of blade tip j beyond the undeformed tip radius R (linear in the disk motion, with the
 radial shortening of the bent blade):
     d_j = c . e_r(theta_j) - 1/2 int_0^L eta_j'^2 ds = c . e_r - 1/2 X_j' G X_j,   G = int Y'Y'^T
-Rigid case at R + clearance: penalty force k_pen (d_j - clearance)_+ (+ c_pen d_j' while in contact).
+Rigid case at R + clearance: penalty force k_pen (d_j - clearance)_+^e (+ c_pen d_j' while in contact),
+e = 1 (linear) or 3/2 (Hertz).
 Filler lining between R + gap and the case: elastic k_f (d_j - gap - wear)_+ while skating
 (k_f < 2 tau c), force 2 tau c (d_j - gap - wear)_+ and permanent wear while cutting (Section 4).
 Friction opposes the tip's sliding velocity v ~ Omega R: mu(v) regularised by tanh(v / v_eps), with
@@ -18,11 +19,14 @@ from numba import njit
 
 
 @njit(cache=True)
-def penalty_force(penetration: float, rate: float, stiffness: float, damping: float) -> float:
-    """Normal force [N] >= 0 of a penalty wall for penetration [m] and its rate [m/s]."""
+def penalty_force(penetration: float, rate: float, stiffness: float, damping: float, exponent: float = 1.0) -> float:
+    """Normal force [N] >= 0 of a penalty wall for penetration delta [m] and its rate [m/s]:
+    k delta^e + c delta' with e = 1 (linear, k [N/m]) or e = 3/2 (Hertz, k [N/m^1.5], the paper's
+    concluding remark)."""
     if penetration <= 0.0:
         return 0.0
-    f = stiffness * penetration + damping * rate
+    elastic = stiffness * penetration if exponent == 1.0 else stiffness * penetration**exponent
+    f = elastic + damping * rate
     return f if f > 0.0 else 0.0
 
 

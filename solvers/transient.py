@@ -96,15 +96,17 @@ class SpeedProfile:
 
 @dataclass(frozen=True)
 class RubCase:
-    """Case and lining: clearance [m] from the tip radius to the rigid case; penalty stiffness [N/m]
-    and damping [N s/m] of the case; filler per-blade stiffness [N/m] from ``filler_gap`` [m] (negative:
-    interference, every tip in contact: the 360 deg rub); shear strength tau [Pa], density rho_c
-    [kg/m^3] and blade chord c [m] for skating/cutting and ploughing; friction coefficients and
-    regularisation velocities [m/s]; ``wear_bins`` circumferential cells of the lining wear."""
+    """Case and lining: clearance [m] from the tip radius to the rigid case; penalty stiffness
+    [N/m^e] with exponent e (1 linear, 1.5 Hertz) and damping [N s/m] of the case; filler per-blade
+    stiffness [N/m] from ``filler_gap`` [m] (negative: interference, every tip in contact: the 360 deg
+    rub); shear strength tau [Pa], density rho_c [kg/m^3] and blade chord c [m] for skating/cutting
+    and ploughing; friction coefficients and regularisation velocities [m/s]; ``wear_bins``
+    circumferential cells of the lining wear."""
 
     clearance: float
     penalty_stiffness: float = 1.0e9
     penalty_damping: float = 0.0
+    penalty_exponent: float = 1.0
     filler_stiffness: float = 0.0
     filler_gap: float = 0.0
     shear_strength: float = 5.0e6
@@ -149,8 +151,8 @@ class RunOptions:
 # parameter vector layout of the kernel
 (P_CB, P_SB, P_J0, P_J1, P_J2, P_SOFT, P_R, P_CLR, P_KPEN, P_CPEN, P_KF, P_GAPF, P_TAU, P_RHOC, P_CHORD,
  P_MUS, P_MUD, P_VEPS, P_VS, P_PROF, P_DECEL, P_TAU_EXP, P_JP, P_KGAS, P_TDRIVE, P_WMIN, P_TLOSS, P_MR,
- P_PHI, P_OFFSET, P_MR0, P_PHI0, P_T0, P_NBINS, P_DIVERGE, P_FAILURE, P_REMOVE, P_REACT) = range(38)
-NPARAM = 38
+ P_PHI, P_OFFSET, P_MR0, P_PHI0, P_T0, P_NBINS, P_DIVERGE, P_FAILURE, P_REMOVE, P_REACT, P_EXP) = range(39)
+NPARAM = 39
 
 
 @dataclass
@@ -207,6 +209,7 @@ def build(br: BladedRotor, rotor, case: RubCase, speed: SpeedProfile, loss: Blad
     p[P_SOFT] = 1.0 if br.spin_softening else 0.0
     p[P_R] = rotor.blades.tip_radius
     p[P_CLR], p[P_KPEN], p[P_CPEN] = case.clearance, case.penalty_stiffness, case.penalty_damping
+    p[P_EXP] = case.penalty_exponent
     p[P_KF], p[P_GAPF], p[P_TAU], p[P_RHOC], p[P_CHORD] = (case.filler_stiffness, case.filler_gap,
                                                            case.shear_strength, case.filler_density, case.chord)
     p[P_MUS], p[P_MUD], p[P_VEPS], p[P_VS] = (case.mu_static, case.mu_dynamic, case.friction_velocity,
@@ -360,7 +363,7 @@ def _contacts(t, y, m, p, present, wear, diag):
             tipd += ytip[a] * y[n + base + a]
         reach = er0 * c0x + er1 * c0y - 0.5 * xgx
         rate = er0 * cdx + er1 * cdy + w * (-er1 * c0x + er0 * c0y) - gxd
-        f_case = penalty_force(reach - p[P_CLR], rate, p[P_KPEN], p[P_CPEN])
+        f_case = penalty_force(reach - p[P_CLR], rate, p[P_KPEN], p[P_CPEN], p[P_EXP])
         cell = int((th % two_pi) / two_pi * nbins) % nbins
         f_fill, cutting = filler_force(reach - p[P_GAPF] - wear[cell], p[P_KF], p[P_TAU], p[P_CHORD])
         force = f_case + f_fill

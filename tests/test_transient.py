@@ -107,20 +107,39 @@ def test_runge_kutta_order(tab, ratio):
     assert errs[0] / errs[1] == pytest.approx(ratio, rel=0.25)
 
 
+def _bounce(force, m, v0, h, steps):
+    """A point mass at v0 [m/s] hitting a wall at x = 0 with the normal force law ``force(x, v)``:
+    (contact duration [s], rebound velocity [m/s], largest penetration [m])."""
+    def f(t, y):
+        return np.array([y[1], -force(y[0], y[1]) / m])
+
+    t, y = rk.integrate(f, np.array([-1e-3, v0]), h, steps, transient.RK4)
+    inside = y[:, 0] > 0
+    start, end = np.argmax(inside), len(inside) - np.argmax(inside[::-1])
+    return t[end] - t[start], y[-1, 1], y[:, 0].max()
+
+
 def test_point_mass_hits_a_penalty_wall():
     """Contact time pi sqrt(m/k) and elastic rebound with the same speed (energy conserved)."""
     m, k, v0 = 2.0, 1e7, 3.0
-
-    def f(t, y):
-        return np.array([y[1], -penalty_force(y[0], y[1], k, 0.0) / m])
-
     h = np.pi * np.sqrt(m / k) / 400
-    t, y = rk.integrate(f, np.array([-1e-3, v0]), h, 2000, transient.RK4)
-    inside = y[:, 0] > 0
-    start, end = np.argmax(inside), len(inside) - np.argmax(inside[::-1])
-    duration = t[end] - t[start]
+    duration, rebound, _ = _bounce(lambda x, v: penalty_force(x, v, k, 0.0), m, v0, h, 2000)
     assert duration == pytest.approx(np.pi * np.sqrt(m / k), rel=5e-3)
-    assert y[-1, 1] == pytest.approx(-v0, rel=1e-6)
+    assert rebound == pytest.approx(-v0, rel=1e-6)
+
+
+def test_point_mass_hits_a_hertzian_wall():
+    """F = k delta^(3/2): largest penetration (5 m v0^2 / 4k)^(2/5) from the energy, contact time
+    2 (delta_max / v0) int_0^1 (1 - x^(5/2))^(-1/2) dx = 2.9432 delta_max / v0, elastic rebound."""
+    from scipy.integrate import quad
+
+    m, k, v0 = 2.0, 1e10, 3.0
+    dmax = (5 * m * v0**2 / (4 * k)) ** 0.4
+    tc = 2 * dmax / v0 * quad(lambda x: 1 / np.sqrt(1 - x**2.5), 0, 1)[0]
+    duration, rebound, depth = _bounce(lambda x, v: penalty_force(x, v, k, 0.0, 1.5), m, v0, tc / 400, 4000)
+    assert depth == pytest.approx(dmax, rel=1e-4)
+    assert duration == pytest.approx(tc, rel=5e-3)
+    assert rebound == pytest.approx(-v0, rel=1e-6)
 
 
 def test_friction_coefficient_law():
@@ -307,9 +326,9 @@ def _lagrangian(br, theta):
     return m, n1, p2, k, g
 
 
-def _contact_potential(br, q, theta, clearance: float, stiffness: float):
-    """Penalty potential V = sum_j 1/2 k (d_j - clearance)_+^2 of the rigid case, with the tip reach
-    d_j = e_r(theta_j) . c - 1/2 X_j' G X_j, and its explicit theta-derivative."""
+def _contact_potential(br, q, theta, clearance: float, stiffness: float, exponent: float = 1.0):
+    """Penalty potential V = sum_j k (d_j - clearance)_+^(e+1) / (e+1) of the rigid case, with the tip
+    reach d_j = e_r(theta_j) . c - 1/2 X_j' G X_j, and its explicit theta-derivative."""
     from solvers.coupling import blade_angles
 
     c = br.ops.centre @ q[: br.index.shaft]
@@ -318,12 +337,12 @@ def _contact_potential(br, q, theta, clearance: float, stiffness: float):
         x = q[br.index.blade(j)]
         gap = np.cos(th) * c[0] + np.sin(th) * c[1] - 0.5 * x @ br.forms.geometric @ x - clearance
         if gap > 0:
-            v += 0.5 * stiffness * gap**2
-            dv += stiffness * gap * (-np.sin(th) * c[0] + np.cos(th) * c[1])
+            v += stiffness * gap ** (exponent + 1) / (exponent + 1)
+            dv += stiffness * gap**exponent * (-np.sin(th) * c[0] + np.cos(th) * c[1])
     return v, dv
 
 
-def _energy_balance(br, tm, res, mr, phi, free=None, clearance=0.0, stiffness=0.0):
+def _energy_balance(br, tm, res, mr, phi, free=None, clearance=0.0, stiffness=0.0, exponent=1.0):
     """Change of the energy function h (+ the contact potential) and the work done on the rotor along
     a constant-speed run: h = 1/2 qd'M qd + 1/2 q'(K - W^2 P2) q - W^2 g.q, whose rate is the power of
     the unbalance, the damping and circulatory forces, the friction and the drive (-W dL/dtheta).
@@ -334,7 +353,7 @@ def _energy_balance(br, tm, res, mr, phi, free=None, clearance=0.0, stiffness=0.
     for t, y in zip(res.time, res.state):
         q, qd, theta = y[:n], y[n:2 * n], y[2 * n]
         m, n1, p2, k, g = _lagrangian(br, theta)
-        v, dv = _contact_potential(br, q, theta, clearance, stiffness) if stiffness else (0.0, 0.0)
+        v, dv = _contact_potential(br, q, theta, clearance, stiffness, exponent) if stiffness else (0.0, 0.0)
         energy.append(0.5 * qd @ m @ qd + 0.5 * q @ (k - W0**2 * p2) @ q - W0**2 * g @ q + v)
         # explicit theta-derivative of L by the complex step (and of -V)
         mc, n1c, p2c, _, gc = _lagrangian(br, theta + 1j * h_theta)
@@ -383,23 +402,26 @@ def test_energy_balance_of_the_full_model(rotor):
     np.testing.assert_allclose(change, work, atol=1e-2 * np.abs(change).max())
 
 
-def test_energy_balance_with_contact_and_friction(rotor):
-    """The same with the rigid case 1 cm from the tips (penalty 1 GN/m: the tips hit it hard, the
-    contact load enters the blades' geometric stiffness) and Coulomb friction (mu 0.1 static, 0.01
-    dynamic): the energy function plus the penalty potential changes by the work of the unbalance,
-    damping, friction and drive, within 1 % of the largest change; the friction work on the lateral
-    motion is not zero, and the contact is the conservative -grad V of the penalty potential."""
+@pytest.mark.parametrize("k, exponent", [(1e9, 1.0), (2e10, 1.5)])
+def test_energy_balance_with_contact_and_friction(rotor, k, exponent):
+    """The same with the rigid case 1 cm from the tips (a linear 1 GN/m or a Hertzian 2e10 N/m^1.5
+    penalty: the tips hit it hard, the contact load enters the blades' geometric stiffness) and
+    Coulomb friction (mu 0.1 static, 0.01 dynamic): the energy function plus the penalty potential
+    changes by the work of the unbalance, damping, friction and drive, within 1 % of the largest
+    change; the friction work on the lateral motion is not zero, and the contact is the conservative
+    -grad V of the penalty potential."""
     r, br = _damped_small(rotor, blade_modes=2)
-    mr, phi, clearance, k = 10.0, 0.4, 0.01, 1e9
+    mr, phi, clearance = 10.0, 0.4, 0.01
     loss = transient.BladeLoss(moment=mr, angle=phi)
-    tm = _model(br, r, loss=loss, clearance=clearance, penalty_stiffness=k)
-    free = _model(br, r, loss=loss, clearance=clearance, penalty_stiffness=k, mu_static=0.0, mu_dynamic=0.0)
+    case = dict(clearance=clearance, penalty_stiffness=k, penalty_exponent=exponent)
+    tm = _model(br, r, loss=loss, **case)
+    free = _model(br, r, loss=loss, mu_static=0.0, mu_dynamic=0.0, **case)
     y0 = np.zeros(2 * tm.size + 2)
     y0[-1] = W0
     res = transient.run(tm, y0, transient.RunOptions(duration=0.08, step=5e-6, decimate=2))
     loads = res.diag[:, :, 0].sum(axis=1)
     assert res.status == "ok" and loads.max() > 1e5
-    change, work, friction = _energy_balance(br, tm, res, mr, phi, free, clearance, k)
+    change, work, friction = _energy_balance(br, tm, res, mr, phi, free, clearance, k, exponent)
     np.testing.assert_allclose(change, work, atol=1e-2 * np.abs(change).max())
     assert np.abs(friction).max() > 1e-3 * np.abs(change).max()
 

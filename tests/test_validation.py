@@ -53,6 +53,8 @@ BAD = [
     ("debug.fault=meteor", "debug.fault", "allowed"),
     ("rotor.blades.count=2.5", "rotor.blades.count", "integer"),
     ("transient.decimate=0", "transient.decimate", ">= 1"),
+    ("transient.penalty_exponent=0.5", "transient.penalty_exponent", ">= 1"),
+    ("transient.spin_reaction=sometimes", "transient.spin_reaction", "true or false"),
 ]
 
 

@@ -49,7 +49,8 @@ def rub_case(cfg, count: int) -> transient.RubCase:
     r, tc = cfg.rub, cfg.transient
     return transient.RubCase(
         clearance=float(cfg.clearance) * CM, penalty_stiffness=float(tc.penalty_stiffness),
-        penalty_damping=float(tc.penalty_damping), filler_stiffness=2.0 * float(r.filler_stiffness) / count,
+        penalty_damping=float(tc.penalty_damping), penalty_exponent=float(tc.penalty_exponent),
+        filler_stiffness=2.0 * float(r.filler_stiffness) / count,
         filler_gap=float(r.filler_gap), shear_strength=float(r.shear_strength), filler_density=float(r.filler_density),
         chord=float(cfg.rotor.blades.chord), mu_static=float(r.friction_static), mu_dynamic=float(r.friction_dynamic),
         friction_velocity=float(tc.friction_velocity), stribeck_velocity=float(tc.stribeck_velocity))
