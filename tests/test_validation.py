@@ -99,3 +99,19 @@ def test_cli_exits_nonzero_fast_and_writes_nothing(tmp_path, override, key):
     written = [p for p in run_dir.rglob("*") if p.is_file() and ".hydra" not in p.parts and p.suffix != ".log"] \
         if run_dir.exists() else []
     assert written == [], written
+
+
+def _group_options():
+    conf = ROOT / "conf"
+    for group in ("rotor", "bearing", "rub"):
+        for path in sorted((conf / group).glob("*.yaml")):
+            yield f"{group}={path.stem}"
+    for path in sorted((conf / "experiment").glob("*.yaml")):
+        yield f"+experiment={path.stem}"
+
+
+@pytest.mark.parametrize("override", list(_group_options()))
+def test_every_shipped_config_composes_and_validates(override):
+    """Every option of every config group and every named experiment composes with the main config
+    and passes validation (a shipped config with a bad value would stop a user's first run)."""
+    validate(compose_config([override]))
