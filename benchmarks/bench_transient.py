@@ -18,6 +18,7 @@ from scipy.integrate import solve_ivp
 
 from pipeline.stages.transient import simulate
 from solvers import transient
+from solvers.transient_reference import matrix_rhs
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
 
@@ -27,25 +28,16 @@ def config(overrides):
         return compose(config_name="config", overrides=overrides)
 
 
-def matrix_rhs(br, model):
+def numpy_rhs(br, model):
+    """The plain-scipy right-hand side: the matrix model assembled per call (torque balance, no rub)."""
     p_ = model.params
-    n = br.index.size
+    unbalances = [(p_[transient.P_MR0], p_[transient.P_PHI0], p_[transient.P_OFFSET]),
+                  (p_[transient.P_MR], p_[transient.P_PHI], p_[transient.P_OFFSET])]
 
     def f(t, y):
-        q, qd, theta, w = y[:n], y[n:2 * n], y[2 * n], y[2 * n + 1]
-        p = br.parts(theta)
-        # torque balance without rub: J dW/dt = -k W^2
-        wdot = -p_[transient.P_KGAS] * w * abs(w) / p_[transient.P_JP]
-        m = p["mass"]
-        c = p["damping"] + w * (p["gyroscopic"] + p["mass_rate"])
-        k = p["stiffness"] + w**2 * (p["spin_stiffness"] + p["gyro_rate"]) + w * p["circulatory"] \
-            + wdot * p["accel_stiffness"]
-        force = w**2 * p["spin_load"] + wdot * p["accel_load"]
-        for mr, ang in ((p_[transient.P_MR0], theta + p_[transient.P_PHI0]),
-                        (p_[transient.P_MR], theta + p_[transient.P_PHI])):
-            fu = mr * np.array([w**2 * np.cos(ang) - wdot * np.sin(ang), w**2 * np.sin(ang) + wdot * np.cos(ang)])
-            force[: br.index.shaft] += br.ops.centre.T @ fu + p_[transient.P_OFFSET] * br.ops.slope.T @ fu
-        return np.concatenate([qd, np.linalg.solve(m, force - c @ qd - k @ q), [w, wdot]])
+        w = y[-1]
+        wdot = -p_[transient.P_KGAS] * w * abs(w) / p_[transient.P_JP]  # J dW/dt = -k W^2
+        return matrix_rhs(br, y, wdot, unbalances)
 
     return f
 
@@ -67,7 +59,7 @@ def main(duration: float = 0.2) -> None:
     def compiled(t, y):
         return transient.rhs(tm, t, y)[0]
 
-    for name, fun in (("DOP853 + NumPy matrices", matrix_rhs(br, tm)), ("DOP853 + compiled RHS", compiled)):
+    for name, fun in (("DOP853 + NumPy matrices", numpy_rhs(br, tm)), ("DOP853 + compiled RHS", compiled)):
         t0 = time.perf_counter()
         sol = solve_ivp(fun, (0.0, float(res.time[-1])), y0, method="DOP853", rtol=1e-8, atol=1e-10, t_eval=res.time)
         el = time.perf_counter() - t0
@@ -80,11 +72,12 @@ def main(duration: float = 0.2) -> None:
     base = results["DOP853 + NumPy matrices"][0]
     print(f"  speed-up against DOP853 + NumPy: {base / ours:.0f}x; against DOP853 + compiled RHS: "
           f"{results['DOP853 + compiled RHS'][0] / ours:.1f}x")
-    full = config(["model.blade_modes=3", "stage=transient"])
-    t0 = time.perf_counter()
-    simulate(full, progress=False)
-    print(f"  default job ({full.transient.duration} s simulated, clearance {full.clearance} cm): "
-          f"{time.perf_counter() - t0:.2f} s")
+    for label, extra in (("default job", []), ("with transient.spin_reaction=true", ["transient.spin_reaction=true"])):
+        full = config(["model.blade_modes=3", "stage=transient", *extra])
+        t0 = time.perf_counter()
+        simulate(full, progress=False)
+        print(f"  {label} ({full.transient.duration} s simulated, clearance {full.clearance} cm): "
+              f"{time.perf_counter() - t0:.2f} s")
 
 
 if __name__ == "__main__":

@@ -13,6 +13,7 @@ from solvers import rk, transient
 from solvers.bases import BladeBasis, ShaftBasis
 from solvers.contact import filler_force, friction_coefficient, penalty_force, plough_torque
 from solvers.system import assemble_bladed_rotor
+from solvers.transient_reference import matrix_rhs
 
 W0 = 100 * np.pi
 
@@ -30,19 +31,7 @@ def _model(br, rotor, speed=None, clearance=10.0, loss=None, residual=(0.0, 0.0,
 
 def _matrix_rhs(br, t, y, wdot, loss_moment=0.0, loss_angle=0.0, offset=0.0):
     """The same equations from the assembled fixed-frame matrices (BladedRotor.parts), no contact."""
-    n = br.index.size
-    q, qd, theta, w = y[:n], y[n:2 * n], y[2 * n], y[2 * n + 1]
-    p = br.parts(theta)
-    m = p["mass"]
-    c = p["damping"] + w * (p["gyroscopic"] + p["mass_rate"])
-    k = (p["stiffness"] + w**2 * (p["spin_stiffness"] + p["gyro_rate"]) + w * p["circulatory"]
-         + wdot * p["accel_stiffness"])
-    f = w**2 * p["spin_load"] + wdot * p["accel_load"]
-    if loss_moment:
-        ang = theta + loss_angle
-        fu = loss_moment * np.array([w**2 * np.cos(ang) + wdot * np.sin(ang), w**2 * np.sin(ang) - wdot * np.cos(ang)])
-        f[: br.index.shaft] += br.ops.centre.T @ fu + offset * br.ops.slope.T @ fu
-    return np.concatenate([qd, np.linalg.solve(m, f - c @ qd - k @ q), [w, wdot]])
+    return matrix_rhs(br, y, wdot, [(loss_moment, loss_angle, offset)] if loss_moment else [])
 
 
 def test_compiled_equations_match_the_matrix_model(rotor):
