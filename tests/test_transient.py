@@ -590,3 +590,21 @@ def test_hard_rub_movement_converges_with_the_mode_counts():
     assert shaft[1] == pytest.approx(shaft[0], rel=1e-2)
     assert blade[1] == pytest.approx(blade[0], rel=1e-2)
     assert 0.10 < shaft[0] < 0.13
+
+
+def test_explicit_unbalance_is_the_missing_blades_inertia(rotor):
+    """The explicit blade-loss unbalance m_r (W^2 e_r - W' e_t) equals, on the shaft, what removing
+    the blade's mass leaves from the blades' own Lagrangian (the full set's rigid-blade terms sum to
+    zero): m_r = int rhoA (r+s) of the blade, at the lost blade's angle + pi, for W' of either sign."""
+    r, br = _small(rotor, count=6)
+    lost, theta, w = 2, 0.37, 250.0
+    missing = replace(br, present=tuple(j != lost for j in range(6)))
+    ns = br.index.shaft
+    p = missing.parts(theta)
+    ang = theta + 2 * np.pi * (lost + 1) / 6 + np.pi  # opposite the lost blade (blade j at theta_j)
+    for wdot in (-400.0, 300.0):
+        from_blades = (w**2 * p["spin_load"] + wdot * p["accel_load"])[:ns]
+        fu = br.forms.radius_first * np.array([w**2 * np.cos(ang) + wdot * np.sin(ang),
+                                               w**2 * np.sin(ang) - wdot * np.cos(ang)])
+        np.testing.assert_allclose(from_blades, br.ops.centre.T @ fu, rtol=1e-10,
+                                   atol=1e-10 * np.abs(from_blades).max())
