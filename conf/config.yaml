@@ -112,4 +112,4 @@ hydra:
     dir: outputs/runs/${now:%Y-%m-%d_%H-%M-%S}
   sweep:
     dir: outputs/sweeps/${now:%Y-%m-%d_%H-%M-%S}
-    subdir: ${hydra.job.num}_${hydra.job.override_dirname}
+    subdir: ${hydra.job.num}_${tiprub.dirname:${hydra.job.override_dirname}}  # pipeline/dirnames.py: <= 120 chars

@@ -20,6 +20,9 @@ from .schema import ConfigError, validate
 
 log = logging.getLogger("tiprub")
 
+#: sweep subdirectory of the stage results shared between jobs (not a job: it has no .hydra folder)
+SHARED_DIR = ".shared"
+
 #: stage name -> module under pipeline.stages with a run(job) (imported when used: bad input fails fast)
 STAGE_RUNNERS = {"modal": "modal", "stability": "stability", "transient": "transient"}
 
@@ -56,9 +59,11 @@ def completed(out_dir: Path, cfg: DictConfig) -> bool:
             and all((Path(out_dir) / f).exists() for f in info.get("files", [])))
 
 
-def run_job(cfg: DictConfig, out_dir) -> Job:
+def run_job(cfg: DictConfig, out_dir, shared_dir=None) -> Job:
     """Validate, then run the selected stages into ``out_dir`` (also used by tests). The job's
-    ``job.json`` says running / done / failed with the config hash and the files written."""
+    ``job.json`` says running / done / failed with the config hash and the files written. Jobs given
+    the same ``shared_dir`` (a sweep's) share stage results that depend on equal inputs
+    (``pipeline.shared``)."""
     validate(cfg)
     if stages_of(cfg) == ["stiffness"]:
         from .aggregate import aggregate
@@ -69,7 +74,7 @@ def run_job(cfg: DictConfig, out_dir) -> Job:
     if cfg.resume and completed(out_dir, cfg):
         log.info("resume: %s is complete for config %s, skipped", out_dir, config_hash(cfg)[:12])
         return Job(cfg=cfg, out_dir=out_dir)
-    job = Job(cfg=cfg, out_dir=out_dir)
+    job = Job(cfg=cfg, out_dir=out_dir, shared_dir=shared_dir)
     state = {"status": "running", "config_hash": job.meta["config_hash"], "stages": stages_of(cfg), "files": []}
     write_text(out_dir / "job.json", json.dumps(state, indent=2))
     try:
@@ -89,7 +94,9 @@ def run_job(cfg: DictConfig, out_dir) -> Job:
 
 @hydra.main(version_base="1.3", config_path="../conf", config_name="config")
 def main(cfg: DictConfig) -> None:
-    out_dir = HydraConfig.get().runtime.output_dir
+    hc = HydraConfig.get()
+    out_dir = hc.runtime.output_dir
+    shared_dir = Path(hc.sweep.dir) / SHARED_DIR if hc.mode.name == "MULTIRUN" else None
     signal.signal(signal.SIGTERM, _on_sigterm)
     try:
         validate(cfg)
@@ -98,11 +105,11 @@ def main(cfg: DictConfig) -> None:
         print(f"tiprub: invalid config: {err}", file=sys.stderr)
         sys.exit(2)
     try:
-        job = run_job(cfg, out_dir)
+        job = run_job(cfg, out_dir, shared_dir)
     except (Exception, Terminated):
         # a failed job has written its status.json; in a sweep the other jobs go on, a single run fails
         log.exception("job failed")
-        if HydraConfig.get().mode.name == "MULTIRUN":
+        if hc.mode.name == "MULTIRUN":
             return
         raise
     log.info("wrote %d files to %s", len(job.written), out_dir)

@@ -21,6 +21,8 @@ class Job:
     out_dir: Path
     meta: dict[str, Any] = field(default_factory=dict)
     written: list[Path] = field(default_factory=list)
+    #: where jobs of one sweep share stage results (pipeline.shared); None outside a multirun
+    shared_dir: Path | None = None
 
     def __post_init__(self) -> None:
         self.out_dir = Path(self.out_dir)

@@ -138,14 +138,22 @@ def test_transient_stage_writes_its_outputs(tmp_path):
 
 
 def test_sweep_over_clearance_runs_every_job(tmp_path):
+    """Both stages in a two-job sweep: the second job takes the modal tables of the first
+    (pipeline.shared) and runs its own transient."""
     sweep = tmp_path / "sweep"
-    out = subprocess.run([sys.executable, "-m", "pipeline", "-m", "clearance=2,12", *TRANSIENT_FAST,
-                          f"hydra.sweep.dir={sweep}"], cwd=ROOT, capture_output=True, text=True, timeout=600)
+    fast_modal = ["modal.campbell_points=4", "modal.unbalance_points=21", "modal.convergence_mode_counts=[2,4]",
+                  "modal.table2_mass_ratios=[0.0,1.0]", "modal.table3_inertia_ratios=[0.0,0.5]"]
+    out = subprocess.run([sys.executable, "-m", "pipeline", "-m", "clearance=2,12", "stage=[modal,transient]",
+                          *TRANSIENT_FAST[1:], *fast_modal, f"hydra.sweep.dir={sweep}"], cwd=ROOT,
+                         capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stderr[-2000:]
-    jobs = sorted(p.name for p in sweep.iterdir() if p.is_dir())
+    jobs = sorted(p.name for p in sweep.iterdir() if p.is_dir() and not p.name.startswith("."))
     assert [j.split(",")[0] for j in jobs] == ["0_clearance=2", "1_clearance=12"]
     loads = [pd.read_parquet(sweep / j / "summary.parquet").peak_contact_load.iloc[0] for j in jobs]
     assert loads[0] > loads[1], "a smaller clearance meets the case harder"
+    assert "shared_from" not in read_metadata(sweep / jobs[0] / "campbell.parquet")
+    assert jobs[0] in read_metadata(sweep / jobs[1] / "campbell.parquet")["shared_from"]
+    assert (sweep / jobs[1] / "modal.rrd").exists()
 
 
 def test_stability_stage_writes_maps_and_boundaries(tmp_path):
@@ -177,3 +185,14 @@ def test_recordings_carry_provenance(modal_job):
     paths = {str(c.entity_path) for c in RrdReader(str(modal_job / "modal.rrd")).stream().to_chunks()}
     assert any("properties" in p and "provenance" in p for p in paths), sorted(paths)[:10]
     assert out is None or out.returncode == 0
+
+
+def test_long_job_names_are_cut_with_a_hash():
+    from pipeline.dirnames import MAX_LENGTH, short_dirname
+
+    many = ",".join(f"transient.key_{i}={i}" for i in range(40))
+    cut = short_dirname(many)
+    assert len(cut) == MAX_LENGTH and cut.startswith("transient.key_0=0,") and cut[-9] == "~"
+    assert short_dirname(many.replace("key_39=39", "key_39=40")) != cut, "jobs differing at the end keep apart"
+    assert short_dirname("clearance=2,rub=air_gap") == "clearance=2,rub=air_gap"
+    assert "/" not in short_dirname("sweep_dir=outputs/sweeps/x")

@@ -22,6 +22,7 @@ from .. import paper_values
 from ..build import RPM, Discretisation, blade_basis_for, discretisation_from, linear_model, rotor_from
 from ..context import Job
 from ..io.recording import recording, send_series
+from ..shared import SharedStage
 
 log = logging.getLogger(__name__)
 MODES = 6
@@ -373,11 +374,23 @@ def log_mode_shapes(rec: rr.RecordingStream, model: LinearModel, rotor: Rotor, d
                 static=True)
 
 
+#: the config sections the modal stage reads: sweep jobs equal in these share its tables (pipeline.shared)
+SECTIONS = ("rotor", "bearing", "model", "modal", "fit_bearings")
+
+
 def run(job: Job) -> None:
-    """The modal-check stage."""
+    """The modal-check stage. In a sweep, a job whose rotor, bearings, model and modal settings equal
+    an earlier job's takes that job's tables (re-stamped with its own provenance) and only rewrites
+    the recording."""
     cfg = job.cfg
     rotor = rotor_from(cfg)
     disc = discretisation_from(cfg)
+    shared = SharedStage(job, "modal", SECTIONS)
+    if not cfg.fit_bearings and (tables := shared.load()) is not None:
+        log.info("modal: tables shared from job %s (same %s)", shared.origin, ", ".join(SECTIONS))
+        record(job, linear_model(rotor, disc), rotor, disc, tables["campbell"], tables["unbalance_response"])
+        return
+    first = len(job.written)
     if cfg.fit_bearings:
         rotor, _ = fit(job, rotor, disc)
     table2(job, rotor, disc)
@@ -389,4 +402,5 @@ def run(job: Job) -> None:
     camp, _ = campbell(job, model)
     unb = unbalance(job, model, rotor)
     record(job, model, rotor, disc, camp, unb)
-
+    if not cfg.fit_bearings:
+        shared.publish([p for p in job.written[first:] if p.suffix == ".parquet"])

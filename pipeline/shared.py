@@ -1,0 +1,99 @@
+"""Stage results shared between the jobs of one sweep.
+
+``python -m pipeline -m clearance=1,2,5,12`` runs the modal stage in every job, although its
+tables depend only on the rotor, bearings, discretisation and modal settings, not on the clearance
+or the rub. The first job to finish such a stage publishes its tables under
+``<sweep_dir>/.shared/<stage>-<key>/``, keyed by a hash of exactly the config sections the stage
+reads; a later job of the same sweep with the same key rewrites them into its own directory with its
+own provenance (and a ``shared_from`` entry naming the job that computed them) instead of computing
+them again. Publishing is atomic (a temporary directory renamed into place; when two parallel jobs
+race, the first rename wins and the tables are identical anyway), and a cache entry is only used
+when its manifest lists files that all exist. Outside a multirun there is no cache."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import shutil
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+from omegaconf import DictConfig, OmegaConf
+
+from .context import Job
+from .io.atomic import umask
+from .io.tables import read_metadata, read_units
+
+MANIFEST = "manifest.json"
+
+
+def section_key(cfg: DictConfig, sections: tuple[str, ...]) -> str:
+    """SHA-256 of the resolved config sections ``sections`` (sorted keys): the cache key of a stage
+    whose results depend on those sections only."""
+    data = {s: OmegaConf.to_container(cfg[s], resolve=True) if isinstance(cfg[s], DictConfig) else cfg[s]
+            for s in sections}
+    return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()
+
+
+class SharedStage:
+    """The cache entry of one stage of a job: ``load`` the tables another job published, or
+    ``publish`` this job's."""
+
+    def __init__(self, job: Job, stage: str, sections: tuple[str, ...]):
+        self.job = job
+        self.stage = stage
+        self.key = section_key(job.cfg, sections)
+        self.dir = None if job.shared_dir is None else Path(job.shared_dir) / f"{stage}-{self.key[:16]}"
+        self.origin = ""  # the job whose tables load() took
+
+    def load(self) -> dict[str, pd.DataFrame] | None:
+        """Rewrite the published tables into this job (its provenance, plus ``shared_from``) and
+        return them by name; None when there is no complete entry."""
+        if self.dir is None or not (self.dir / MANIFEST).exists():
+            return None
+        try:
+            manifest = json.loads((self.dir / MANIFEST).read_text())
+        except json.JSONDecodeError:
+            return None
+        paths = [self.dir / f for f in manifest.get("files", [])]
+        if manifest.get("key") != self.key or not paths or not all(p.exists() for p in paths):
+            return None
+        own = set(self.job.meta) | {"description", "units"}
+        frames = {}
+        for path in paths:
+            meta = read_metadata(path)
+            extra: dict[str, Any] = {k: _json_or_text(v) for k, v in meta.items() if k not in own}
+            extra["shared_from"] = manifest["origin"]
+            df = pd.read_parquet(path)
+            self.job.table(path.stem, df, units=read_units(path), description=meta.get("description", ""),
+                           extra=extra)
+            frames[path.stem] = df
+        self.origin = manifest["origin"]["job"]
+        return frames
+
+    def publish(self, paths: list[Path]) -> None:
+        """Copy this job's tables ``paths`` into the cache entry (atomic; the first job wins)."""
+        if self.dir is None or self.dir.exists():
+            return
+        self.dir.parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=f".{self.dir.name}.", dir=self.dir.parent))
+        try:
+            for p in paths:
+                shutil.copy2(p, tmp / p.name)
+            origin = {"job": self.job.out_dir.name, "config_hash": self.job.meta["config_hash"]}
+            (tmp / MANIFEST).write_text(json.dumps({"key": self.key, "stage": self.stage, "origin": origin,
+                                                    "files": sorted(p.name for p in paths)}, indent=2))
+            os.chmod(tmp, 0o777 & ~umask())
+            os.rename(tmp, self.dir)
+        except OSError:
+            shutil.rmtree(tmp, ignore_errors=True)  # another job published first, or the disk is full
+
+
+def _json_or_text(value: str) -> Any:
+    try:
+        return json.loads(value)
+    except json.JSONDecodeError:
+        return value

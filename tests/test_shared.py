@@ -1,0 +1,87 @@
+"""Sweep jobs share the modal stage's tables (pipeline.shared): the same tables as a job computing
+them itself, each job's own provenance, and a new computation whenever a modal input differs."""
+
+from __future__ import annotations
+
+import json
+import shutil
+
+import pandas as pd
+import pytest
+import yaml
+
+from pipeline.__main__ import run_job
+from pipeline.io.tables import read_metadata, read_units
+from pipeline.shared import MANIFEST
+from tests.conftest import compose_config
+
+FAST_MODAL = ["stage=modal", "modal.campbell_points=4", "modal.unbalance_points=21",
+              "modal.convergence_mode_counts=[2,4]", "modal.table2_mass_ratios=[0.0,1.0]",
+              "modal.table3_inertia_ratios=[0.0,0.5]", "modal.mode_shape_count=2"]
+TABLES = ("table2", "table3", "table4", "convergence", "system_modes", "campbell", "campbell_all",
+          "critical_speeds", "unbalance_response")
+
+
+@pytest.fixture(scope="module")
+def sweep(tmp_path_factory):
+    """Two jobs of one sweep that differ only in the clearance, and a lone job that differs from
+    the first in every config section the modal stage does not read."""
+    root = tmp_path_factory.mktemp("sweep")
+    shared = root / ".shared"
+    jobs = {
+        "first": run_job(compose_config(FAST_MODAL + ["clearance=1"]), root / "0_first", shared),
+        "second": run_job(compose_config(FAST_MODAL + ["clearance=2"]), root / "1_second", shared),
+        "alone": run_job(compose_config(FAST_MODAL + ["clearance=2", "rub=full_360", "transient.duration=0.5",
+                                                      "stability.speed_points=3"]), root / "alone"),
+    }
+    return root, jobs
+
+
+def test_second_job_takes_the_first_jobs_tables(sweep):
+    root, jobs = sweep
+    for name in TABLES:
+        first, second = root / "0_first" / f"{name}.parquet", root / "1_second" / f"{name}.parquet"
+        pd.testing.assert_frame_equal(pd.read_parquet(first), pd.read_parquet(second))
+        assert read_units(first) == read_units(second)
+        m1, m2 = read_metadata(first), read_metadata(second)
+        assert m2["description"] == m1["description"] and m2["table"] == name
+        assert "shared_from" not in m1
+        assert json.loads(m2["shared_from"]) == {"job": "0_first", "config_hash": jobs["first"].meta["config_hash"]}
+        assert m2["config_hash"] == jobs["second"].meta["config_hash"] != m1["config_hash"]
+        assert yaml.safe_load(m2["config"])["clearance"] == 2
+    assert (root / "1_second" / "modal.rrd").stat().st_size > 0
+    done = json.loads((root / "1_second" / "job.json").read_text())
+    assert done["status"] == "done" and "campbell.parquet" in done["files"] and "modal.rrd" in done["files"]
+
+
+def test_shared_tables_equal_a_job_computing_them_itself(sweep):
+    """The cache key's sections are complete: clearance, rub, transient and stability settings do
+    not change a single modal table."""
+    root, _ = sweep
+    for name in TABLES:
+        pd.testing.assert_frame_equal(pd.read_parquet(root / "1_second" / f"{name}.parquet"),
+                                      pd.read_parquet(root / "alone" / f"{name}.parquet"))
+    assert not (root / "alone" / ".shared").exists()
+
+
+def test_a_different_modal_input_is_computed_anew(sweep, tmp_path):
+    root, _ = sweep
+    shared = tmp_path / ".shared"
+    for entry in (root / ".shared").iterdir():
+        shutil.copytree(entry, shared / entry.name)
+    run_job(compose_config(FAST_MODAL + ["modal.campbell_points=5"]), tmp_path / "0_other", shared)
+    meta = read_metadata(tmp_path / "0_other" / "campbell.parquet")
+    assert "shared_from" not in meta
+    assert len(pd.read_parquet(tmp_path / "0_other" / "campbell.parquet").speed_rpm.unique()) == 5
+    assert len(list(shared.iterdir())) == 2, "a second entry for the second key"
+
+
+def test_an_incomplete_entry_is_not_used(sweep, tmp_path):
+    root, _ = sweep
+    (entry,) = list((root / ".shared").iterdir())
+    broken = tmp_path / ".shared" / entry.name
+    shutil.copytree(entry, broken)
+    (broken / "campbell.parquet").unlink()
+    run_job(compose_config(FAST_MODAL + ["clearance=4"]), tmp_path / "0_job", tmp_path / ".shared")
+    assert "shared_from" not in read_metadata(tmp_path / "0_job" / "campbell.parquet")
+    assert json.loads((broken / MANIFEST).read_text())["files"], "the broken entry is left as it was"
