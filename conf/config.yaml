@@ -20,7 +20,8 @@ model:
   shaft_modes: 6              # m: flexible shaft functions W_1..W_m (Eqs. 26-27), >= 1
   blade_modes: 4              # n: blade functions Y_1..Y_n per blade (Eq. 13), >= 1 (4: modes 1-3 within 0.1 %)
   blades: flexible            # flexible (N blades with their own coordinates) | rigid (lumped into the disk)
-  blade_basis: geometric      # geometric (Eq. 13, a_1n = 0) | tip_load (Eq. 13 with the F_a-dependent a_1n, a_2n)
+  blade_basis: geometric      # geometric (Eq. 13, a_1n = 0) | tip_load (Eq. 13 with the F_a-dependent a_1n, a_2n: the
+                              # critical tip loads of Table 4; at F_a = 0, as the transient builds it, the two are equal)
   blade_angles: frozen        # frozen (blade angles at t = 0 in eigen-analysis, as the paper) | coleman (exact, N >= 3)
   spin_softening: false       # -rho A Omega^2 cos^2(beta) eta^2 of the in-plane part (the paper leaves it out)
   shaft_basis: paper          # paper (1 - cos alpha_m z, Eqs. 26-27) | legendre (converges with a tip moment)
