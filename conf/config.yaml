@@ -37,7 +37,7 @@ modal:
   campbell_points: 61         # speeds in the Campbell diagram
   campbell_modes: 2           # forward and backward modes shown
   unbalance_max_rpm: 3000.0   # top of the unbalance-response sweep [rpm]
-  unbalance_points: 601       # speeds in the unbalance response
+  unbalance_points: 601       # grid points over 0..unbalance_max_rpm (the 0 rpm point, no unbalance force, left out)
   unbalance_station: b3       # bearing whose (u, v) response is tabulated (Fig. 6: bearing 3)
   mode_shape_count: 4         # system mode shapes logged to the recording
   table4_speed_rpm: 3000.0    # rotating column of Table 4 [rpm]

@@ -66,10 +66,10 @@ def run_job(cfg: DictConfig, out_dir, shared_dir=None) -> Job:
     (``pipeline.shared``)."""
     validate(cfg)
     if stages_of(cfg) == ["stiffness"]:
-        from .aggregate import aggregate
+        from .aggregate import aggregate, output_files
 
         aggregate(cfg.sweep_dir)
-        return Job(cfg=cfg, out_dir=out_dir)
+        return Job(cfg=cfg, out_dir=out_dir, written=output_files(Path(cfg.sweep_dir)))
     out_dir = Path(out_dir)
     if cfg.resume and completed(out_dir, cfg):
         log.info("resume: %s is complete for config %s, skipped", out_dir, config_hash(cfg)[:12])
@@ -112,7 +112,8 @@ def main(cfg: DictConfig) -> None:
         if hc.mode.name == "MULTIRUN":
             return
         raise
-    log.info("wrote %d files to %s", len(job.written), out_dir)
+    where = {p.parent for p in job.written}
+    log.info("wrote %d files to %s", len(job.written), where.pop() if len(where) == 1 else out_dir)
 
 
 if __name__ == "__main__":

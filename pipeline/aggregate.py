@@ -8,6 +8,7 @@ directories and rewrites its own outputs."""
 
 from __future__ import annotations
 
+import hashlib
 import json
 import logging
 from pathlib import Path
@@ -19,7 +20,7 @@ import yaml
 
 from .io.atomic import atomic_path
 from .io.tables import write_table
-from .provenance import _version, git_commit
+from .provenance import LIBRARIES, _version, git_commit
 
 log = logging.getLogger(__name__)
 
@@ -210,14 +211,47 @@ def _record(figs: dict[str, pd.DataFrame], path: Path) -> None:
                                      columns=rr.Scalars.columns(scalars=g[col].to_numpy(dtype=float)))
 
 
+def output_files(sweep_dir: Path) -> list[Path]:
+    """The aggregation's files that exist in ``sweep_dir``."""
+    names = [f"{n}.parquet" for n in OUTPUTS] + ["stiffness.png", "stiffness.rrd"]
+    return [sweep_dir / n for n in names if (sweep_dir / n).exists()]
+
+
+def sweep_provenance(sweep_dir: Path) -> dict[str, Any]:
+    """What the sweep tables carry: the sweep's ``multirun.yaml`` (its config and overrides), each
+    job's config hash (from job.json), a hash over them, and the code and library versions."""
+    hashes = {}
+    for job in job_dirs(sweep_dir):
+        try:
+            hashes[job.name] = json.loads((job / "job.json").read_text()).get("config_hash", "")
+        except (OSError, json.JSONDecodeError):
+            hashes[job.name] = ""
+    multirun = sweep_dir / "multirun.yaml"
+    return {"sweep_dir": str(sweep_dir), "config": multirun.read_text() if multirun.exists() else "",
+            "config_hash": hashlib.sha256(json.dumps(hashes, sort_keys=True).encode()).hexdigest(),
+            "job_config_hashes": hashes, "version": _version("tiprub"), "git_commit": git_commit(),
+            "libraries": {name: _version(name) for name in LIBRARIES}}
+
+
+def is_sweep(path: Path) -> bool:
+    """A Hydra sweep directory: it has Hydra's multirun.yaml, or job subdirectories (with a .hydra
+    folder) that are all named by their job number (``<num>_...``). A folder of single runs, such as
+    outputs/runs, is not one."""
+    if not path.is_dir():
+        return False
+    if (path / "multirun.yaml").exists():
+        return True
+    jobs = job_dirs(path)
+    return bool(jobs) and all(_job_number(p)[0] < 1 << 30 for p in jobs)
+
+
 def aggregate(sweep_dir: str | Path) -> dict[str, pd.DataFrame]:
     """Write sweep_summary and the Figs. 13-15 tables (Parquet), stiffness.png and stiffness.rrd into
     ``sweep_dir``; returns the tables."""
     sweep_dir = Path(sweep_dir)
     summary = collect(sweep_dir)
-    meta = {"sweep_dir": str(sweep_dir), "version": _version("tiprub"), "git_commit": git_commit(),
-            "jobs": len(summary), "failed_jobs": summary[~summary.job_status.isin(["ok"])].job.tolist()
-            if not summary.empty else []}
+    meta = {**sweep_provenance(sweep_dir), "jobs": len(summary),
+            "failed_jobs": summary[~summary.job_status.isin(["ok"])].job.tolist() if not summary.empty else []}
     units = {**SUMMARY_UNITS, **{c: "N" for c in summary.columns if str(c).startswith("peak_bearing_load")}}
     write_table(summary, sweep_dir / "sweep_summary.parquet", units=_units_of(summary, units),
                 description="Every job of the sweep: overrides (override.*), status, and its summary row; failed "

@@ -17,6 +17,12 @@ RPM = 2.0 * np.pi / 60.0  # rad/s per rpm
 CM = 0.01  # m per cm
 
 
+def grid_rpm(speed):
+    """Speed-grid values [rad/s] in rpm, rounded to 1e-9 rpm: linspace in rad/s gives 3000.0000000000005
+    rpm, and the tables' grid points should compare equal to their nominal values."""
+    return np.round(np.asarray(speed) / RPM, 9)
+
+
 @dataclass(frozen=True)
 class Discretisation:
     """Mode counts and basis choices of the Galerkin model."""

@@ -1,11 +1,14 @@
 """Validation of a composed config before any work: every error names the key, the value and
-the rule. Hydra itself rejects unknown keys (struct mode) and unknown group options."""
+the rule. Hydra itself rejects unknown keys (struct mode) and unknown group options, but appends a
+key given with ``+``; ``check_known_keys`` rejects those too."""
 
 from __future__ import annotations
 
+import difflib
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -214,13 +217,65 @@ def bearing_entries(cfg: DictConfig) -> dict[str, Mapping[str, Any]]:
     return out
 
 
+CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
+SKIP = ("defaults", "hydra")
+
+
+def _leaves(node: Any, prefix: str = "") -> list[str]:
+    """Dotted paths of the leaves of a config mapping (lists are leaves)."""
+    if not isinstance(node, (dict, DictConfig)):
+        return [prefix]
+    out = []
+    for k, v in node.items():
+        if prefix == "" and k in SKIP:
+            continue
+        out += _leaves(v, f"{prefix}.{k}" if prefix else str(k))
+    return out
+
+
+@lru_cache(maxsize=1)
+def known_keys() -> tuple[frozenset[str], frozenset[str]]:
+    """Every setting tiprub reads, from the shipped configs: (dotted keys, bearing-station fields).
+    The main config, every option of the rotor, bearing and rub groups, and the experiments."""
+    keys: set[str] = set()
+    fields = set(BEARING_RULES)
+    keys.update(_leaves(OmegaConf.to_container(OmegaConf.load(CONF_DIR / "config.yaml"))))
+    for group in ("rotor", "rub", "bearing"):
+        for path in sorted((CONF_DIR / group).glob("*.yaml")):
+            data = OmegaConf.to_container(OmegaConf.load(path)) or {}
+            for k, v in data.items():
+                if group == "bearing" and isinstance(v, dict):
+                    fields.update(v)
+                else:
+                    keys.update(_leaves(v, f"{group}.{k}"))
+    for path in sorted((CONF_DIR / "experiment").glob("*.yaml")):
+        data = OmegaConf.to_container(OmegaConf.load(path)) or {}
+        keys.update(k for k in _leaves(data) if not k.startswith("bearing."))
+    return frozenset(keys), frozenset(fields)
+
+
+def check_known_keys(cfg: DictConfig) -> None:
+    """Reject a key no part of tiprub reads (e.g. ``+transient.stepp=1e-5``, which Hydra's ``+``
+    appends without complaint), naming the closest known keys."""
+    keys, fields = known_keys()
+    for key in _leaves(OmegaConf.to_container(cfg, resolve=False)):
+        parts = key.split(".")
+        if key in keys or (parts[0] == "bearing" and len(parts) == 3 and parts[2] in fields):
+            continue
+        close = difflib.get_close_matches(key, sorted(keys), n=2, cutoff=0.85)
+        hint = f"; did you mean {' or '.join(close)}?" if close else ""
+        raise ConfigError(f"{key}: unknown key (tiprub reads no such setting){hint}")
+
+
 def _check(cond: bool, msg: str) -> None:
     if not cond:
         raise ConfigError(msg)
 
 
 def validate(cfg: DictConfig) -> None:
-    """Raise ConfigError on the first broken rule (checked in a fixed order)."""
+    """Raise ConfigError on the first broken rule (checked in a fixed order), or on a key that no
+    part of tiprub reads."""
+    check_known_keys(cfg)
     for key, rule in RULES.items():
         rule.check(key, _get(cfg, key))
     stage = _get(cfg, "stage")
@@ -230,9 +285,12 @@ def validate(cfg: DictConfig) -> None:
         Choice(STAGES).check("stage", s)
     if "stiffness" in stages:
         _check(stages == ["stiffness"], f"stage = {stage!r}: stiffness runs alone, on an existing sweep_dir")
+        from .aggregate import is_sweep
+
         sd = _get(cfg, "sweep_dir")
-        _check(isinstance(sd, str) and Path(sd).is_dir(),
-               f"sweep_dir = {sd!r}: must be an existing sweep directory for stage=stiffness")
+        _check(isinstance(sd, str) and is_sweep(Path(sd)),
+               f"sweep_dir = {sd!r}: must be an existing sweep directory for stage=stiffness (one with "
+               "multirun.yaml or job directories holding .hydra/)")
 
     r = cfg.rotor
     _check(r.shaft.inner_radius < r.shaft.outer_radius,

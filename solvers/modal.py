@@ -190,23 +190,93 @@ def mode_sets(model: LinearModel, speeds: np.ndarray, min_shaft_share: float = 0
     return [modes(model, float(w), min_shaft_share=min_shaft_share) for w in np.asarray(speeds, dtype=float)]
 
 
+def signed_frequency(ms: ModeSet) -> np.ndarray:
+    """Whirl frequency [Hz] signed by the whirl direction (+ forward, - backward). It is the same for an
+    eigenvalue and its conjugate and continuous when a backward branch passes through zero frequency
+    and turns forward (the eigenvalue kept, Im > 0, then switches to the other of the pair)."""
+    return np.where(ms.whirl >= 0.0, ms.frequency, -ms.frequency)
+
+
+def _shaft_magnitudes(model: LinearModel, shapes: np.ndarray) -> np.ndarray:
+    """|phi| of the shaft coordinates, unit columns: blind to the conjugation and the whirl direction."""
+    a = np.abs(shapes[: 2 * model.basis.size])
+    return a / np.maximum(np.linalg.norm(a, axis=0), 1e-300)
+
+
+def _branch_cost(model: LinearModel, ms: ModeSet, predicted: np.ndarray, shapes: np.ndarray) -> np.ndarray:
+    """Cost [branches, modes] of continuing branches with predicted signed frequencies [Hz] and shaft
+    magnitudes ``shapes`` by the modes of ``ms``: relative frequency miss (floor 1 Hz) + 1 - MAC."""
+    s = signed_frequency(ms)
+    miss = np.abs(s[None, :] - predicted[:, None]) / np.maximum(np.abs(predicted[:, None]), 1.0)
+    mac = (shapes.T @ _shaft_magnitudes(model, ms.shapes)) ** 2
+    return miss + (1.0 - mac)
+
+
+@dataclass(frozen=True)
+class Branches:
+    """Mode branches of a speed sweep: the first shaft-dominated forward and backward modes at the
+    first speed, each followed by continuity (signed whirl frequency extrapolated linearly, and the
+    shaft mode shape), so that a branch keeps its name where modes cross, veer or pass through zero
+    frequency. ``index[i, b]`` is branch b's mode in the i-th ModeSet."""
+
+    family: tuple[str, ...]
+    mode: tuple[int, ...]
+    index: np.ndarray
+
+    def select(self, family: str, mode: int) -> int | None:
+        """Column of the branch (family, mode), or None."""
+        for b, (f, m) in enumerate(zip(self.family, self.mode)):
+            if f == family and m == mode:
+                return b
+        return None
+
+
+def track_branches(model: LinearModel, sets: list[ModeSet], count: int) -> Branches:
+    """Follow the ``count`` lowest shaft-dominated forward and backward modes of ``sets[0]`` through
+    the sweep ``sets`` (one ModeSet per speed, ascending), by a joint assignment (Hungarian) at each
+    speed on the cost of ``_branch_cost``."""
+    from scipy.optimize import linear_sum_assignment
+
+    family, mode, first = [], [], []
+    for fam in ("forward", "backward"):
+        for j, i in enumerate(whirl_family(sets[0], fam)[:count]):
+            family.append(fam)
+            mode.append(j + 1)
+            first.append(i)
+    index = np.zeros((len(sets), len(first)), dtype=int)
+    index[0] = first
+    history = [signed_frequency(sets[0])[first]]
+    shapes = _shaft_magnitudes(model, sets[0].shapes[:, first])
+    for i in range(1, len(sets)):
+        ms = sets[i]
+        predicted = 2.0 * history[-1] - history[-2] if len(history) > 1 else history[-1]
+        rows, cols = linear_sum_assignment(_branch_cost(model, ms, predicted, shapes))
+        index[i, rows] = cols
+        history.append(signed_frequency(ms)[index[i]])
+        shapes = _shaft_magnitudes(model, ms.shapes[:, index[i]])
+    return Branches(family=tuple(family), mode=tuple(mode), index=index)
+
+
 def campbell(model: LinearModel, speeds: np.ndarray, count: int = 2, min_shaft_share: float = 0.5,
              sets: list[ModeSet] | None = None) -> dict[str, np.ndarray]:
     """Whirl frequencies [Hz] of the first ``count`` shaft-dominated forward and backward modes at each
-    speed [rad/s]. Returns arrays keyed 'speed', 'family', 'mode', 'frequency', 'log_decrement', 'whirl'.
-    ``sets`` (from ``mode_sets``) avoids solving the eigenproblems again."""
+    speed [rad/s], followed as branches (``track_branches``: a branch keeps the family and number it
+    has at the first speed; ``whirl`` says how it whirls at each speed). Returns arrays keyed 'speed',
+    'family', 'mode', 'frequency', 'log_decrement', 'whirl'. ``sets`` (from ``mode_sets``) avoids
+    solving the eigenproblems again."""
+    speeds = np.asarray(speeds, dtype=float)
     sets = sets if sets is not None else mode_sets(model, speeds, min_shaft_share)
+    br = track_branches(model, sets, count)
     rows: dict[str, list] = {k: [] for k in ("speed", "family", "mode", "frequency", "log_decrement", "whirl")}
-    for w, ms in zip(np.asarray(speeds, dtype=float), sets):
-        for fam in ("forward", "backward"):
-            idx = whirl_family(ms, fam)[:count]
-            for j, i in enumerate(idx):
-                rows["speed"].append(w)
-                rows["family"].append(fam)
-                rows["mode"].append(j + 1)
-                rows["frequency"].append(ms.frequency[i])
-                rows["log_decrement"].append(ms.log_decrement[i])
-                rows["whirl"].append(ms.whirl[i])
+    for i, (w, ms) in enumerate(zip(speeds, sets)):
+        for b, (fam, mode) in enumerate(zip(br.family, br.mode)):
+            k = br.index[i, b]
+            rows["speed"].append(w)
+            rows["family"].append(fam)
+            rows["mode"].append(mode)
+            rows["frequency"].append(ms.frequency[k])
+            rows["log_decrement"].append(ms.log_decrement[k])
+            rows["whirl"].append(ms.whirl[k])
     return {k: np.array(v) for k, v in rows.items()}
 
 
@@ -224,25 +294,37 @@ def family_frequency(model: LinearModel, speed: float, family: str, mode: int,
 def critical_speeds(model: LinearModel, max_speed: float, family: str = "forward", count: int = 2,
                     order: float = 1.0, grid: int = 61, min_shaft_share: float = 0.5,
                     speeds: np.ndarray | None = None, sets: list[ModeSet] | None = None) -> list[tuple[int, float]]:
-    """Speeds [rad/s] where the ``mode``-th whirl frequency of a family crosses the
+    """Speeds [rad/s] where branch ``mode`` of a whirl family (``track_branches``) crosses the
     ``order`` x spin line, bracketed on a speed grid (or the given ``speeds`` with their ``sets``)
-    and located by Brent's method; list of (mode, speed)."""
+    and located by Brent's method, the branch followed from the bracket's lower end; list of
+    (mode, speed)."""
     if speeds is None:
         speeds = np.linspace(0.0, max_speed, grid)
         sets = None
+    speeds = np.asarray(speeds, dtype=float)
     sets = sets if sets is not None else mode_sets(model, speeds, min_shaft_share)
+    br = track_branches(model, sets, count)
     out = []
     for mode in range(1, count + 1):
-        def g(w: float, mode: int = mode) -> float:
-            return TWO_PI * family_frequency(model, w, family, mode, min_shaft_share) - order * w
+        b = br.select(family, mode)
+        if b is None:
+            continue
+        idx = br.index[:, b]
+        vals = np.array([TWO_PI * ms.frequency[k] - order * w for w, ms, k in zip(speeds, sets, idx)])
+        for i in np.flatnonzero(vals[:-1] * vals[1:] < 0):
+            ms_a, k_a = sets[i], idx[i]
+            predicted = signed_frequency(ms_a)[[k_a]]
+            shape = _shaft_magnitudes(model, ms_a.shapes[:, [k_a]])
 
-        vals = np.array([TWO_PI * _family_value(ms, family, mode) - order * w for w, ms in zip(speeds, sets)])
-        for a, b, fa, fb in zip(speeds[:-1], speeds[1:], vals[:-1], vals[1:]):
-            if np.isfinite(fa) and np.isfinite(fb) and fa * fb < 0:
-                root = brentq(g, a, b, xtol=1e-6, rtol=1e-9)
-                # a branch that jumps (the k-th shaft-dominated mode changing as modes veer) is no crossing
-                if abs(g(root)) <= 1e-6 * max(root, 1.0):
-                    out.append((mode, root))
+            def g(w: float, predicted=predicted, shape=shape) -> float:
+                ms = modes(model, w, min_shaft_share=min_shaft_share)
+                k = int(np.argmin(_branch_cost(model, ms, predicted, shape)[0]))
+                return TWO_PI * ms.frequency[k] - order * w
+
+            root = brentq(g, speeds[i], speeds[i + 1], xtol=1e-6, rtol=1e-9)
+            # a branch that jumps between grid points (a mode lost to a veering) is no crossing
+            if abs(g(root)) <= 1e-6 * max(root, 1.0):
+                out.append((mode, root))
     return out
 
 

@@ -719,6 +719,15 @@ def _integrate(y, t0, nsteps, h, tab_a, tab_b, tab_c, m, p, present, alive, wear
 EVENT_KINDS = {1: "contact_start", 2: "contact_end", 3: "bearing_failure", 4: "diverged"}
 
 
+class TransientFailed(RuntimeError):
+    """A run stopped by an exception (a signal, a failing callback): ``result`` holds the samples up
+    to the last completed chunk, with status 'failed' and the cause as its reason."""
+
+    def __init__(self, result: TransientResult):
+        super().__init__(result.reason)
+        self.result = result
+
+
 @dataclass
 class TransientResult:
     """Recorded samples (every ``decimate`` steps) and events of one run.
@@ -726,7 +735,8 @@ class TransientResult:
     time [s], state (rows, 2n + 2): (f, X, f', X', theta [rad], Omega [rad/s]); diag (rows, N, 6):
     per-blade contact force [N], filler part [N], cutting flag, tip deflection eta(L) [m], friction
     torque [N m], ploughing torque [N m]; bearing_load (rows, nb) [N]; events list of dicts;
-    status 'ok' | 'diverged'; reason text; steps taken; final wear of the lining (bins) [m]."""
+    status 'ok' | 'diverged' | 'failed' (see TransientFailed); reason text; steps taken; final wear of
+    the lining (bins) [m]."""
 
     time: np.ndarray
     state: np.ndarray
@@ -823,22 +833,29 @@ def run(model: TransientModel, y0: np.ndarray, options: RunOptions,
     row, nev, t, done, status = 1, 0, 0.0, 0, 0
     per_chunk = max(1, -(-nsteps // max(options.chunks, 1)))
     per_chunk = max(options.decimate, (per_chunk // options.decimate) * options.decimate)
-    while done < nsteps and status == 0:
-        todo = min(per_chunk, nsteps - done)
-        t, steps, row, nev, status = _integrate(y, t, todo, options.step, tab.a, tab.b, tab.c, rm, p, present,
-                                                alive, wear, options.decimate, rec_t, rec_y, rec_diag, rec_bear,
-                                                row, events, nev, diag, contact_state, cut_cell, cut_depth)
-        done += steps
-        if progress is not None:
-            progress(t, options.duration)
-    for j in range(model.count):  # the cells still being cut keep their groove
-        _leave_cell(wear, cut_cell, cut_depth, j)
-    ev = [{"time": float(e[0]), "kind": EVENT_KINDS[int(e[1])], "index": int(e[2]), "value": float(e[3])}
-          for e in events[:nev]]
+
+    def result(state: str, reason: str) -> TransientResult:
+        for j in range(model.count):  # the cells still being cut keep their groove
+            _leave_cell(wear, cut_cell, cut_depth, j)
+        ev = [{"time": float(e[0]), "kind": EVENT_KINDS[int(e[1])], "index": int(e[2]), "value": float(e[3])}
+              for e in events[:nev]]
+        return TransientResult(time=rec_t[:row], state=rec_y[:row], diag=rec_diag[:row],
+                               bearing_load=rec_bear[:row], events=ev, status=state, reason=reason, steps=done,
+                               wear=wear, bearings_alive=alive, model=model)
+
+    try:
+        while done < nsteps and status == 0:
+            todo = min(per_chunk, nsteps - done)
+            t, steps, row, nev, status = _integrate(y, t, todo, options.step, tab.a, tab.b, tab.c, rm, p, present,
+                                                    alive, wear, options.decimate, rec_t, rec_y, rec_diag, rec_bear,
+                                                    row, events, nev, diag, contact_state, cut_cell, cut_depth)
+            done += steps
+            if progress is not None:
+                progress(t, options.duration)
+    except Exception as err:  # e.g. SIGTERM raised in the progress callback: keep what was computed
+        raise TransientFailed(result("failed", f"{type(err).__name__}: {err}")) from err
     reason = "" if status == 0 else f"disk-centre radius beyond {options.divergence_limit} m or non-finite state"
-    return TransientResult(time=rec_t[:row], state=rec_y[:row], diag=rec_diag[:row], bearing_load=rec_bear[:row],
-                           events=ev, status="ok" if status == 0 else "diverged", reason=reason, steps=done,
-                           wear=wear, bearings_alive=alive, model=model)
+    return result("ok" if status == 0 else "diverged", reason)
 
 
 def steady_unbalance_state(br: BladedRotor, speed: float, moment: float, phase: float = 0.0,

@@ -7,6 +7,7 @@ import subprocess
 import sys
 
 import pandas as pd
+import pytest
 
 from tests.conftest import ROOT
 
@@ -23,12 +24,17 @@ def test_sweep_survives_sigterm_and_divergence_and_resumes_only_the_failed_job(t
     sweep = tmp_path / "sweep"
     grid = ["-m", "transient.divergence_limit=0.5,0.5,0.5,0.002", *FAST, f"hydra.sweep.dir={sweep}"]
     out = _pipeline(grid + ["debug.fault=sigterm", "debug.fault_job=1"])
-    assert out.returncode == 0, out.stderr[-3000:]
+    assert out.returncode == 1, "a sweep with a failed job exits non-zero, after running the others"
+    assert "1 of 4 jobs failed" in out.stderr + out.stdout
     s = pd.read_parquet(sweep / "sweep_summary.parquet")
     assert list(s.job_status) == ["ok", "failed", "ok", "diverged"]
     assert "SIGTERM" in s.job_reason.iloc[1]
-    jobs = [p for p in sorted(sweep.iterdir()) if p.is_dir()]
-    stamps = {p.name: (p / "summary.parquet").stat().st_mtime_ns for p in jobs if (p / "summary.parquet").exists()}
+    jobs = [p for p in sorted(sweep.iterdir()) if p.is_dir() and not p.name.startswith(".")]
+    failed = json.loads((jobs[1] / "status.json").read_text())
+    assert 0.0 < failed["simulated_time"] < 0.04, "the terminated job records how far it got"
+    assert pd.read_parquet(jobs[1] / "timeseries.parquet").time.iloc[-1] == pytest.approx(failed["simulated_time"])
+    stamps = {p.name: (p / "summary.parquet").stat().st_mtime_ns for p in jobs
+              if json.loads((p / "status.json").read_text())["status"] != "failed"}
     out = _pipeline(grid + ["resume=true"])
     assert out.returncode == 0, out.stderr[-3000:]
     s = pd.read_parquet(sweep / "sweep_summary.parquet")

@@ -55,7 +55,20 @@ BAD = [
     ("transient.decimate=0", "transient.decimate", ">= 1"),
     ("transient.penalty_exponent=0.5", "transient.penalty_exponent", ">= 1"),
     ("transient.spin_reaction=sometimes", "transient.spin_reaction", "true or false"),
+    ("+transient.stepp=1e-5", "transient.stepp", "did you mean transient.step?"),
+    ("+bearing.b2.kzz=1e6", "bearing.b2.kzz", "unknown key"),
+    ("+colour=red", "colour", "unknown key"),
 ]
+
+
+def test_stiffness_stage_needs_a_sweep_not_a_folder_of_runs(tmp_path):
+    """outputs/runs holds single runs (each with .hydra/): aggregating it as a sweep is refused."""
+    for name in ("2026-12-13_05-29-46", "2026-12-13_05-40-01"):
+        (tmp_path / name / ".hydra").mkdir(parents=True)
+    with pytest.raises(ConfigError, match="existing sweep directory"):
+        validate(compose_config(["stage=stiffness", f"sweep_dir={tmp_path}"]))
+    (tmp_path / "multirun.yaml").write_text("hydra: {}\n")
+    validate(compose_config(["stage=stiffness", f"sweep_dir={tmp_path}"]))
 
 
 @pytest.mark.parametrize("override,key,rule", BAD, ids=[b[0] for b in BAD])

@@ -19,7 +19,7 @@ from solvers.params import Rotor
 from solvers.system import LinearModel
 
 from .. import paper_values
-from ..build import RPM, Discretisation, blade_basis_for, discretisation_from, linear_model, rotor_from
+from ..build import RPM, Discretisation, blade_basis_for, discretisation_from, grid_rpm, linear_model, rotor_from
 from ..context import Job
 from ..io.recording import recording, send_series
 from ..shared import SharedStage
@@ -128,7 +128,7 @@ def mode_rows(model: LinearModel, speed: float, threshold: float, fmax: float,
     rows = []
     for i in np.flatnonzero(ms.frequency <= fmax):
         shaft = ms.shaft_share[i] >= threshold
-        rows.append({"speed_rpm": speed / RPM, "mode": len(rows) + 1, "frequency_hz": ms.frequency[i],
+        rows.append({"speed_rpm": float(grid_rpm(speed)), "mode": len(rows) + 1, "frequency_hz": ms.frequency[i],
                      "whirl": ms.whirl[i],
                      "family": ("forward" if ms.whirl[i] >= 0 else "backward") if shaft else "blade",
                      "shaft_share": ms.shaft_share[i], "nodal_diameter": int(nd[i]),
@@ -224,6 +224,16 @@ def system_modes(job: Job, model: LinearModel, operating: float) -> pd.DataFrame
     return df
 
 
+def unstable_branches(camp: pd.DataFrame) -> list[str]:
+    """'<family> <mode> from <rpm> rpm' for each Campbell branch with a negative log decrement."""
+    out = []
+    for (fam, mode), g in camp.groupby(["family", "mode"], sort=False):
+        bad = g[g.log_decrement < 0]
+        if len(bad):
+            out.append(f"{fam} {mode} from {bad.speed_rpm.min():.0f} rpm (least delta {bad.log_decrement.min():.3g})")
+    return out
+
+
 def campbell(job: Job, model: LinearModel) -> tuple[pd.DataFrame, pd.DataFrame]:
     cfg = job.cfg.modal
     top = float(cfg.campbell_max_rpm) * RPM
@@ -231,12 +241,22 @@ def campbell(job: Job, model: LinearModel) -> tuple[pd.DataFrame, pd.DataFrame]:
     share = float(cfg.min_shaft_share)
     sets = modal.mode_sets(model, speeds, share)
     c = modal.campbell(model, speeds, int(cfg.campbell_modes), share, sets=sets)
-    df = pd.DataFrame({"speed_rpm": c["speed"] / RPM, "family": c["family"], "mode": c["mode"],
+    df = pd.DataFrame({"speed_rpm": grid_rpm(c["speed"]), "family": c["family"], "mode": c["mode"],
                        "frequency_hz": c["frequency"], "log_decrement": c["log_decrement"], "whirl": c["whirl"]})
+    unstable = unstable_branches(df)
+    if unstable:
+        hint = (" The frozen blade angles (model.blade_angles=frozen, the paper's model) give a spurious negative "
+                "stiffness at speed; model.blade_angles=coleman is exact (docs/paper-notes.md, 'Blade angles')."
+                if job.cfg.model.blade_angles == "frozen" else "")
+        log.warning("modal: Campbell branches with negative log decrement: %s.%s", "; ".join(unstable), hint)
     job.table("campbell", df, units={"speed_rpm": "rpm", "family": "-", "mode": "-", "frequency_hz": "Hz",
                                      "log_decrement": "-", "whirl": "-"},
               description="Campbell diagram (Fig. 7): whirl frequencies of the first shaft-dominated forward and "
-                          "backward modes (shaft share >= modal.min_shaft_share).")
+                          "backward modes (shaft share >= modal.min_shaft_share) at rest, each followed as a branch "
+                          "by continuity of its signed whirl frequency and shaft mode shape; family and mode name "
+                          "the branch at rest, whirl (+1 forward, -1 backward) says how it whirls at each speed (a "
+                          "backward branch that passes through zero frequency turns forward).",
+              extra={"blade_angles": job.cfg.model.blade_angles, "unstable_branches": unstable})
     allrows = []
     for w, ms in zip(speeds, sets):
         allrows += mode_rows(model, w, share, float(cfg.campbell_max_hz), ms)
@@ -264,7 +284,7 @@ def unbalance(job: Job, model: LinearModel, rotor: Rotor) -> pd.DataFrame:
     uv = f @ model.station(station.position).T
     disk = f @ model.station(rotor.shaft.length).T
     df = pd.DataFrame({
-        "speed_rpm": speeds / RPM, "station": station.name, "z": station.position,
+        "speed_rpm": grid_rpm(speeds), "station": station.name, "z": station.position,
         "u_amplitude": np.abs(uv[:, 0]), "u_phase_deg": np.degrees(np.angle(uv[:, 0])) - np.degrees(ub.phase),
         "v_amplitude": np.abs(uv[:, 1]), "v_phase_deg": np.degrees(np.angle(uv[:, 1])) - np.degrees(ub.phase),
         "disk_u_amplitude": np.abs(disk[:, 0]), "disk_v_amplitude": np.abs(disk[:, 1]),

@@ -18,7 +18,7 @@ from solvers.blades import blade_forms, clamped_blade_stiffness
 from solvers.params import Rotor
 from solvers.system import LinearModel
 
-from ..build import RPM, Discretisation, blade_basis_for, discretisation_from, linear_model, rotor_from
+from ..build import RPM, Discretisation, blade_basis_for, discretisation_from, grid_rpm, linear_model, rotor_from
 from ..context import Job
 from ..io.recording import recording, send_series
 
@@ -69,7 +69,7 @@ def stability_map(job: Job, rotor: Rotor, disc: Discretisation) -> tuple[pd.Data
         dmin[iv] = tr.min_all
         for i, w in enumerate(speeds):
             for k in range(tr.frequency.shape[1]):
-                rows.append({"parameter": name, "value": value, "speed_rpm": w / RPM, "mode": k + 1,
+                rows.append({"parameter": name, "value": value, "speed_rpm": float(grid_rpm(w)), "mode": k + 1,
                              "frequency_hz": tr.frequency[i, k], "real_part": tr.eigenvalues[i, k].real,
                              "log_decrement": tr.log_decrement[i, k], "whirl": tr.whirl[i, k],
                              "family": "forward" if tr.whirl[i, k] >= 0 else "backward",
@@ -88,7 +88,7 @@ def stability_map(job: Job, rotor: Rotor, disc: Discretisation) -> tuple[pd.Data
                 return stability.min_log_decrement(model_for(rotor, disc, cfg, name, v), w)
 
             for root, kind in stability.boundaries(g, values, dmin[:, i], xtol=1e-8):
-                brows.append({"parameter": name, "value": root, "axis": "parameter", "speed_rpm": w / RPM,
+                brows.append({"parameter": name, "value": root, "axis": "parameter", "speed_rpm": float(grid_rpm(w)),
                               "parameter_value": root, "kind": kind})
     df = pd.DataFrame(rows)
     bdf = pd.DataFrame(brows, columns=["parameter", "value", "axis", "speed_rpm", "parameter_value", "kind"])
@@ -140,7 +140,7 @@ def parametric(job: Job, rotor: Rotor, disc: Discretisation) -> pd.DataFrame:
         check = set(np.linspace(1, speeds.size - 1, int(p.floquet_checks)).astype(int)) if p.floquet_checks else set()
         for i, w in enumerate(speeds):
             fl = stability.floquet_growth_rate(*system(w, amp)) if i in check and w > 0 else np.nan
-            rows.append({"kind": kind, "amplitude": amp, "speed_rpm": w / RPM,
+            rows.append({"kind": kind, "amplitude": amp, "speed_rpm": float(grid_rpm(w)),
                          "excitation_hz": (float(p.case_modes) if kind == "case_load" else float(p.order)) * w
                          / (2 * np.pi), "growth_rate_hb": growth[i], "growth_rate_floquet": fl,
                          "unstable": bool(growth[i] > 1e-9) if np.isfinite(growth[i]) else False})

@@ -17,6 +17,7 @@ from tqdm import tqdm
 
 from solvers import geometry, transient
 from solvers.blades import blade_forms, critical_tip_loads
+from solvers.params import Rotor
 
 from ..build import CM, RPM, Discretisation, blade_basis_for, bladed_rotor, discretisation_from, rotor_from
 from ..context import Job
@@ -302,26 +303,41 @@ def events_table(res, ts: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=list(EVENT_UNITS))
 
 
+def write_outputs(job: Job, res, rotor: Rotor, disc: Discretisation) -> dict:
+    """The stage's tables and recording for a result (complete, diverged, or the part a failed run
+    had computed); returns the summary row."""
+    ts, units = timeseries_table(res, rotor)
+    job.table("timeseries", ts, units, "Blade-loss transient: disk centre, speed, per-blade tip load and lateral "
+              "tip deflection, bearing loads, contact count and torques, every transient.decimate steps.")
+    job.table("events", events_table(res, ts), EVENT_UNITS,
+              "Events of the transient: contact start/end per blade, bearing failures, divergence, peaks.")
+    summary = summary_row(job.cfg, res, ts, rotor, disc)
+    job.table("summary", pd.DataFrame([summary]),
+              {**SUMMARY_UNITS, **{k: "N" for k in summary if k.startswith("peak_bearing_load")},
+               **{k: "m" for k in summary if k.startswith("peak_bearing_displacement")}},
+              "Summary of the transient (one row): peaks, first contact and the inputs of Figs. 13-15.")
+    record(job, res, ts, rotor, disc)
+    return summary
+
+
 def run(job: Job) -> None:
-    """The blade-loss transient stage."""
+    """The blade-loss transient stage. A run stopped by an exception (SIGTERM, a fault) still writes
+    the samples it had and a status 'failed' with the simulated time reached, then re-raises."""
     cfg = job.cfg
     t0 = time.perf_counter()
     status = {"status": "failed", "reason": "", "simulated_time": 0.0}
     try:
-        res, rotor, disc, _ = simulate(cfg, progress=True)
+        try:
+            res, rotor, disc, _ = simulate(cfg, progress=True)
+        except transient.TransientFailed as err:
+            part = err.result
+            status.update(reason=part.reason, simulated_time=round(float(part.time[-1]), 12), steps=int(part.steps))
+            if part.time.size > 1:
+                write_outputs(job, part, rotor_from(cfg), discretisation_from(cfg))
+            raise
         elapsed = time.perf_counter() - t0
-        ts, units = timeseries_table(res, rotor)
-        job.table("timeseries", ts, units, "Blade-loss transient: disk centre, speed, per-blade tip load and lateral "
-                  "tip deflection, bearing loads, contact count and torques, every transient.decimate steps.")
-        job.table("events", events_table(res, ts), EVENT_UNITS,
-                  "Events of the transient: contact start/end per blade, bearing failures, divergence, peaks.")
-        summary = summary_row(cfg, res, ts, rotor, disc)
-        job.table("summary", pd.DataFrame([summary]),
-                  {**SUMMARY_UNITS, **{k: "N" for k in summary if k.startswith("peak_bearing_load")},
-                   **{k: "m" for k in summary if k.startswith("peak_bearing_displacement")}},
-                  "Summary of the transient (one row): peaks, first contact and the inputs of Figs. 13-15.")
-        record(job, res, ts, rotor, disc)
-        status = {"status": res.status, "reason": res.reason, "simulated_time": float(res.time[-1]),
+        summary = write_outputs(job, res, rotor, disc)
+        status = {"status": res.status, "reason": res.reason, "simulated_time": round(float(res.time[-1]), 12),
                   "steps": int(res.steps), "wall_time": elapsed}
         log.info("transient: %s, %.3f s simulated in %.2f s, peak disk radial %.4f m, peak contact %.3f MN",
                  res.status, res.time[-1], elapsed, summary["peak_disk_radial"], summary["peak_contact_load"] / 1e6)
@@ -330,7 +346,7 @@ def run(job: Job) -> None:
                                   f"range of the linear blade with second-order shortening ({LINEAR_BLADE_LIMIT} L)"]
             log.warning(status["warnings"][0])
     except Exception as err:  # a failed job writes what it has and a status, then the sweep goes on
-        status["reason"] = f"{type(err).__name__}: {err}"
+        status["reason"] = status["reason"] or f"{type(err).__name__}: {err}"
         log.exception("transient failed")
         raise
     finally:
