@@ -7,6 +7,7 @@
 # %%
 import json
 import os
+import sys
 from glob import glob
 from pathlib import Path
 
@@ -17,6 +18,9 @@ import pyarrow.parquet as pq
 candidates = sorted(glob("outputs/sweeps/*/sweep_summary.parquet"))
 SWEEP_DIR = Path(os.environ.get("TIPRUB_SWEEP_DIR") or (Path(candidates[-1]).parent if candidates else "."))
 print("sweep:", SWEEP_DIR)
+if not (SWEEP_DIR / "sweep_summary.parquet").exists():
+    raise SystemExit(f"{SWEEP_DIR} holds no sweep_summary.parquet: set TIPRUB_SWEEP_DIR to a sweep directory"
+                     " (TIPRUB_RUN_DIR is for notebooks/transient_report.py)")
 
 # %%
 summary = pd.read_parquet(SWEEP_DIR / "sweep_summary.parquet")
@@ -57,3 +61,16 @@ for k, g in fig15.groupby("filler_stiffness"):
 ax[2].set(title="Fig. 15", xlabel="clearance / R", ylabel="peak load / unbalance force")
 ax[2].legend()
 fig.tight_layout()
+
+
+# %% [markdown]
+# Run as a plain script (`TIPRUB_SWEEP_DIR=... python notebooks/sweep_report.py`), the figures are also
+# saved as PNG files into `<sweep dir>/report/`.
+
+# %%
+if "ipykernel" not in sys.modules:
+    REPORT = SWEEP_DIR / "report"
+    REPORT.mkdir(exist_ok=True)
+    for number in plt.get_fignums():
+        plt.figure(number).savefig(REPORT / f"figure_{number}.png", dpi=110)
+    print("figures saved in", REPORT)

@@ -8,6 +8,7 @@
 # %%
 import json
 import os
+import sys
 from glob import glob
 from pathlib import Path
 
@@ -18,6 +19,9 @@ import pyarrow.parquet as pq
 candidates = sorted(glob("outputs/runs/*/timeseries.parquet")) + sorted(glob("outputs/sweeps/*/*/timeseries.parquet"))
 RUN_DIR = Path(os.environ.get("TIPRUB_RUN_DIR") or (Path(candidates[-1]).parent if candidates else "."))
 print("run:", RUN_DIR)
+if not (RUN_DIR / "timeseries.parquet").exists():
+    raise SystemExit(f"{RUN_DIR} holds no timeseries.parquet: set TIPRUB_RUN_DIR to a transient run directory"
+                     " (TIPRUB_SWEEP_DIR is for notebooks/sweep_report.py)")
 
 # %%
 ts = pd.read_parquet(RUN_DIR / "timeseries.parquet")
@@ -69,3 +73,16 @@ events.groupby("kind").size().to_frame("count")
 
 # %%
 events.head(20)
+
+
+# %% [markdown]
+# Run as a plain script (`TIPRUB_RUN_DIR=... python notebooks/transient_report.py`), the figures are also saved as
+# PNG files into `<run dir>/report/`.
+
+# %%
+if "ipykernel" not in sys.modules:
+    REPORT = RUN_DIR / "report"
+    REPORT.mkdir(exist_ok=True)
+    for number in plt.get_fignums():
+        plt.figure(number).savefig(REPORT / f"figure_{number}.png", dpi=110)
+    print("figures saved in", REPORT)

@@ -131,7 +131,8 @@ def figures(summary: pd.DataFrame) -> dict[str, pd.DataFrame]:
     beyond = stiff.peak_disk_radial - stiff.clearance
     stiff["effective_stiffness"] = np.where((beyond > 0) & (stiff.peak_contact_load > 0),
                                             stiff.peak_contact_load / beyond.where(beyond > 0, np.nan), np.nan)
-    out["fig14"] = stiff[["job", "job_status", "clearance_ratio", "clearance", "effective_stiffness"]] \
+    stiff["overshoot"] = beyond
+    out["fig14"] = stiff[["job", "job_status", "clearance_ratio", "clearance", "overshoot", "effective_stiffness"]] \
         .reset_index(drop=True)
     out["fig15"] = ok.sort_values(["filler_stiffness", "clearance_ratio"])[
         ["job", "job_status", "filler_stiffness", "clearance_ratio", "load_ratio", "peak_contact_load"]] \
@@ -173,6 +174,8 @@ def _plot(figs: dict[str, pd.DataFrame], path: Path) -> None:
         a2 = ax[0].twinx()
         a2.plot(f13.clearance_ratio, f13.movement_ratio, "s--", color="C1", label="disk movement / R")
         a2.set_ylabel("disk movement / R")
+        lines = ax[0].get_lines() + a2.get_lines()
+        ax[0].legend(lines, [ln.get_label() for ln in lines], loc="upper center", fontsize="small")
     ax[0].set(title="Fig. 13 (no filler)", xlabel="clearance / R", ylabel="peak contact load / unbalance force")
     if len(f14):
         ax[1].plot(f14.clearance_ratio, f14.effective_stiffness / 1e6, "o-")
@@ -259,12 +262,15 @@ def aggregate(sweep_dir: str | Path) -> dict[str, pd.DataFrame]:
     figs = figures(summary)
     fig_units = {"clearance_ratio": "-", "load_ratio": "-", "movement_ratio": "-", "clearance": "m",
                  "peak_contact_load": "N", "peak_disk_radial": "m", "effective_stiffness": "N/m",
-                 "filler_stiffness": "N/m", "stiffness_elastic": "N/m", "stiffness_with_air_gap": "N/m"}
+                 "filler_stiffness": "N/m", "stiffness_elastic": "N/m", "stiffness_with_air_gap": "N/m",
+                 "overshoot": "m"}
     norm = "forces / m_r Omega_0^2 (the unbalance force of the lost blade at the start); lengths / R"
     descriptions = {
         "fig13": "Fig. 13: peak radial contact load and peak disk-centre movement vs clearance / R (no filler); "
                  f"{norm}.",
-        "fig14": "Fig. 14: effective stiffness = peak contact load / (peak movement - clearance) (no filler).",
+        "fig14": "Fig. 14: effective stiffness = peak contact load / overshoot, overshoot = peak movement - "
+                 "clearance (no filler). A small overshoot (a graze at the largest clearances) makes the ratio "
+                 "ill-conditioned: read it with the overshoot column.",
         "fig15": f"Fig. 15: peak tip-rub load vs clearance / R for each filler stiffness K_rub; {norm}.",
         "effective_stiffness": "Effective blade-segment stiffness: peak contact load / (movement - clearance) "
                                "(elastic) and / movement (with the air-gap travel) (paper: 1749 and 190 MN/m at 5 cm).",

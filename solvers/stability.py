@@ -41,7 +41,9 @@ def with_full_rub(model: LinearModel, stiffness: float, friction: float, tip_pre
 @dataclass(frozen=True)
 class TrackedModes:
     """Branches followed along a speed sweep: eigenvalues (speeds, modes) [1/s], log decrement,
-    frequency [Hz], whirl and shaft share, in a fixed branch order."""
+    frequency [Hz], whirl and shaft share, in a fixed branch order; per speed, the least log decrement
+    of all modes (``min_all``), of the damped ones (``min_damped``, see ``least_damped``) and the
+    number of neutral modes."""
 
     speeds: np.ndarray
     eigenvalues: np.ndarray
@@ -50,6 +52,8 @@ class TrackedModes:
     whirl: np.ndarray
     shaft_share: np.ndarray
     min_all: np.ndarray
+    min_damped: np.ndarray
+    neutral: np.ndarray
 
 
 def _shaft_shapes(model: LinearModel, ms: modal.ModeSet, idx: np.ndarray) -> np.ndarray:
@@ -65,7 +69,7 @@ def track(model_at: Callable[[float], LinearModel], speeds: Sequence[float], cou
     speeds = np.asarray(speeds, dtype=float)
     out = {k: np.zeros((speeds.size, count), dtype=complex if k == "lam" else float)
            for k in ("lam", "delta", "freq", "whirl", "share")}
-    min_all = np.zeros(speeds.size)
+    min_all, min_damped, neutral = np.zeros(speeds.size), np.zeros(speeds.size), np.zeros(speeds.size, dtype=int)
     prev = None
     for i, w in enumerate(speeds):
         model = model_at(w)
@@ -86,15 +90,32 @@ def track(model_at: Callable[[float], LinearModel], speeds: Sequence[float], cou
         out["whirl"][i] = ms.whirl[pick]
         out["share"][i] = ms.shaft_share[pick]
         min_all[i] = ms.log_decrement.min()
+        min_damped[i], neutral[i] = least_damped(ms.log_decrement)
     return TrackedModes(speeds=speeds, eigenvalues=out["lam"], log_decrement=out["delta"], frequency=out["freq"],
-                        whirl=out["whirl"], shaft_share=out["share"], min_all=min_all)
+                        whirl=out["whirl"], shaft_share=out["share"], min_all=min_all, min_damped=min_damped,
+                        neutral=neutral)
 
 
-def min_log_decrement(model: LinearModel, speed: float, count: int | None = None) -> float:
-    """Smallest log decrement delta = -2 pi Re/|Im| over the (lowest ``count``) oscillatory modes (Eq. 44)."""
+#: |log decrement| below which a mode counts as neutral: an undamped mode (e.g. a blade mode that no
+#: damping reaches) computes to about 1e-11, and its sign is rounding noise
+NEUTRAL_LOG_DECREMENT = 1e-8
+
+
+def least_damped(log_decrement: np.ndarray) -> tuple[float, int]:
+    """(least log decrement over the modes that are not neutral, number of neutral modes); 0 when
+    every mode is neutral. Neutral modes are neither stable nor unstable, and left in the least
+    decrement they would hide the damped modes' margin (and give boundaries at rounding noise)."""
+    d = np.asarray(log_decrement)
+    damped = np.abs(d) > NEUTRAL_LOG_DECREMENT
+    return (float(d[damped].min()) if damped.any() else 0.0), int((~damped).sum())
+
+
+def min_log_decrement(model: LinearModel, speed: float, count: int | None = None, damped_only: bool = False) -> float:
+    """Smallest log decrement delta = -2 pi Re/|Im| over the (lowest ``count``) oscillatory modes (Eq. 44);
+    ``damped_only``: over the modes that are not neutral (``least_damped``)."""
     ms = modal.modes(model, speed)
     d = ms.log_decrement if count is None else ms.log_decrement[:count]
-    return float(d.min())
+    return least_damped(d)[0] if damped_only else float(d.min())
 
 
 def boundaries(fun: Callable[[float], float], grid: Sequence[float], values: Sequence[float] | None = None,

@@ -63,6 +63,7 @@ def test_aggregation_of_a_hand_built_sweep(sweep):
     np.testing.assert_allclose(f13.movement_ratio, [0.03 / R, 0.06 / R, 0.125 / R])
     f14 = pd.read_parquet(sweep / "fig14.parquet")
     np.testing.assert_allclose(f14.effective_stiffness, [20e6 / 0.01, 30e6 / 0.01, 4e6 / 0.005])
+    np.testing.assert_allclose(f14.overshoot, [0.01, 0.01, 0.005], atol=1e-15)
     f15 = pd.read_parquet(sweep / "fig15.parquet")
     assert sorted(set(f15.filler_stiffness)) == [0.0, 1e7]
     eff = pd.read_parquet(sweep / "effective_stiffness.parquet").set_index("job")

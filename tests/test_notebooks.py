@@ -32,12 +32,21 @@ def _run(notebook, env, monkeypatch):
 
 
 def test_transient_report_runs(sweep, monkeypatch):
-    job = sorted(p for p in sweep.iterdir() if p.is_dir())[0]
+    job = sorted(p for p in sweep.iterdir() if p.is_dir() and not p.name.startswith("."))[0]
     _run("transient_report.py", {"TIPRUB_RUN_DIR": job}, monkeypatch)
+    assert len(list((job / "report").glob("figure_*.png"))) >= 3, "run as a script, it saves its figures"
 
 
 def test_sweep_report_runs(sweep, monkeypatch):
     _run("sweep_report.py", {"TIPRUB_SWEEP_DIR": sweep}, monkeypatch)
+    assert list((sweep / "report").glob("figure_*.png"))
+
+
+def test_report_on_a_wrong_directory_says_which_variable(tmp_path, monkeypatch):
+    with pytest.raises(SystemExit, match="TIPRUB_SWEEP_DIR"):
+        _run("sweep_report.py", {"TIPRUB_SWEEP_DIR": tmp_path}, monkeypatch)
+    with pytest.raises(SystemExit, match="TIPRUB_RUN_DIR"):
+        _run("transient_report.py", {"TIPRUB_RUN_DIR": tmp_path}, monkeypatch)
 
 
 def test_notebooks_convert_with_jupytext():

@@ -196,3 +196,19 @@ def test_long_job_names_are_cut_with_a_hash():
     assert short_dirname(many.replace("key_39=39", "key_39=40")) != cut, "jobs differing at the end keep apart"
     assert short_dirname("clearance=2,rub=air_gap") == "clearance=2,rub=air_gap"
     assert "/" not in short_dirname("sweep_dir=outputs/sweeps/x")
+
+
+def test_neutral_blade_modes_do_not_hide_the_bearing_damping(tmp_path):
+    """Undamped blade modes are neutral (|delta| ~ 1e-11): the least log decrement over all modes is 0
+    whatever the bearing damping, so the map also gives it over the damped modes, which rises with it."""
+    run_job(compose_config(["stage=stability", "bearing=rolling_element", "stability.parameter=bearing_damping",
+                            "stability.parameter_values=[0.0,1e4,3e4]", "stability.speed_points=3",
+                            "stability.modes=4", "stability.parametric.speed_points=3",
+                            "stability.parametric.floquet_checks=1", "model.blade_modes=2"]), tmp_path)
+    m = pd.read_parquet(tmp_path / "stability_map.parquet").drop_duplicates(["value", "speed_rpm"])
+    assert (m.min_log_decrement.abs() < 1e-6).all()
+    assert (m[m.value > 0].neutral_modes > 0).all()
+    damped = m.pivot(index="speed_rpm", columns="value", values="min_log_decrement_damped")
+    assert (damped[0.0] == 0.0).all(), "no damping anywhere: every mode neutral"
+    assert (damped[3e4] > damped[1e4]).all() and (damped[1e4] > 0).all()
+    assert pd.read_parquet(tmp_path / "boundaries.parquet").empty, "stable everywhere: no boundary"

@@ -314,7 +314,7 @@ def fit(job: Job, rotor: Rotor, disc: Discretisation) -> tuple[Rotor, pd.DataFra
               extra={"targets_hz": list(res.targets_hz), "achieved_hz": list(res.achieved_hz),
                      "success": res.success, "message": res.message})
     log.info("bearing fit: %s -> %s Hz (targets %s)", {r["bearing"]: f"{r['stiffness_after']:.6g}" for r in rows},
-             np.round(res.achieved_hz, 4), list(res.targets_hz))
+             [round(float(f), 4) for f in res.achieved_hz], [float(f) for f in res.targets_hz])
     return rotor.with_bearings(res.bearings), df
 
 

@@ -61,22 +61,23 @@ def stability_map(job: Job, rotor: Rotor, disc: Discretisation) -> tuple[pd.Data
     speeds = np.linspace(float(s.speed_rpm_min), float(s.speed_rpm_max), int(s.speed_points)) * RPM
     values = [float(v) for v in s.parameter_values]
     rows, brows, tracks = [], [], {}
-    dmin = np.zeros((len(values), speeds.size))
+    dmin = np.zeros((len(values), speeds.size))  # least log decrement of the damped modes (boundaries, rrd)
     for iv, value in enumerate(values):
         model = model_for(rotor, disc, cfg, name, value)
         tr = stability.track(lambda w, model=model: model, speeds, int(s.modes), float(cfg.modal.min_shaft_share))
         tracks[value] = tr
-        dmin[iv] = tr.min_all
+        dmin[iv] = tr.min_damped
         for i, w in enumerate(speeds):
             for k in range(tr.frequency.shape[1]):
                 rows.append({"parameter": name, "value": value, "speed_rpm": float(grid_rpm(w)), "mode": k + 1,
                              "frequency_hz": tr.frequency[i, k], "real_part": tr.eigenvalues[i, k].real,
                              "log_decrement": tr.log_decrement[i, k], "whirl": tr.whirl[i, k],
                              "family": "forward" if tr.whirl[i, k] >= 0 else "backward",
-                             "shaft_share": tr.shaft_share[i, k], "min_log_decrement": dmin[iv, i]})
+                             "shaft_share": tr.shaft_share[i, k], "min_log_decrement": tr.min_all[i],
+                             "min_log_decrement_damped": dmin[iv, i], "neutral_modes": int(tr.neutral[i])})
 
         def f(w: float, model=model) -> float:
-            return stability.min_log_decrement(model, w)
+            return stability.min_log_decrement(model, w, damped_only=True)
 
         for root, kind in stability.boundaries(f, speeds, dmin[iv]):
             brows.append({"parameter": name, "value": value, "axis": "speed", "speed_rpm": root / RPM,
@@ -85,7 +86,7 @@ def stability_map(job: Job, rotor: Rotor, disc: Discretisation) -> tuple[pd.Data
     if len(values) > 1:
         for i, w in enumerate(speeds):
             def g(v: float, w=w) -> float:
-                return stability.min_log_decrement(model_for(rotor, disc, cfg, name, v), w)
+                return stability.min_log_decrement(model_for(rotor, disc, cfg, name, v), w, damped_only=True)
 
             for root, kind in stability.boundaries(g, values, dmin[:, i], xtol=1e-8):
                 brows.append({"parameter": name, "value": root, "axis": "parameter", "speed_rpm": float(grid_rpm(w)),
@@ -96,14 +97,19 @@ def stability_map(job: Job, rotor: Rotor, disc: Discretisation) -> tuple[pd.Data
     job.table("stability_map", df, units={"parameter": "-", "value": unit, "speed_rpm": "rpm", "mode": "-",
                                           "frequency_hz": "Hz", "real_part": "1/s", "log_decrement": "-",
                                           "whirl": "-", "family": "-", "shaft_share": "-",
-                                          "min_log_decrement": "-"},
+                                          "min_log_decrement": "-", "min_log_decrement_damped": "-",
+                                          "neutral_modes": "-"},
               description=f"Log decrement (Eq. 44) of the {int(s.modes)} lowest modes, tracked along speed by "
                           f"eigenvector matching, for each value of {name}; one row per grid point and mode; "
-                          "min_log_decrement is the least over all modes.",
+                          "min_log_decrement is the least over all modes; min_log_decrement_damped the least over "
+                          "the modes that are not neutral (|delta| > 1e-8; 0 if all are), which the boundaries and "
+                          "the recording's map use; neutral_modes counts the undamped ones (e.g. blade modes no "
+                          "damping reaches).",
               extra={"parameter": name})
     job.table("boundaries", bdf, units={"parameter": "-", "value": unit, "axis": "-", "speed_rpm": "rpm",
                                         "parameter_value": unit, "kind": "-"},
-              description="Stability boundaries (minimum log decrement = 0) located by Brent's method between "
+              description="Stability boundaries (least log decrement of the damped modes = 0) located by Brent's "
+                          "method between "
                           "grid points, along speed for each parameter value and along the parameter at each speed.")
     return df, bdf, {"speeds": speeds, "values": values, "dmin": dmin, "tracks": tracks}
 

@@ -310,7 +310,9 @@ def write_outputs(job: Job, res, rotor: Rotor, disc: Discretisation) -> dict:
     job.table("timeseries", ts, units, "Blade-loss transient: disk centre, speed, per-blade tip load and lateral "
               "tip deflection, bearing loads, contact count and torques, every transient.decimate steps.")
     job.table("events", events_table(res, ts), EVENT_UNITS,
-              "Events of the transient: contact start/end per blade, bearing failures, divergence, peaks.")
+              "Events of the transient: contact start/end per blade, bearing failures, divergence, peaks. index: "
+              "0-based blade (or bearing) index, -1 for the disk; name: the blade numbered from 1 (blade 1 = index "
+              "0), the bearing's name, or disk.")
     summary = summary_row(job.cfg, res, ts, rotor, disc)
     job.table("summary", pd.DataFrame([summary]),
               {**SUMMARY_UNITS, **{k: "N" for k in summary if k.startswith("peak_bearing_load")},
