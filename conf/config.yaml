@@ -32,6 +32,11 @@ modal:
   table2_mass_ratios: [0.0, 0.1, 0.25, 0.5, 0.75, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 15.0, 35.0]
   table3_mass_ratio: 15.0     # M_D / M_s of Table 3 [-]
   table3_inertia_ratios: [0.0, 0.025, 0.05, 0.5, 2.5, 5.0, 10.0, 25.0, 50.0]  # J_D / (rho A l^3)_s [-]
+  fig7_mass_ratio: 15.0       # Fig. 7, the spinning tip-disk cantilever: M_D / M_s [-]
+  fig7_polar_ratio: 50.0      # ... J_p / (rho A l^3)_s [-] ("disk/shaft polar inertia = 50", Table 3's normalisation)
+  fig7_inertia_ratio: 25.0    # ... J_D / (rho A l^3)_s [-] (not in the paper: a thin disk, J_D = J_p / 2)
+  fig7_max_speed: 3.0         # ... top of the spin axis s = Omega l^2 sqrt(rho A / EI) [-]
+  fig7_points: 31             # ... spins in the diagram
   convergence_mode_counts: [2, 4, 6, 8, 12, 16, 24]   # shaft mode counts for the convergence tables
   campbell_max_rpm: 3000.0    # top of the Campbell diagram [rpm]
   campbell_points: 61         # speeds in the Campbell diagram

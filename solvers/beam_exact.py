@@ -48,3 +48,32 @@ def cantilever_tip_body_xi(mass_ratio: float, inertia_ratio: float = 0.0, count:
         if lam > 200.0:
             raise RuntimeError("cantilever frequency search ran past lambda = 200")
     return np.array(roots) ** 2
+
+
+def spinning_tip_disk_xi(mass_ratio: float, inertia_ratio: float, polar_ratio: float, speed: float,
+                         whirl: str, count: int = 2, step: float = 2e-3) -> np.ndarray:
+    """Exact whirl frequency parameters xi = |omega| l^2 sqrt(rho A / EI) of the clamped-free
+    Euler-Bernoulli shaft with a spinning rigid tip disk (the reference of Fig. 7).
+
+    An isotropic shaft whirls in circles: in complex coordinates u + iv = y(x) e^{i omega t}, with
+    omega > 0 forward and < 0 backward. The disk's moment is then -(J_D omega^2 - J_p Omega omega) y',
+    i.e. the tip condition of ``tip_body_determinant`` with the effective inertia ratio
+    b_eff = b - b_p s / (+-xi), s = Omega l^2 sqrt(rho A / EI) the non-dimensional spin ``speed``,
+    b_p = J_p / (rho A l^3) ``polar_ratio``, + for ``whirl='forward'``, - for 'backward'."""
+    sign = {"forward": 1.0, "backward": -1.0}[whirl]
+
+    def det(lam: float) -> float:
+        return tip_body_determinant(lam, mass_ratio, inertia_ratio - sign * polar_ratio * speed / lam**2)
+
+    roots: list[float] = []
+    lam = 1e-4  # a backward branch falls towards zero frequency with spin: geometric steps at first
+    f0 = det(lam)
+    while len(roots) < count:
+        lam1 = min(lam * 1.02, lam + step)
+        f1 = det(lam1)
+        if f0 * f1 < 0.0:
+            roots.append(brentq(det, lam, lam1, xtol=1e-14, rtol=1e-14))
+        lam, f0 = lam1, f1
+        if lam > 200.0:
+            raise RuntimeError("spinning cantilever search ran past lambda = 200")
+    return np.array(roots) ** 2

@@ -117,3 +117,22 @@ def test_blockwise_eigenproblem_is_the_whole_one(rotor, angles, blocks):
         v = vec[:, i]
         residual = (lam[i] ** 2 * m + lam[i] * c + k) @ v
         assert np.linalg.norm(residual) <= 1e-8 * np.linalg.norm(k) * np.linalg.norm(v)
+
+
+def test_campbell_branches_keep_their_names_through_zero_frequency(rotor):
+    """Frozen blade angles on the damped default: the first backward branch (14.86 Hz at rest) falls
+    through zero frequency near 2520 rpm and comes out whirling forward. Followed by continuity it
+    stays 'backward 1' (no jump), 'forward 1' stays the 34 Hz mode, and the 47 Hz backward crossing
+    of 1X is reported for 'backward 2', where the frequency-sorted families had named it mode 1."""
+    model = _bladed(rotor).linear_model("frozen")
+    speeds = np.linspace(0.0, 3000 * np.pi / 30, 31)
+    sets = modal.mode_sets(model, speeds)
+    c = modal.campbell(model, speeds, 2, sets=sets)
+    bw1 = (c["family"] == "backward") & (c["mode"] == 1)
+    fw1 = (c["family"] == "forward") & (c["mode"] == 1)
+    signed = np.where(c["whirl"][bw1] >= 0, 1.0, -1.0) * c["frequency"][bw1]
+    assert signed[0] == pytest.approx(-14.86, rel=5e-3) and signed[-1] > 0, "backward at rest, forward at speed"
+    assert np.abs(np.diff(signed)).max() < 1.5, "continuous in signed frequency"
+    assert c["frequency"][fw1].min() == pytest.approx(14.86, rel=5e-3) and c["frequency"][fw1][-1] > 34.0
+    crossings = modal.critical_speeds(model, speeds[-1], "backward", 2, speeds=speeds, sets=sets)
+    assert [k for k, _ in crossings] == [1, 2] and crossings[1][1] * 30 / np.pi == pytest.approx(2826, rel=2e-3)

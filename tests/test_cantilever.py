@@ -71,3 +71,46 @@ def test_paper_table2_rows_are_shifted():
     assert paper_values.TABLE2[0.10][0] == pytest.approx(cantilever_tip_body_xi(0.0, 0.0, 1)[0], rel=1e-4)
     assert paper_values.TABLE2[0.25][0] == pytest.approx(cantilever_tip_body_xi(0.1, 0.0, 1)[0], rel=1e-4)
     assert paper_values.TABLE2[0.50][1] == pytest.approx(cantilever_tip_body_xi(0.25, 0.0, 2)[1], rel=1e-4)
+
+
+def _massless_shaft_whirl(a, b, bp, s, sign):
+    """Rigid disk (M = a rho A l, J_D = b rho A l^3, J_p = bp rho A l^3) on a massless cantilever:
+    circular whirl xi (sign +1 forward, -1 backward) from the tip stiffness (EI/l^3) [[12, -6], [-6, 4]]:
+    (12 - a xi^2)(4 - b xi^2 + sign bp s xi) - 36 = 0, a quartic in xi; positive roots ascending."""
+    poly = np.polymul([-a, 0.0, 12.0], [-b, sign * bp * s, 4.0])
+    poly[-1] -= 36.0
+    r = np.roots(poly)
+    return np.sort(r[(abs(r.imag) < 1e-9) & (r.real > 0)].real)
+
+
+@pytest.mark.parametrize("s", [0.0, 0.02, 0.1, 0.5])
+def test_spinning_exact_reference_tends_to_the_massless_shaft_closed_form(s):
+    """Fig. 7's reference: with a shaft 1e4 times lighter than the disk the exact frequency equation
+    must give the 4-DOF rigid-disk-on-massless-cantilever whirl, forward and backward."""
+    from solvers.beam_exact import spinning_tip_disk_xi
+
+    a, b, bp = 1e4, 1e4, 2e4
+    for sign, fam in ((1.0, "forward"), (-1.0, "backward")):
+        np.testing.assert_allclose(spinning_tip_disk_xi(a, b, bp, s, fam, 2), _massless_shaft_whirl(a, b, bp, s, sign),
+                                   rtol=2e-4)
+
+
+def test_fig7_model_against_the_exact_spinning_cantilever():
+    """The assembled gyroscopic model of the spinning tip-disk cantilever (Fig. 7 case) against the
+    exact frequency equation: the Legendre basis to 1e-8, the paper's basis within 7 % (it cannot carry
+    the tip moment), and the Campbell branches keep their names: the second forward branch follows the
+    disk's nutation, xi -> (J_p / J_D) s."""
+    from solvers.beam_exact import spinning_tip_disk_xi
+    from solvers.cantilever import tip_disk_campbell
+
+    a, b, bp = 15.0, 25.0, 50.0
+    spins = np.linspace(0.0, 3.0, 13)
+    for basis, modes, tol in (("legendre", 12, 1e-8), ("paper", 6, 0.07)):
+        c = tip_disk_campbell(SHAFT, a, b, bp, spins, basis=basis, modes=modes)
+        for fam in ("forward", "backward"):
+            for mode in (1, 2):
+                sel = (c["family"] == fam) & (c["mode"] == mode)
+                exact = [spinning_tip_disk_xi(a, b, bp, s, fam, 2)[mode - 1] for s in spins]
+                np.testing.assert_allclose(c["frequency"][sel], exact, rtol=tol, err_msg=f"{basis} {fam} {mode}")
+    fw2 = c["frequency"][(c["family"] == "forward") & (c["mode"] == 2)]
+    assert fw2[-1] == pytest.approx(bp / b * 3.0, rel=0.01)

@@ -14,7 +14,7 @@ from pipeline.__main__ import run_job
 from pipeline.io.tables import read_metadata, read_units
 from tests.conftest import ROOT, compose_config
 
-MODAL_TABLES = ("table2", "table3", "table4", "convergence", "system_modes", "campbell", "campbell_all",
+MODAL_TABLES = ("table2", "table3", "fig7", "table4", "convergence", "system_modes", "campbell", "campbell_all",
                 "critical_speeds", "unbalance_response")
 
 

@@ -18,7 +18,7 @@ from tests.conftest import compose_config
 FAST_MODAL = ["stage=modal", "modal.campbell_points=4", "modal.unbalance_points=21",
               "modal.convergence_mode_counts=[2,4]", "modal.table2_mass_ratios=[0.0,1.0]",
               "modal.table3_inertia_ratios=[0.0,0.5]", "modal.mode_shape_count=2"]
-TABLES = ("table2", "table3", "table4", "convergence", "system_modes", "campbell", "campbell_all",
+TABLES = ("table2", "table3", "fig7", "table4", "convergence", "system_modes", "campbell", "campbell_all",
           "critical_speeds", "unbalance_response")
 
 

@@ -1,5 +1,6 @@
-"""Modal-check stage: Tables 2-3, system modes, Campbell diagram (Fig. 7), unbalance response
-(Fig. 6) and mode shapes (Fig. 5), written as Parquet tables and one ``modal.rrd``."""
+"""Modal-check stage: Tables 2-4, Fig. 7 (the spinning tip-disk cantilever), system modes, the bladed
+rotor's Campbell diagram and critical speeds, unbalance response (Fig. 6) and mode shapes (Fig. 5),
+written as Parquet tables and one ``modal.rrd``."""
 
 from __future__ import annotations
 
@@ -11,9 +12,9 @@ import rerun as rr
 import rerun.blueprint as rrb
 
 from solvers import beam_reference, geometry, modal
-from solvers.beam_exact import cantilever_tip_body_xi
+from solvers.beam_exact import cantilever_tip_body_xi, spinning_tip_disk_xi
 from solvers.blades import blade_forms, clamped_blade_frequencies, critical_tip_loads, critical_tip_loads_tipload_basis
-from solvers.cantilever import tip_body_xi
+from solvers.cantilever import tip_body_xi, tip_disk_campbell
 from solvers.fit import fit_bearing_stiffness
 from solvers.params import Rotor
 from solvers.system import LinearModel
@@ -89,6 +90,43 @@ def table3(job: Job, rotor: Rotor, disc: Discretisation) -> pd.DataFrame:
                           "inertia_ratio * (rho A l^3)_s. The paper's basis has W''(l) = 0 for every function "
                           "and cannot carry the tip moment (slow convergence); the Legendre basis can.",
               extra={"mass_ratio": a, "shaft_modes": disc.shaft_modes})
+    return df
+
+
+FIG7_MODES = 2  # first and second flex modes, as the paper's Fig. 7
+
+
+def fig7(job: Job, rotor: Rotor, disc: Discretisation) -> pd.DataFrame:
+    """Fig. 7: forward and backward whirl of the first two flex modes of the cantilever shaft with a
+    spinning tip disk, against spin; the paper's basis next to the Legendre basis and the exact
+    frequency equation (beam_exact.spinning_tip_disk_xi)."""
+    cfg = job.cfg.modal
+    a, b, bp = float(cfg.fig7_mass_ratio), float(cfg.fig7_inertia_ratio), float(cfg.fig7_polar_ratio)
+    spins = np.linspace(0.0, float(cfg.fig7_max_speed), int(cfg.fig7_points))
+    models = {kind: tip_disk_campbell(rotor.shaft, a, b, bp, spins, basis=kind, modes=disc.shaft_modes,
+                                      count=FIG7_MODES) for kind in ("paper", "legendre")}
+    ref = models["paper"]
+    exact = {(fam, s): spinning_tip_disk_xi(a, b, bp, s, fam, FIG7_MODES) for fam in ("forward", "backward")
+             for s in spins}
+    rows = []
+    for i in range(ref["speed"].size):
+        fam, mode, s = str(ref["family"][i]), int(ref["mode"][i]), float(ref["speed"][i])
+        x = exact[(fam, s)][mode - 1]
+        row = {"spin": s, "family": fam, "mode": mode, "xi_exact": x}
+        for kind, c in models.items():
+            j = np.flatnonzero((c["speed"] == s) & (c["family"] == fam) & (c["mode"] == mode))[0]
+            row[f"xi_{kind}_basis"] = c["frequency"][j]
+            row[f"rel_error_{kind}_basis"] = c["frequency"][j] / x - 1.0
+            row[f"whirl_{kind}_basis"] = c["whirl"][j]
+        rows.append(row)
+    df = pd.DataFrame(rows)
+    job.table("fig7", df, units={c: "-" for c in df.columns},
+              description=f"Fig. 7: whirl frequency parameters xi = omega l^2 sqrt(rho A / EI) of the first two "
+                          f"flex modes of the clamped shaft with a spinning tip disk (M_D = {a:g} M_s, J_p = {bp:g} "
+                          f"(rho A l^3)_s, J_D = {b:g} (rho A l^3)_s) against the spin s = Omega l^2 sqrt(rho A / "
+                          "EI); forward and backward branches followed from rest; exact = the tip-body frequency "
+                          "equation with the disk's gyroscopic moment (J_D - J_p Omega / omega).",
+              extra={"mass_ratio": a, "inertia_ratio": b, "polar_ratio": bp, "shaft_modes": disc.shaft_modes})
     return df
 
 
@@ -251,7 +289,8 @@ def campbell(job: Job, model: LinearModel) -> tuple[pd.DataFrame, pd.DataFrame]:
         log.warning("modal: Campbell branches with negative log decrement: %s.%s", "; ".join(unstable), hint)
     job.table("campbell", df, units={"speed_rpm": "rpm", "family": "-", "mode": "-", "frequency_hz": "Hz",
                                      "log_decrement": "-", "whirl": "-"},
-              description="Campbell diagram (Fig. 7): whirl frequencies of the first shaft-dominated forward and "
+              description="Campbell diagram of the bladed rotor: whirl frequencies of the first shaft-dominated "
+                          "forward and "
                           "backward modes (shaft share >= modal.min_shaft_share) at rest, each followed as a branch "
                           "by continuity of its signed whirl frequency and shaft mode shape; family and mode name "
                           "the branch at rest, whirl (+1 forward, -1 backward) says how it whirls at each speed (a "
@@ -415,6 +454,7 @@ def run(job: Job) -> None:
         rotor, _ = fit(job, rotor, disc)
     table2(job, rotor, disc)
     table3(job, rotor, disc)
+    fig7(job, rotor, disc)
     table4(job, rotor, disc)
     convergence(job, rotor)
     model = linear_model(rotor, disc)
