@@ -42,16 +42,29 @@ def test_sweep_report_runs(sweep, monkeypatch):
     assert list((sweep / "report").glob("figure_*.png"))
 
 
+def test_modal_report_runs(tmp_path, monkeypatch):
+    from pipeline.__main__ import run_job
+    from tests.conftest import compose_config
+
+    job = tmp_path / "modal"
+    run_job(compose_config(["stage=modal", "modal.campbell_points=7", "modal.unbalance_points=41",
+                            "modal.convergence_mode_counts=[2,4]", "modal.fig7_points=7"]), job)
+    _run("modal_report.py", {"TIPRUB_RUN_DIR": job}, monkeypatch)
+    assert len(list((job / "report").glob("modal_figure_*.png"))) == 3
+
+
 def test_report_on_a_wrong_directory_says_which_variable(tmp_path, monkeypatch):
     with pytest.raises(SystemExit, match="TIPRUB_SWEEP_DIR"):
         _run("sweep_report.py", {"TIPRUB_SWEEP_DIR": tmp_path}, monkeypatch)
     with pytest.raises(SystemExit, match="TIPRUB_RUN_DIR"):
         _run("transient_report.py", {"TIPRUB_RUN_DIR": tmp_path}, monkeypatch)
+    with pytest.raises(SystemExit, match="TIPRUB_RUN_DIR"):
+        _run("modal_report.py", {"TIPRUB_RUN_DIR": tmp_path}, monkeypatch)
 
 
 def test_notebooks_convert_with_jupytext():
     jupytext = pytest.importorskip("jupytext")
-    for name in ("transient_report.py", "sweep_report.py"):
+    for name in ("transient_report.py", "sweep_report.py", "modal_report.py"):
         nb = jupytext.read(ROOT / "notebooks" / name)
         assert sum(c.cell_type == "code" for c in nb.cells) >= 3
     assert os.path.isdir(ROOT / "notebooks")
