@@ -15,6 +15,8 @@ import matplotlib.pyplot as plt
 import pandas as pd
 import pyarrow.parquet as pq
 
+plt.close("all")  # a fresh report: only this notebook's figures are saved below
+
 candidates = sorted(glob("outputs/sweeps/*/sweep_summary.parquet"))
 SWEEP_DIR = Path(os.environ.get("TIPRUB_SWEEP_DIR") or (Path(candidates[-1]).parent if candidates else "."))
 print("sweep:", SWEEP_DIR)

@@ -16,6 +16,8 @@ import matplotlib.pyplot as plt
 import pandas as pd
 import pyarrow.parquet as pq
 
+plt.close("all")  # a fresh report: only this notebook's figures are saved below
+
 candidates = sorted(glob("outputs/runs/*/timeseries.parquet")) + sorted(glob("outputs/sweeps/*/*/timeseries.parquet"))
 RUN_DIR = Path(os.environ.get("TIPRUB_RUN_DIR") or (Path(candidates[-1]).parent if candidates else "."))
 print("run:", RUN_DIR)
