@@ -7,23 +7,16 @@
 
 # %%
 import json
-import os
-import sys
-from glob import glob
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import pandas as pd
 import pyarrow.parquet as pq
 
+from pipeline.report import report_dir, save_figures
+
 plt.close("all")  # a fresh report: only this notebook's figures are saved below
 
-candidates = sorted(glob("outputs/runs/*/table2.parquet")) + sorted(glob("outputs/sweeps/*/*/table2.parquet"))
-RUN_DIR = Path(os.environ.get("TIPRUB_RUN_DIR") or (Path(candidates[-1]).parent if candidates else "."))
-print("run:", RUN_DIR)
-if not (RUN_DIR / "table2.parquet").exists():
-    raise SystemExit(f"{RUN_DIR} holds no table2.parquet: set TIPRUB_RUN_DIR to a run directory of the modal stage"
-                     " (TIPRUB_SWEEP_DIR is for notebooks/sweep_report.py)")
+RUN_DIR = report_dir("modal")
 
 
 def table(name):
@@ -115,9 +108,4 @@ fig.tight_layout()
 # saved as PNG files into `<run dir>/report/`.
 
 # %%
-if "ipykernel" not in sys.modules:
-    REPORT = RUN_DIR / "report"
-    REPORT.mkdir(exist_ok=True)
-    for number in plt.get_fignums():
-        plt.figure(number).savefig(REPORT / f"modal_figure_{number}.png", dpi=110)
-    print("figures saved in", REPORT)
+save_figures(RUN_DIR, "modal_figure")

@@ -6,23 +6,16 @@
 
 # %%
 import json
-import os
-import sys
-from glob import glob
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import pandas as pd
 import pyarrow.parquet as pq
 
+from pipeline.report import report_dir, save_figures
+
 plt.close("all")  # a fresh report: only this notebook's figures are saved below
 
-candidates = sorted(glob("outputs/sweeps/*/sweep_summary.parquet"))
-SWEEP_DIR = Path(os.environ.get("TIPRUB_SWEEP_DIR") or (Path(candidates[-1]).parent if candidates else "."))
-print("sweep:", SWEEP_DIR)
-if not (SWEEP_DIR / "sweep_summary.parquet").exists():
-    raise SystemExit(f"{SWEEP_DIR} holds no sweep_summary.parquet: set TIPRUB_SWEEP_DIR to a sweep directory"
-                     " (TIPRUB_RUN_DIR is for notebooks/transient_report.py)")
+SWEEP_DIR = report_dir("sweep")
 
 # %%
 summary = pd.read_parquet(SWEEP_DIR / "sweep_summary.parquet")
@@ -70,9 +63,4 @@ fig.tight_layout()
 # saved as PNG files into `<sweep dir>/report/`.
 
 # %%
-if "ipykernel" not in sys.modules:
-    REPORT = SWEEP_DIR / "report"
-    REPORT.mkdir(exist_ok=True)
-    for number in plt.get_fignums():
-        plt.figure(number).savefig(REPORT / f"figure_{number}.png", dpi=110)
-    print("figures saved in", REPORT)
+save_figures(SWEEP_DIR, "figure")
