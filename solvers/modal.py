@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg as sla
-from scipy.optimize import brentq
+from scipy.optimize import brentq, linear_sum_assignment
 
 from .system import LinearModel
 
@@ -235,8 +235,6 @@ def track_branches(model: LinearModel, sets: list[ModeSet], count: int) -> Branc
     """Follow the ``count`` lowest shaft-dominated forward and backward modes of ``sets[0]`` through
     the sweep ``sets`` (one ModeSet per speed, ascending), by a joint assignment (Hungarian) at each
     speed on the cost of ``_branch_cost``."""
-    from scipy.optimize import linear_sum_assignment
-
     family, mode, first = [], [], []
     for fam in ("forward", "backward"):
         for j, i in enumerate(whirl_family(sets[0], fam)[:count]):
@@ -278,17 +276,6 @@ def campbell(model: LinearModel, speeds: np.ndarray, count: int = 2, min_shaft_s
             rows["log_decrement"].append(ms.log_decrement[k])
             rows["whirl"].append(ms.whirl[k])
     return {k: np.array(v) for k, v in rows.items()}
-
-
-def _family_value(ms: ModeSet, family: str, mode: int) -> float:
-    idx = whirl_family(ms, family)
-    return float(ms.frequency[idx[mode - 1]]) if len(idx) >= mode else np.nan
-
-
-def family_frequency(model: LinearModel, speed: float, family: str, mode: int,
-                     min_shaft_share: float = 0.5) -> float:
-    """Frequency [Hz] of the ``mode``-th (1-based) shaft-dominated mode of a whirl family at speed [rad/s]."""
-    return _family_value(modes(model, speed, min_shaft_share=min_shaft_share), family, mode)
 
 
 def critical_speeds(model: LinearModel, max_speed: float, family: str = "forward", count: int = 2,
