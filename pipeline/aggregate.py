@@ -54,6 +54,8 @@ def _overrides(job: Path) -> dict[str, Any]:
 
 
 def _status(job: Path) -> dict[str, Any]:
+    """The job's status: status.json of its transient; without one, job.json says whether it failed,
+    was killed, or finished stages that have no transient (status 'done': nothing to aggregate)."""
     path = job / "status.json"
     if not path.exists():
         info = job / "job.json"
@@ -64,6 +66,8 @@ def _status(job: Path) -> dict[str, Any]:
                 state = {}
             if state.get("status") in ("running", "failed"):
                 return {"status": "failed", "reason": state.get("reason", "killed: job.json still says running")}
+            if state.get("status") == "done" and "transient" not in state.get("stages", []):
+                return {"status": "done", "reason": f"stages {', '.join(state.get('stages', []))}: no transient"}
         return {"status": "missing", "reason": "no status.json (job did not finish)"}
     try:
         return json.loads(path.read_text())
@@ -254,7 +258,7 @@ def aggregate(sweep_dir: str | Path) -> dict[str, pd.DataFrame]:
     sweep_dir = Path(sweep_dir)
     summary = collect(sweep_dir)
     meta = {**sweep_provenance(sweep_dir), "jobs": len(summary),
-            "failed_jobs": summary[~summary.job_status.isin(["ok"])].job.tolist() if not summary.empty else []}
+            "failed_jobs": summary[~summary.job_status.isin(["ok", "done"])].job.tolist() if not summary.empty else []}
     units = {**SUMMARY_UNITS, **{c: "N" for c in summary.columns if str(c).startswith("peak_bearing_load")}}
     write_table(summary, sweep_dir / "sweep_summary.parquet", units=_units_of(summary, units),
                 description="Every job of the sweep: overrides (override.*), status, and its summary row; failed "

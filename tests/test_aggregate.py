@@ -120,3 +120,16 @@ def test_submitit_local_launcher_runs_the_same_code_path(tmp_path):
     assert out.returncode == 0, out.stderr[-3000:]
     s = pd.read_parquet(d / "sweep_summary.parquet")
     assert len(s) == 2 and set(s.job_status) <= {"ok", "diverged"}
+
+
+def test_jobs_without_a_transient_are_done_not_missing(tmp_path):
+    """A modal- or stability-only sweep has no status.json: its finished jobs are 'done' (nothing to
+    aggregate, not a failure), a killed one is still 'failed'."""
+    root = tmp_path / "sweep"
+    done = _job(root, "0_clearance=1", ["clearance=1"])
+    (done / "job.json").write_text(json.dumps({"status": "done", "stages": ["modal"], "files": []}))
+    killed = _job(root, "1_clearance=2", ["clearance=2"])
+    (killed / "job.json").write_text(json.dumps({"status": "running", "stages": ["stability"], "files": []}))
+    s = aggregate(root)["sweep_summary"]
+    assert list(s.job_status) == ["done", "failed"]
+    assert json.loads(read_metadata(root / "sweep_summary.parquet")["failed_jobs"]) == ["1_clearance=2"]
