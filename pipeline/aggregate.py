@@ -154,6 +154,8 @@ def figures(summary: pd.DataFrame) -> dict[str, pd.DataFrame]:
 def stiffness_peak(fig14: pd.DataFrame) -> float:
     """Clearance ratio of the interior maximum of the effective stiffness, by a parabola through the
     largest grid value and its neighbours; NaN without an interior maximum."""
+    if "effective_stiffness" not in fig14:  # no transient jobs to aggregate
+        return float("nan")
     d = fig14.dropna(subset=["effective_stiffness"]).sort_values("clearance_ratio")
     if len(d) < 3:
         return float("nan")
