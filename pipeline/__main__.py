@@ -84,7 +84,8 @@ def run_job(cfg: DictConfig, out_dir, shared_dir=None) -> Job:
             stage_runner(name)(job)
             log.info("stage %s: done in %.2f s", name, time.perf_counter() - t0)
     except BaseException as err:
-        state.update(status="failed", reason=f"{type(err).__name__}: {err}")
+        state.update(status="failed", reason=f"{type(err).__name__}: {err}",
+                     files=sorted({p.name for p in job.written}))  # e.g. a stopped transient's partial tables
         write_text(out_dir / "job.json", json.dumps(state, indent=2))
         raise
     state.update(status="done", files=sorted({p.name for p in job.written}))

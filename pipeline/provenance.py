@@ -54,6 +54,18 @@ def git_commit() -> str:
         return ""
 
 
+@lru_cache(maxsize=1)
+def source_hash() -> str:
+    """SHA-256 of tiprub's own source (every .py file of solvers/ and pipeline/, by relative path):
+    changes with any edit, committed or not."""
+    root = Path(__file__).resolve().parents[1]
+    h = hashlib.sha256()
+    for path in sorted(p for pkg in ("solvers", "pipeline") for p in (root / pkg).rglob("*.py")):
+        h.update(str(path.relative_to(root)).encode())
+        h.update(path.read_bytes())
+    return h.hexdigest()
+
+
 def provenance(cfg: DictConfig) -> dict[str, Any]:
     """Metadata for a table or recording of this job."""
     return {

@@ -16,14 +16,15 @@ REPORTS = {
 
 
 def report_dir(kind: str) -> Path:
-    """The directory a report reads: ``$TIPRUB_RUN_DIR`` / ``$TIPRUB_SWEEP_DIR``, else the newest run or
-    sweep under outputs/ that holds the report's marker file; SystemExit naming the variable if the
+    """The directory a report reads: ``$TIPRUB_RUN_DIR`` / ``$TIPRUB_SWEEP_DIR``, else the run or sweep
+    under outputs/ whose marker file was written last; SystemExit naming the variable if the
     directory does not hold it."""
     env, marker, what = REPORTS[kind]
     patterns = [f"outputs/sweeps/*/{marker}"] if kind == "sweep" else [f"outputs/runs/*/{marker}",
                                                                       f"outputs/sweeps/*/*/{marker}"]
-    candidates = [p for pattern in patterns for p in sorted(glob(pattern))]
-    path = Path(os.environ.get(env) or (Path(candidates[-1]).parent if candidates else "."))
+    candidates = [p for pattern in patterns for p in glob(pattern)]
+    newest = max(candidates, key=os.path.getmtime) if candidates else None
+    path = Path(os.environ.get(env) or (Path(newest).parent if newest else "."))
     print(f"{kind} report of", path)
     if not (path / marker).exists():
         others = sorted({e for k, (e, _, _) in REPORTS.items() if e != env})

@@ -26,18 +26,19 @@ from omegaconf import DictConfig, OmegaConf
 from .context import Job
 from .io.atomic import umask
 from .io.tables import read_metadata, read_units
-from .provenance import _version, git_commit
+from .provenance import _version, source_hash
 
 MANIFEST = "manifest.json"
 
 
 def section_key(cfg: DictConfig, sections: tuple[str, ...]) -> str:
     """SHA-256 of the resolved config sections ``sections`` (sorted keys) and of the code (package
-    version, git commit): the cache key of a stage whose results depend on those sections only. The
-    code is in the key so that a sweep resumed after an update does not take tables of older code."""
+    version and the hash of the source files): the cache key of a stage whose results depend on those
+    sections only. The code is in the key so that a sweep resumed or rerun after an edit, committed
+    or not, does not take tables of older code."""
     data = {s: OmegaConf.to_container(cfg[s], resolve=True) if isinstance(cfg[s], DictConfig) else cfg[s]
             for s in sections}
-    data["code"] = [_version("tiprub"), git_commit()]
+    data["code"] = [_version("tiprub"), source_hash()]
     return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()
 
 

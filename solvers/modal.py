@@ -203,21 +203,33 @@ def _shaft_magnitudes(model: LinearModel, shapes: np.ndarray) -> np.ndarray:
     return a / np.maximum(np.linalg.norm(a, axis=0), 1e-300)
 
 
-def _branch_cost(model: LinearModel, ms: ModeSet, predicted: np.ndarray, shapes: np.ndarray) -> np.ndarray:
+#: |whirl| from which a mode's whirl direction counts as decided (straight-line modes of anisotropic
+#: bearings at rest have whirl 0: forward or backward is decided only once they spin)
+DECISIVE_WHIRL = 0.5
+
+
+def _branch_cost(model: LinearModel, ms: ModeSet, predicted: np.ndarray, decided: np.ndarray,
+                 shapes: np.ndarray) -> np.ndarray:
     """Cost [branches, modes] of continuing branches with predicted signed frequencies [Hz] and shaft
-    magnitudes ``shapes`` by the modes of ``ms``: relative frequency miss (floor 1 Hz) + 1 - MAC."""
+    magnitudes ``shapes`` by the modes of ``ms``: relative frequency miss (floor 1 Hz) + 1 - MAC. The
+    miss compares signed frequencies where both the branch (``decided``) and the mode whirl decidedly,
+    magnitudes otherwise."""
     s = signed_frequency(ms)
-    miss = np.abs(s[None, :] - predicted[:, None]) / np.maximum(np.abs(predicted[:, None]), 1.0)
+    p = predicted[:, None]
+    sure = decided[:, None] & (np.abs(ms.whirl)[None, :] >= DECISIVE_WHIRL)
+    miss = np.where(sure, np.abs(s[None, :] - p), np.abs(np.abs(s)[None, :] - np.abs(p)))
     mac = (shapes.T @ _shaft_magnitudes(model, ms.shapes)) ** 2
-    return miss + (1.0 - mac)
+    return miss / np.maximum(np.abs(p), 1.0) + (1.0 - mac)
 
 
 @dataclass(frozen=True)
 class Branches:
-    """Mode branches of a speed sweep: the first shaft-dominated forward and backward modes at the
-    first speed, each followed by continuity (signed whirl frequency extrapolated linearly, and the
-    shaft mode shape), so that a branch keeps its name where modes cross, veer or pass through zero
-    frequency. ``index[i, b]`` is branch b's mode in the i-th ModeSet."""
+    """Mode branches of a speed sweep: the lowest shaft-dominated modes at the first speed, each
+    followed by continuity (signed whirl frequency extrapolated linearly, and the shaft mode shape),
+    so that a branch keeps its name where modes cross, veer or pass through zero frequency. A branch
+    is named forward or backward by its whirl at the first speed where that is decided, and numbered
+    within its family by its frequency at the first speed. ``index[i, b]`` is branch b's mode in the
+    i-th ModeSet."""
 
     family: tuple[str, ...]
     mode: tuple[int, ...]
@@ -232,27 +244,40 @@ class Branches:
 
 
 def track_branches(model: LinearModel, sets: list[ModeSet], count: int) -> Branches:
-    """Follow the ``count`` lowest shaft-dominated forward and backward modes of ``sets[0]`` through
-    the sweep ``sets`` (one ModeSet per speed, ascending), by a joint assignment (Hungarian) at each
-    speed on the cost of ``_branch_cost``."""
-    family, mode, first = [], [], []
-    for fam in ("forward", "backward"):
-        for j, i in enumerate(whirl_family(sets[0], fam)[:count]):
-            family.append(fam)
-            mode.append(j + 1)
-            first.append(i)
-    index = np.zeros((len(sets), len(first)), dtype=int)
+    """Follow the lowest shaft-dominated modes of ``sets[0]`` through the sweep ``sets`` (one ModeSet
+    per speed, ascending) by a joint assignment (Hungarian) at each speed on the cost of
+    ``_branch_cost``, and keep the first ``count`` branches of each whirl family."""
+    first = np.flatnonzero(sets[0].shaft_share >= sets[0].min_shaft_share)[: 2 * count + 2]
+    nb = first.size
+    index = np.zeros((len(sets), nb), dtype=int)
     index[0] = first
     history = [signed_frequency(sets[0])[first]]
+    decided = [np.abs(sets[0].whirl[first]) >= DECISIVE_WHIRL]
     shapes = _shaft_magnitudes(model, sets[0].shapes[:, first])
     for i in range(1, len(sets)):
         ms = sets[i]
-        predicted = 2.0 * history[-1] - history[-2] if len(history) > 1 else history[-1]
-        rows, cols = linear_sum_assignment(_branch_cost(model, ms, predicted, shapes))
+        steady = decided[-1] & (decided[-2] if len(decided) > 1 else False)
+        predicted = np.where(steady, 2.0 * history[-1] - history[-2] if len(history) > 1 else history[-1],
+                             history[-1])
+        rows, cols = linear_sum_assignment(_branch_cost(model, ms, predicted, decided[-1], shapes))
         index[i, rows] = cols
         history.append(signed_frequency(ms)[index[i]])
+        decided.append(np.abs(ms.whirl[index[i]]) >= DECISIVE_WHIRL)
         shapes = _shaft_magnitudes(model, ms.shapes[:, index[i]])
-    return Branches(family=tuple(family), mode=tuple(mode), index=index)
+    whirl = np.array([ms.whirl[index[i]] for i, ms in enumerate(sets)])  # (speeds, branches)
+    names = []
+    for b in range(nb):
+        sure = np.flatnonzero(np.abs(whirl[:, b]) >= DECISIVE_WHIRL)
+        w = whirl[sure[0], b] if sure.size else whirl[:, b].mean()
+        names.append("forward" if w >= 0.0 else "backward")
+    family, mode, keep = [], [], []
+    for fam in ("forward", "backward"):
+        members = [b for b in range(nb) if names[b] == fam][:count]  # ascending frequency at sets[0]
+        for j, b in enumerate(members):
+            family.append(fam)
+            mode.append(j + 1)
+            keep.append(b)
+    return Branches(family=tuple(family), mode=tuple(mode), index=index[:, keep])
 
 
 def campbell(model: LinearModel, speeds: np.ndarray, count: int = 2, min_shaft_share: float = 0.5,
@@ -283,8 +308,8 @@ def critical_speeds(model: LinearModel, max_speed: float, family: str = "forward
                     speeds: np.ndarray | None = None, sets: list[ModeSet] | None = None) -> list[tuple[int, float]]:
     """Speeds [rad/s] where branch ``mode`` of a whirl family (``track_branches``) crosses the
     ``order`` x spin line, bracketed on a speed grid (or the given ``speeds`` with their ``sets``)
-    and located by Brent's method, the branch followed from the bracket's lower end; list of
-    (mode, speed)."""
+    and located by Brent's method, the branch followed inside a bracket by interpolating its frequency
+    between the bracket's ends; list of (mode, speed)."""
     if speeds is None:
         speeds = np.linspace(0.0, max_speed, grid)
         sets = None
@@ -293,22 +318,29 @@ def critical_speeds(model: LinearModel, max_speed: float, family: str = "forward
     br = track_branches(model, sets, count)
     out = []
     for mode in range(1, count + 1):
-        b = br.select(family, mode)
-        if b is None:
+        col = br.select(family, mode)
+        if col is None:
             continue
-        idx = br.index[:, b]
+        idx = br.index[:, col]
         vals = np.array([TWO_PI * ms.frequency[k] - order * w for w, ms, k in zip(speeds, sets, idx)])
         for i in np.flatnonzero(vals[:-1] * vals[1:] < 0):
-            ms_a, k_a = sets[i], idx[i]
-            predicted = signed_frequency(ms_a)[[k_a]]
-            shape = _shaft_magnitudes(model, ms_a.shapes[:, [k_a]])
+            lo, hi = speeds[i], speeds[i + 1]
+            ends = [(sets[j], idx[j]) for j in (i, i + 1)]
+            f_ends = [abs(signed_frequency(m)[k]) for m, k in ends]
+            shapes = [_shaft_magnitudes(model, m.shapes[:, [k]]) for m, k in ends]
 
-            def g(w: float, predicted=predicted, shape=shape) -> float:
+            def g(w: float, lo=lo, hi=hi, f_ends=f_ends, shapes=shapes) -> float:
+                """The branch at w: nearest (magnitude, shape) to its values interpolated between the ends."""
+                t = (w - lo) / (hi - lo)
                 ms = modes(model, w, min_shaft_share=min_shaft_share)
-                k = int(np.argmin(_branch_cost(model, ms, predicted, shape)[0]))
-                return TWO_PI * ms.frequency[k] - order * w
+                predicted = np.array([(1.0 - t) * f_ends[0] + t * f_ends[1]])
+                cost = _branch_cost(model, ms, predicted, np.array([False]), shapes[0 if t < 0.5 else 1])
+                return TWO_PI * ms.frequency[int(np.argmin(cost[0]))] - order * w
 
-            root = brentq(g, speeds[i], speeds[i + 1], xtol=1e-6, rtol=1e-9)
+            ga, gb = g(lo), g(hi)
+            if ga * gb >= 0.0:  # the branch cannot be followed inside this bracket (grid too coarse)
+                continue
+            root = brentq(g, lo, hi, xtol=1e-6, rtol=1e-9)
             # a branch that jumps between grid points (a mode lost to a veering) is no crossing
             if abs(g(root)) <= 1e-6 * max(root, 1.0):
                 out.append((mode, root))

@@ -136,3 +136,24 @@ def test_campbell_branches_keep_their_names_through_zero_frequency(rotor):
     assert c["frequency"][fw1].min() == pytest.approx(14.86, rel=5e-3) and c["frequency"][fw1][-1] > 34.0
     crossings = modal.critical_speeds(model, speeds[-1], "backward", 2, speeds=speeds, sets=sets)
     assert [k for k, _ in crossings] == [1, 2] and crossings[1][1] * 30 / np.pi == pytest.approx(2826, rel=2e-3)
+
+
+def test_campbell_of_straight_line_modes_on_anisotropic_bearings(rotor):
+    """Without cross-coupling, anisotropic bearings give straight-line modes at rest (whirl 0): the
+    branches are named by the whirl they take once spinning, and a 4-point grid gives the fine grid's
+    critical speeds (the branch is followed inside each bracket)."""
+    brs = tuple(replace(b, stiffness=np.diag([4.5e7, b.stiffness[1, 1]])) if b.name == "b2" else
+                replace(b, stiffness=np.diag([9e6, b.stiffness[1, 1]])) if b.name == "b3" else b
+                for b in rotor.bearings)
+    model = assemble_shaft_disk(rotor.with_bearings(brs), ShaftBasis("paper", rotor.shaft.length, 6))
+    top = 3000 * np.pi / 30
+    fine = np.linspace(0.0, top, 61)
+    sets = modal.mode_sets(model, fine)
+    c = modal.campbell(model, fine, 2, sets=sets)
+    spinning = c["speed"] > 0.3 * top
+    assert (np.sign(c["whirl"][spinning]) == np.where(c["family"][spinning] == "forward", 1, -1)).all()
+    for fam in ("forward", "backward"):
+        ref = modal.critical_speeds(model, top, fam, 2, speeds=fine, sets=sets)
+        coarse = modal.critical_speeds(model, top, fam, 2, grid=4)
+        assert ref, fam
+        np.testing.assert_allclose([w for _, w in coarse], [w for _, w in ref], rtol=1e-6)

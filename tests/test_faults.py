@@ -33,6 +33,7 @@ def test_sweep_survives_sigterm_and_divergence_and_resumes_only_the_failed_job(t
     failed = json.loads((jobs[1] / "status.json").read_text())
     assert 0.0 < failed["simulated_time"] < 0.04, "the terminated job records how far it got"
     assert pd.read_parquet(jobs[1] / "timeseries.parquet").time.iloc[-1] == pytest.approx(failed["simulated_time"])
+    assert "timeseries.parquet" in json.loads((jobs[1] / "job.json").read_text())["files"]
     stamps = {p.name: (p / "summary.parquet").stat().st_mtime_ns for p in jobs
               if json.loads((p / "status.json").read_text())["status"] != "failed"}
     out = _pipeline(grid + ["resume=true"])

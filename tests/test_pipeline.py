@@ -212,3 +212,12 @@ def test_neutral_blade_modes_do_not_hide_the_bearing_damping(tmp_path):
     assert (damped[0.0] == 0.0).all(), "no damping anywhere: every mode neutral"
     assert (damped[3e4] > damped[1e4]).all() and (damped[1e4] > 0).all()
     assert pd.read_parquet(tmp_path / "boundaries.parquet").empty, "stable everywhere: no boundary"
+
+
+def test_rounding_noise_is_not_reported_as_an_unstable_branch():
+    from pipeline.stages.modal import unstable_branches
+
+    camp = pd.DataFrame({"family": ["forward"] * 3 + ["backward"] * 3, "mode": [1] * 6,
+                         "speed_rpm": [0.0, 1000.0, 2000.0] * 2,
+                         "log_decrement": [-2e-14, 1e-13, -3e-12, 0.1, -0.05, -0.06]})
+    assert unstable_branches(camp) == ["backward 1 from 1000 rpm (least delta -0.06)"]

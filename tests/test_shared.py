@@ -85,3 +85,13 @@ def test_an_incomplete_entry_is_not_used(sweep, tmp_path):
     run_job(compose_config(FAST_MODAL + ["clearance=4"]), tmp_path / "0_job", tmp_path / ".shared")
     assert "shared_from" not in read_metadata(tmp_path / "0_job" / "campbell.parquet")
     assert json.loads((broken / MANIFEST).read_text())["files"], "the broken entry is left as it was"
+
+
+def test_an_entry_of_other_code_is_not_used(sweep, tmp_path, monkeypatch):
+    """The key holds the source hash: after an edit (committed or not) a rerun computes anew."""
+    root, _ = sweep
+    (entry,) = list((root / ".shared").iterdir())
+    shutil.copytree(entry, tmp_path / ".shared" / entry.name)
+    monkeypatch.setattr("pipeline.shared.source_hash", lambda: "edited")
+    run_job(compose_config(FAST_MODAL + ["clearance=4"]), tmp_path / "0_job", tmp_path / ".shared")
+    assert "shared_from" not in read_metadata(tmp_path / "0_job" / "campbell.parquet")

@@ -15,7 +15,14 @@ TMP_PREFIX = ".tmp-"
 
 
 def umask() -> int:
-    """The process umask (read without changing it)."""
+    """The process umask: read from /proc on Linux; elsewhere set and restored, which leaves a brief
+    window in which files that other threads create get no mask."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("Umask:"):
+                return int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
     mask = os.umask(0)
     os.umask(mask)
     return mask

@@ -17,6 +17,7 @@ from solvers.blades import blade_forms, clamped_blade_frequencies, critical_tip_
 from solvers.cantilever import tip_body_xi, tip_disk_campbell
 from solvers.fit import fit_bearing_stiffness
 from solvers.params import Rotor
+from solvers.stability import NEUTRAL_LOG_DECREMENT
 from solvers.system import LinearModel
 
 from .. import paper_values
@@ -263,10 +264,11 @@ def system_modes(job: Job, model: LinearModel, operating: float) -> pd.DataFrame
 
 
 def unstable_branches(camp: pd.DataFrame) -> list[str]:
-    """'<family> <mode> from <rpm> rpm' for each Campbell branch with a negative log decrement."""
+    """'<family> <mode> from <rpm> rpm' for each Campbell branch with a negative log decrement (below
+    -NEUTRAL_LOG_DECREMENT: an undamped mode's rounding noise is not an instability)."""
     out = []
     for (fam, mode), g in camp.groupby(["family", "mode"], sort=False):
-        bad = g[g.log_decrement < 0]
+        bad = g[g.log_decrement < -NEUTRAL_LOG_DECREMENT]
         if len(bad):
             out.append(f"{fam} {mode} from {bad.speed_rpm.min():.0f} rpm (least delta {bad.log_decrement.min():.3g})")
     return out
