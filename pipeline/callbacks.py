@@ -26,7 +26,12 @@ class AggregateSweep(Callback):
         sweep = Path(config.hydra.sweep.dir)
         if not sweep.is_dir():
             return
-        summary = aggregate(sweep)["sweep_summary"]
+        try:
+            summary = aggregate(sweep)["sweep_summary"]
+        except Exception:  # Hydra would turn it into a warning and exit 0
+            log.exception("aggregation of %s failed (rerun: python -m pipeline stage=stiffness sweep_dir=%s)",
+                          sweep, sweep)
+            sys.exit(1)
         if summary.empty:
             return
         bad = summary[summary.job_status.isin(["failed", "missing"])]
