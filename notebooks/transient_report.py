@@ -9,8 +9,10 @@
 import json
 
 import matplotlib.pyplot as plt
+import numpy as np
 import pandas as pd
 import pyarrow.parquet as pq
+from scipy.signal import spectrogram
 
 from pipeline.report import report_dir, save_figures
 
@@ -61,6 +63,27 @@ for c in [c for c in ts.columns if c.startswith("bearing_load_")]:
     ax[1].plot(ts.time, ts[c] / 1e6, label=c.removeprefix("bearing_load_"))
 ax[1].set(xlabel="time [s]", ylabel="bearing load [MN]")
 ax[1].legend()
+fig.tight_layout()
+
+# %% [markdown]
+# Full spectrum of the disk-centre whirl during the run: the spectrogram of z = u + iv separates
+# forward whirl (positive frequencies) from backward whirl (negative), with the 1X line of the
+# falling speed. A hard rub shows as backward whirl and harmonics; a free run-down as 1X forward.
+
+# %%
+z = (ts.disk_u + 1j * ts.disk_v).to_numpy()
+fs = 1.0 / float(ts.time.iloc[1] - ts.time.iloc[0])
+nper = min(1024, max(16, len(z) // 4))
+f, t_mid, sxx = spectrogram(z, fs=fs, nperseg=nper, noverlap=7 * nper // 8, return_onesided=False, mode="magnitude")
+order = np.argsort(f)
+level = 20 * np.log10(sxx[order] + 1e-12)
+fig, ax = plt.subplots(figsize=(9, 4.5))
+mesh = ax.pcolormesh(t_mid, f[order], level, shading="auto", cmap="viridis", vmin=level.max() - 60)
+ax.plot(ts.time, ts.speed_rpm / 60.0, "w--", lw=0.8, label="+1X (forward)")
+ax.plot(ts.time, -ts.speed_rpm / 60.0, "w:", lw=0.8, label="-1X (backward)")
+ax.set(xlabel="time [s]", ylabel="whirl frequency [Hz]", ylim=(-150, 150), title="full spectrum of u + iv")
+ax.legend(loc="upper right", fontsize="small")
+fig.colorbar(mesh, ax=ax, label="dB re 1 m")
 fig.tight_layout()
 
 # %%

@@ -34,7 +34,7 @@ def _run(notebook, env, monkeypatch):
 def test_transient_report_runs(sweep, monkeypatch):
     job = sorted(p for p in sweep.iterdir() if p.is_dir() and not p.name.startswith("."))[0]
     _run("transient_report.py", {"TIPRUB_RUN_DIR": job}, monkeypatch)
-    assert len(list((job / "report").glob("figure_*.png"))) == 3, "run as a script, it saves its figures"
+    assert len(list((job / "report").glob("figure_*.png"))) == 4, "run as a script, it saves its figures"
 
 
 def test_sweep_report_runs(sweep, monkeypatch):
