@@ -295,7 +295,7 @@ def validate(cfg: DictConfig) -> None:
         sd = _get(cfg, "sweep_dir")
         _check(isinstance(sd, str) and is_sweep(Path(sd)),
                f"sweep_dir = {sd!r}: must be an existing sweep directory for stage=stiffness (one with "
-               "multirun.yaml or job directories holding .hydra/)")
+               "multirun.yaml, or numbered job directories <num>_... holding .hydra/)")
 
     r = cfg.rotor
     _check(r.shaft.inner_radius < r.shaft.outer_radius,
