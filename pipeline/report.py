@@ -11,6 +11,7 @@ from pathlib import Path
 REPORTS = {
     "transient": ("TIPRUB_RUN_DIR", "timeseries.parquet", "a transient run directory"),
     "modal": ("TIPRUB_RUN_DIR", "table2.parquet", "a run directory of the modal stage"),
+    "stability": ("TIPRUB_RUN_DIR", "stability_map.parquet", "a run directory of the stability stage"),
     "sweep": ("TIPRUB_SWEEP_DIR", "sweep_summary.parquet", "a sweep directory"),
 }
 

@@ -53,6 +53,18 @@ def test_modal_report_runs(tmp_path, monkeypatch):
     assert len(list((job / "report").glob("modal_figure_*.png"))) == 3
 
 
+def test_stability_report_runs(tmp_path, monkeypatch):
+    from pipeline.__main__ import run_job
+    from tests.conftest import compose_config
+
+    job = tmp_path / "stability"
+    run_job(compose_config(["stage=stability", "stability.speed_points=5", "stability.parameter_values=[0.0,0.005]",
+                            "stability.modes=4", "stability.parametric.speed_points=3",
+                            "stability.parametric.floquet_checks=1", "model.blade_modes=2"]), job)
+    _run("stability_report.py", {"TIPRUB_RUN_DIR": job}, monkeypatch)
+    assert len(list((job / "report").glob("stability_figure_*.png"))) == 3
+
+
 def test_report_on_a_wrong_directory_says_which_variable(tmp_path, monkeypatch):
     with pytest.raises(SystemExit, match="TIPRUB_SWEEP_DIR"):
         _run("sweep_report.py", {"TIPRUB_SWEEP_DIR": tmp_path}, monkeypatch)
@@ -64,7 +76,7 @@ def test_report_on_a_wrong_directory_says_which_variable(tmp_path, monkeypatch):
 
 def test_notebooks_convert_with_jupytext():
     jupytext = pytest.importorskip("jupytext")
-    for name in ("transient_report.py", "sweep_report.py", "modal_report.py"):
+    for name in ("transient_report.py", "sweep_report.py", "modal_report.py", "stability_report.py"):
         nb = jupytext.read(ROOT / "notebooks" / name)
         assert sum(c.cell_type == "code" for c in nb.cells) >= 3
     assert os.path.isdir(ROOT / "notebooks")
