@@ -29,25 +29,30 @@ def tip_body_determinant(lam: float, a: float, b: float) -> float:
     return float(moment[0] * shear[1] - moment[1] * shear[0]) / np.cosh(lam) ** 2
 
 
+def _roots(det, count: int, start: float, step: float, growth: float = np.inf) -> np.ndarray:
+    """First ``count`` roots lambda of ``det`` above ``start``, bracketed by sign changes on steps of
+    min(lambda (growth - 1), step) and located by Brent's method (to lambda = 200)."""
+    roots: list[float] = []
+    lam = start
+    f0 = det(lam)
+    while len(roots) < count:
+        lam1 = min(lam * growth, lam + step)
+        f1 = det(lam1)
+        if f0 == 0.0:
+            roots.append(lam)
+        elif f0 * f1 < 0.0:
+            roots.append(brentq(det, lam, lam1, xtol=1e-14, rtol=1e-14))
+        lam, f0 = lam1, f1
+        if lam > 200.0:
+            raise RuntimeError("cantilever frequency search ran past lambda = 200")
+    return np.array(roots)
+
+
 def cantilever_tip_body_xi(mass_ratio: float, inertia_ratio: float = 0.0, count: int = 6,
                            step: float = 2e-3) -> np.ndarray:
     """First ``count`` exact xi of the clamped-free beam with tip mass ratio a = M/(rho A l)
     and tip inertia ratio b = J/(rho A l^3), by bracketing sign changes and Brent's method."""
-    roots: list[float] = []
-    lam = 1e-3
-    f0 = tip_body_determinant(lam, mass_ratio, inertia_ratio)
-    while len(roots) < count:
-        lam1 = lam + step
-        f1 = tip_body_determinant(lam1, mass_ratio, inertia_ratio)
-        if f0 == 0.0:
-            roots.append(lam)
-        elif f0 * f1 < 0.0:
-            roots.append(brentq(tip_body_determinant, lam, lam1, args=(mass_ratio, inertia_ratio),
-                                xtol=1e-14, rtol=1e-14))
-        lam, f0 = lam1, f1
-        if lam > 200.0:
-            raise RuntimeError("cantilever frequency search ran past lambda = 200")
-    return np.array(roots) ** 2
+    return _roots(lambda lam: tip_body_determinant(lam, mass_ratio, inertia_ratio), count, 1e-3, step) ** 2
 
 
 def spinning_tip_disk_xi(mass_ratio: float, inertia_ratio: float, polar_ratio: float, speed: float,
@@ -65,15 +70,5 @@ def spinning_tip_disk_xi(mass_ratio: float, inertia_ratio: float, polar_ratio: f
     def det(lam: float) -> float:
         return tip_body_determinant(lam, mass_ratio, inertia_ratio - sign * polar_ratio * speed / lam**2)
 
-    roots: list[float] = []
-    lam = 1e-4  # a backward branch falls towards zero frequency with spin: geometric steps at first
-    f0 = det(lam)
-    while len(roots) < count:
-        lam1 = min(lam * 1.02, lam + step)
-        f1 = det(lam1)
-        if f0 * f1 < 0.0:
-            roots.append(brentq(det, lam, lam1, xtol=1e-14, rtol=1e-14))
-        lam, f0 = lam1, f1
-        if lam > 200.0:
-            raise RuntimeError("spinning cantilever search ran past lambda = 200")
-    return np.array(roots) ** 2
+    # a backward branch falls towards zero frequency with spin: start low, geometric steps at first
+    return _roots(det, count, 1e-4, step, growth=1.02) ** 2

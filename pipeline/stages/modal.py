@@ -292,11 +292,11 @@ def campbell(job: Job, model: LinearModel) -> tuple[pd.DataFrame, pd.DataFrame]:
     job.table("campbell", df, units={"speed_rpm": "rpm", "family": "-", "mode": "-", "frequency_hz": "Hz",
                                      "log_decrement": "-", "whirl": "-"},
               description="Campbell diagram of the bladed rotor: whirl frequencies of the first shaft-dominated "
-                          "forward and "
-                          "backward modes (shaft share >= modal.min_shaft_share) at rest, each followed as a branch "
-                          "by continuity of its signed whirl frequency and shaft mode shape; family and mode name "
-                          "the branch at rest, whirl (+1 forward, -1 backward) says how it whirls at each speed (a "
-                          "backward branch that passes through zero frequency turns forward).",
+                          "forward and backward modes (shaft share >= modal.min_shaft_share), each followed as "
+                          "a branch by continuity of its signed whirl frequency and shaft mode shape; family and "
+                          "mode name the branch (by its whirl once decided, numbered by frequency at rest), whirl "
+                          "(+1 forward, -1 backward) says how it whirls at each speed (a backward branch that "
+                          "passes through zero frequency turns forward).",
               extra={"blade_angles": job.cfg.model.blade_angles, "unstable_branches": unstable})
     allrows = []
     for w, ms in zip(speeds, sets):

@@ -109,8 +109,8 @@ def stability_map(job: Job, rotor: Rotor, disc: Discretisation) -> tuple[pd.Data
     job.table("boundaries", bdf, units={"parameter": "-", "value": unit, "axis": "-", "speed_rpm": "rpm",
                                         "parameter_value": unit, "kind": "-"},
               description="Stability boundaries (least log decrement of the damped modes = 0) located by Brent's "
-                          "method between "
-                          "grid points, along speed for each parameter value and along the parameter at each speed.")
+                          "method between grid points, along speed for each parameter value and along the "
+                          "parameter at each speed.")
     return df, bdf, {"speeds": speeds, "values": values, "dmin": dmin, "tracks": tracks}
 
 
