@@ -20,6 +20,18 @@ from solvers.params import BLADE_ANGLE_TREATMENTS, SPEED_PROFILES
 STAGES = ("modal", "stability", "transient", "stiffness")
 
 
+@dataclass(frozen=True)
+class Renamed:
+    """Where a key of an earlier version went: its new key (or the config group that replaced it)."""
+
+    key: str
+    note: str = ""
+
+
+#: old key -> its new home; an old key fails with a message naming the new one
+RENAMED: dict[str, Renamed] = {}
+
+
 class ConfigError(ValueError):
     """A config value that breaks a rule; the message names key, value and rule."""
 

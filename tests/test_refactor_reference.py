@@ -1,0 +1,114 @@
+"""The refactor of issue 12 changed no result: the tables of the code before it (c7332dc, stored by
+tests/reference/make_pre_refactor.py with the config keys of that time) against today's, with the old
+keys mapped to the new ones by ``pipeline.schema.RENAMED``.
+
+Tolerances (relative, with an absolute floor of the same factor times the column's largest value, so
+that quantities at rounding level, such as the log decrement of an undamped mode, compare by scale):
+the modal and stability tables 1e-10, the transient samples 1e-9 (the first 0.05 s of the default job
+at 5 cm and at 0.5 cm), the default job's summary and a 3-job sweep's tables 0.5 %. The other code
+paths of the kernel (speed laws, RK6, spin reaction, blade removal, bearing failure, Hertz, filler
+cutting, ...) compare their samples before the first contact at 1e-9 (those whose tips press a soft
+lining from the start, all samples: at 1e-9, 1e-7 and, for the lining that the tips cut, 1e-4; the
+same code with one BLAS thread and with two differs there by 1e-5) and their status: once a tip
+grazes the case the run amplifies round-off (the same code with one BLAS thread and with two moves
+single tip loads by 100 % and the time of the peak contact by a revolution in some of them), so a
+contact transient is compared where it is well conditioned."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from pipeline.__main__ import run_job
+from pipeline.schema import RENAMED
+from tests.conftest import ROOT, compose_config
+
+REFERENCE = Path(__file__).resolve().parent / "reference" / "pre_refactor"
+CASES = sorted(p.stem for p in REFERENCE.glob("*.json"))
+#: (case prefix, table) -> relative tolerance; the first match wins
+TOLERANCES = [("path_filler_friction", "timeseries", 1e-7), ("path_cutting", "timeseries", 1e-4),
+              ("modal", None, 1e-10), ("stability", None, 1e-10), ("sweep", None, 5e-3), (None, "summary", 5e-3),
+              (None, "timeseries", 1e-9), (None, "events", 1e-9)]
+#: kernel paths whose tips press a soft lining from the start (a smooth contact): compared whole
+LINED = {"path_filler_friction", "path_full_rub", "path_cutting"}
+#: columns whose values hold provenance or paths, not results
+SKIP_COLUMNS = {"job"}
+
+
+def new_override(item: str) -> str:
+    """An override with the keys of c7332dc in today's keys: a renamed key gets its new name; a key
+    that became a config group (``transient.speed_profile=table``) selects the option."""
+    prefix = item[: len(item) - len(item.lstrip("+~"))]
+    key, sep, value = item[len(prefix):].partition("=")
+    new = RENAMED.get(key)
+    return f"{prefix}{new.key}{sep}{value}" if new is not None else item
+
+
+def tolerance(case: str, table: str) -> float:
+    for prefix, name, tol in TOLERANCES:
+        if (prefix is None or case.startswith(prefix)) and (name is None or name == table):
+            return tol
+    raise KeyError((case, table))
+
+
+def compare(ref: dict, df: pd.DataFrame, rtol: float, where: str) -> None:
+    """Every stored column of ``ref`` against ``df`` (thinned like the reference, as many rows)."""
+    for col, values in ref.items():
+        if col in SKIP_COLUMNS:
+            continue
+        new = df[col].to_numpy()
+        old = np.asarray(values)
+        if old.dtype.kind in "fi" and new.dtype.kind in "fi":
+            scale = np.nanmax(np.abs(old)) if np.isfinite(old).any() else 0.0
+            np.testing.assert_allclose(new.astype(float), old.astype(float), rtol=rtol, atol=rtol * scale,
+                                       equal_nan=True, err_msg=f"{where}.{col}")
+        else:
+            assert [str(v) for v in new] == [str(v) for v in old], f"{where}.{col}"
+
+
+def before_first_contact(case: str, table: str, ref: dict) -> dict:
+    """The rows of a kernel-path case that come before its first contact (all rows without contact);
+    its summary reduced to the status."""
+    if not case.startswith("path_") or (case in LINED and table != "summary"):
+        return ref
+    if table == "summary":
+        return {"status": ref["status"]}
+    load = np.asarray(ref["total_contact_load"])
+    stop = int(np.argmax(load > 0)) if (load > 0).any() else load.size
+    assert stop >= 3, f"{case}: contact from the first samples"
+    return {c: v[:stop] for c, v in ref.items()}
+
+
+def thin(case: str, table: str, df: pd.DataFrame) -> pd.DataFrame:
+    sys.path.insert(0, str(REFERENCE.parent))
+    from make_pre_refactor import THIN
+
+    return df.iloc[:: THIN.get(table, 1)].reset_index(drop=True)
+
+
+def run_case(data: dict, out: Path) -> Path:
+    overrides = [new_override(o) for o in data["overrides"]]
+    if data["mode"] == "sweep":
+        cmd = [sys.executable, "-m", "pipeline", "-m", *overrides, f"hydra.sweep.dir={out}"]
+        done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
+        assert done.returncode == 0, done.stderr[-3000:]
+    else:
+        run_job(compose_config(overrides), out)
+    return out
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_results_equal_those_before_the_refactor(case, tmp_path):
+    data = json.loads((REFERENCE / f"{case}.json").read_text())
+    out = run_case(data, tmp_path / case)
+    for table, ref in data["tables"].items():
+        df = thin(case, table, pd.read_parquet(out / f"{table}.parquet"))
+        assert len(df) == len(next(iter(ref.values()))), f"{case}/{table}: {len(df)} rows"
+        ref = before_first_contact(case, table, ref)
+        compare(ref, df.iloc[: len(next(iter(ref.values())))], tolerance(case, table), f"{case}/{table}")
