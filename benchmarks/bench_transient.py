@@ -18,7 +18,7 @@ from scipy.integrate import solve_ivp
 
 from pipeline.stages.transient import simulate
 from solvers import transient
-from solvers.transient_reference import matrix_rhs
+from solvers.transient.reference import matrix_rhs
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
 
@@ -30,13 +30,13 @@ def config(overrides):
 
 def numpy_rhs(br, model):
     """The plain-scipy right-hand side: the matrix model assembled per call (torque balance, no rub)."""
-    p_ = model.params
-    unbalances = [(p_[transient.P_MR0], p_[transient.P_PHI0], p_[transient.P_OFFSET]),
-                  (p_[transient.P_MR], p_[transient.P_PHI], p_[transient.P_OFFSET])]
+    unb, law = model.kernel.unbalance, model.kernel.speed
+    unbalances = [(unb.residual_moment, unb.residual_angle, unb.axial_offset),
+                  (unb.loss_moment, unb.loss_angle, unb.axial_offset)]
 
     def f(t, y):
         w = y[-1]
-        wdot = -p_[transient.P_KGAS] * w * abs(w) / p_[transient.P_JP]  # J dW/dt = -k W^2
+        wdot = -law.gas_coefficient * w * abs(w) / law.polar_inertia  # J dW/dt = -k W^2
         return matrix_rhs(br, y, wdot, unbalances)
 
     return f
@@ -63,7 +63,7 @@ def main(duration: float = 0.2) -> None:
         t0 = time.perf_counter()
         sol = solve_ivp(fun, (0.0, float(res.time[-1])), y0, method="DOP853", rtol=1e-8, atol=1e-10, t_eval=res.time)
         el = time.perf_counter() - t0
-        c = sol.y[: tm.ns].T @ tm.sc.T
+        c = sol.y[: tm.ns].T @ tm.centre.T
         err = np.abs(c - c_ours).max() / np.abs(c_ours).max()
         results[name] = (el, err, int(sol.nfev))
     print(f"blade-loss transient, {duration} s simulated, {n} coordinates, one process")

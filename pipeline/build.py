@@ -96,6 +96,7 @@ def rotor_from(cfg: DictConfig) -> Rotor:
                       stagger=np.radians(b.stagger_deg), damping_ratio=b.damping_ratio, chord=b.chord),
         bearings=bearings_from(cfg),
         unbalance=Unbalance(moment=u.moment, phase=np.radians(u.phase_deg), axial_offset=u.axial_offset),
+        speed=float(r.speed_rpm) * RPM,
     )
 
 

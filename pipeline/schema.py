@@ -15,7 +15,8 @@ from typing import Any
 from omegaconf import DictConfig, ListConfig, OmegaConf
 
 from solvers.bases import BLADE_BASES, ROOT_SLOPES, SHAFT_BASES
-from solvers.params import BLADE_ANGLE_TREATMENTS, SPEED_PROFILES
+from solvers.params import BLADE_ANGLE_TREATMENTS
+from solvers.transient import SPEED_PROFILES
 
 STAGES = ("modal", "stability", "transient", "stiffness")
 

@@ -12,8 +12,6 @@ import numpy as np
 
 #: how the blade angles enter the eigenvalue problems (see system.BladedRotor.linear_model)
 BLADE_ANGLE_TREATMENTS = ("frozen", "coleman")
-#: spin-speed laws of the transient (see transient.SpeedProfile)
-SPEED_PROFILES = ("constant", "constant_deceleration", "exponential", "table", "torque_balance")
 
 
 @dataclass(frozen=True)
@@ -68,6 +66,11 @@ class Shaft:
     def polar_inertia_per_length(self) -> float:
         """I_p = 2 I_d [kg m] (Appendix A)."""
         return 2.0 * self.diametral_inertia_per_length
+
+    @property
+    def polar_inertia(self) -> float:
+        """Polar inertia of the whole shaft J_p = rho_s pi (r_o^4 - r_i^4) l / 2 [kg m^2]."""
+        return 0.5 * self.density * np.pi * (self.outer_radius**4 - self.inner_radius**4) * self.length
 
     @property
     def critical_damping(self) -> float:
@@ -163,13 +166,15 @@ class Unbalance:
 
 @dataclass(frozen=True)
 class Rotor:
-    """The whole rotor: shaft, disk, blades, bearings and unbalance."""
+    """The whole rotor: shaft, disk, blades, bearings and unbalance, and its operating speed [rad/s]
+    (the steady speed before a blade loss, the reference of the gas torque)."""
 
     shaft: Shaft
     disk: Disk
     blades: Blades
     bearings: tuple[Bearing, ...]
     unbalance: Unbalance
+    speed: float = 0.0
 
     def with_bearings(self, bearings: tuple[Bearing, ...]) -> Rotor:
         """A copy with other bearings (used by the bearing fit)."""

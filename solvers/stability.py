@@ -23,13 +23,13 @@ from .system import LinearModel
 def with_full_rub(model: LinearModel, stiffness: float, friction: float, tip_preload: float = 0.0) -> LinearModel:
     """Add a 360 deg rub (Eqs. 20-21): an isotropic radial stiffness K_rub at the disk and the skew
     friction terms F_x = mu K_rub v, F_y = -mu K_rub u (Fig. 3), plus a compressive preload [N] on every
-    blade tip (its geometric softening; ``tip_preload`` needs the model's 'tip_geometric' part)."""
+    blade tip (its geometric softening; ``tip_preload`` needs the bladed model's ``tip_geometric``)."""
     w = model.basis.evaluate(model.basis.length, 0)[:, 0]
     ns = 2 * model.basis.size
     add = np.zeros_like(model.stiffness)
     add[:ns, :ns] = stiffness * (xy.both_planes(np.outer(w, w)) - friction * xy.cross_planes(np.outer(w, w)))
-    if tip_preload and "tip_geometric" in model.parts:
-        add -= tip_preload * model.parts["tip_geometric"]
+    if tip_preload and model.tip_geometric is not None:
+        add -= tip_preload * model.tip_geometric
     return replace(model, stiffness=model.stiffness + add)
 
 

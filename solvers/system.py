@@ -12,7 +12,7 @@ per N of axial load (the B_1 pattern of a pulsating axial load).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -27,8 +27,32 @@ from .params import BLADE_ANGLE_TREATMENTS, Rotor
 
 
 @dataclass(frozen=True)
+class ShaftDiskParts:
+    """The energy terms of the shaft-disk-bearing model, both planes, over the shaft coordinates:
+    masses [kg] of the shaft (translation, rotary inertia I_d) and the disk (M_D, J_D); bending and
+    bearing stiffness [N/m]; bearing and internal damping [N s/m] and the internal damping's
+    circulatory pattern (per rad/s); gyroscopic terms of the shaft (I_p) and the disk (J_p) per rad/s;
+    the axial-load geometric stiffness per N and the torque operator per N m (Eqs. 20-21, 29-36)."""
+
+    shaft_mass: np.ndarray
+    shaft_rotary_mass: np.ndarray
+    disk_mass: np.ndarray
+    bending: np.ndarray
+    bearing_stiffness: np.ndarray
+    bearing_damping: np.ndarray
+    internal_damping: np.ndarray
+    internal_circulatory: np.ndarray
+    shaft_gyroscopic: np.ndarray
+    disk_gyroscopic: np.ndarray
+    axial_geometric: np.ndarray
+    torque: np.ndarray
+
+
+@dataclass(frozen=True)
 class LinearModel:
-    """Matrices of Eq. (38) over named generalized coordinates (see module doc for units)."""
+    """Matrices of Eq. (38) over named generalized coordinates (see module doc for units); ``parts``
+    the shaft-disk-bearing terms they were summed from (the shaft-disk model), ``tip_geometric`` the
+    blades' geometric stiffness per N of compressive tip load on every blade (the bladed model)."""
 
     names: tuple[str, ...]
     mass: np.ndarray
@@ -41,7 +65,8 @@ class LinearModel:
     axial_stiffness: np.ndarray
     basis: ShaftBasis
     torque: float = 0.0
-    parts: dict[str, np.ndarray] = field(default_factory=dict)
+    parts: ShaftDiskParts | None = None
+    tip_geometric: np.ndarray | None = None
     blade_count: int = 0
     blade_modes: int = 0
     to_physical: np.ndarray | None = None
@@ -107,31 +132,31 @@ def assemble_shaft_disk(rotor: Rotor, basis: ShaftBasis, *, rigid_blades: bool =
     bearings = rotor.bearings if with_bearings else ()
     ri = 1.0 if shaft_rotary_inertia else 0.0
 
-    parts = {
-        "shaft_mass": xy.both_planes(shaft.translational_mass(basis, s, q)),
-        "shaft_rotary_mass": ri * xy.both_planes(shaft.rotary_mass(basis, s, q)),
-        "disk_mass": xy.both_planes(dk["mass"]),
-        "bending": xy.both_planes(shaft.bending_stiffness(basis, s, q)),
-        "bearing_stiffness": brg.bearing_stiffness(basis, bearings),
-        "bearing_damping": brg.bearing_damping(basis, bearings),
-        "internal_damping": xy.both_planes(shaft.internal_damping(basis, s, q)),
-        "internal_circulatory": xy.cross_planes(shaft.internal_damping(basis, s, q)),
-        "shaft_gyroscopic": ri * xy.cross_planes(shaft.gyroscopic(basis, s, q)),
-        "disk_gyroscopic": xy.cross_planes(dk["gyroscopic"]),
-        "axial_geometric": xy.both_planes(shaft.axial_load_stiffness(basis, q)),
-        "torque": xy.cross_planes(shaft.torque_operator(basis, q)),
-    }
+    parts = ShaftDiskParts(
+        shaft_mass=xy.both_planes(shaft.translational_mass(basis, s, q)),
+        shaft_rotary_mass=ri * xy.both_planes(shaft.rotary_mass(basis, s, q)),
+        disk_mass=xy.both_planes(dk["mass"]),
+        bending=xy.both_planes(shaft.bending_stiffness(basis, s, q)),
+        bearing_stiffness=brg.bearing_stiffness(basis, bearings),
+        bearing_damping=brg.bearing_damping(basis, bearings),
+        internal_damping=xy.both_planes(shaft.internal_damping(basis, s, q)),
+        internal_circulatory=xy.cross_planes(shaft.internal_damping(basis, s, q)),
+        shaft_gyroscopic=ri * xy.cross_planes(shaft.gyroscopic(basis, s, q)),
+        disk_gyroscopic=xy.cross_planes(dk["gyroscopic"]),
+        axial_geometric=xy.both_planes(shaft.axial_load_stiffness(basis, q)),
+        torque=xy.cross_planes(shaft.torque_operator(basis, q)),
+    )
     n = 2 * basis.size
     return LinearModel(
         names=tuple(shaft_coordinate_names(basis)),
-        mass=parts["shaft_mass"] + parts["shaft_rotary_mass"] + parts["disk_mass"],
-        damping=parts["bearing_damping"] + parts["internal_damping"],
-        gyroscopic=parts["shaft_gyroscopic"] + parts["disk_gyroscopic"],
-        stiffness=parts["bending"] + parts["bearing_stiffness"] + s.axial_load * parts["axial_geometric"],
+        mass=parts.shaft_mass + parts.shaft_rotary_mass + parts.disk_mass,
+        damping=parts.bearing_damping + parts.internal_damping,
+        gyroscopic=parts.shaft_gyroscopic + parts.disk_gyroscopic,
+        stiffness=parts.bending + parts.bearing_stiffness + s.axial_load * parts.axial_geometric,
         spin_stiffness=np.zeros((n, n)),
-        circulatory=parts["internal_circulatory"],
-        torque_stiffness=parts["torque"],
-        axial_stiffness=parts["axial_geometric"],
+        circulatory=parts.internal_circulatory,
+        torque_stiffness=parts.torque,
+        axial_stiffness=parts.axial_geometric,
         basis=basis,
         torque=s.torque,
         parts=parts,
@@ -141,6 +166,36 @@ def assemble_shaft_disk(rotor: Rotor, basis: ShaftBasis, *, rigid_blades: bool =
 # --------------------------------------------------------------------------------------------
 # The bladed rotor: shaft, disk and N flexible blades (Sections 2 and 5)
 # --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class FixedFrameParts:
+    """The named parts of Eq. (38) of the bladed rotor in the fixed frame at one rotor angle theta, over
+    all coordinates (shaft, then blade by blade). At constant speed the full time-periodic equations are
+
+        M f'' + (C_D + Omega (C_G + dM/dtheta)) f' + (K_S + Omega^2 (K_Omega + dN1/dtheta) + Omega K_I) f = 0
+
+    mass M [kg]; damping C_D [N s/m]; gyroscopic C_G per rad/s and mass_rate dM/dtheta; stiffness K_S
+    [N/m] at rest; spin_stiffness K_Omega per (rad/s)^2 and gyro_rate dN1/dtheta; circulatory K_I per
+    rad/s; torque_stiffness per N m; axial_stiffness per N; tip_geometric per N of compressive tip load
+    on every present blade; accel_stiffness N1 per rad/s^2 (the dOmega/dt part of dN/dt); spin_load per
+    (rad/s)^2 and accel_load per rad/s^2 the generalized forces of the spin (the rigid-blade unbalance
+    of an incomplete blade set) and of its rate."""
+
+    mass: np.ndarray
+    damping: np.ndarray
+    gyroscopic: np.ndarray
+    mass_rate: np.ndarray
+    stiffness: np.ndarray
+    spin_stiffness: np.ndarray
+    gyro_rate: np.ndarray
+    circulatory: np.ndarray
+    torque_stiffness: np.ndarray
+    axial_stiffness: np.ndarray
+    tip_geometric: np.ndarray
+    accel_stiffness: np.ndarray
+    spin_load: np.ndarray
+    accel_load: np.ndarray
+
 
 def blade_coordinate_names(count: int, per_blade: int) -> list[str]:
     """Blade by blade, as the paper's f: X<mode>_<blade>, e.g. X1_1, X2_1, ..., X1_2, ..."""
@@ -180,32 +235,29 @@ class BladedRotor:
                 out[s, s] = matrix
         return out
 
-    def parts(self, theta: float) -> dict[str, np.ndarray]:
-        """Named parts of Eq. (38) in the fixed frame at rotor angle theta [rad]. The full
-        time-periodic equations at constant speed are
-        M f'' + (C_D + Omega (C_G + dM/dtheta)) f' + (K_S + Omega^2 (K_Omega + dN/dtheta) + Omega K_I) f = 0
-        with 'mass_rate' = dM/dtheta and 'gyro_rate' = dN1/dtheta."""
+    def parts(self, theta: float) -> FixedFrameParts:
+        """The named parts of Eq. (38) in the fixed frame at rotor angle theta [rad] (``FixedFrameParts``)."""
         pb = periodic_blade_terms(self.ops, self.forms, self.index, theta,
                                   None if self.present is None else np.array(self.present))
         soft = np.zeros_like(self.forms.mass)
         if self.spin_softening:
             soft = -np.cos(self.forms.stagger) ** 2 * self.forms.mass
-        return {
-            "mass": self._embed(self.base.mass) + pb.mass,
-            "damping": self._embed(self.base.damping) + self._blade_constant(self.forms.damping),
-            "gyroscopic": self._embed(self.base.gyroscopic) + pb.gyroscopic,
-            "mass_rate": pb.mass_rate,
-            "stiffness": self._embed(self.base.stiffness) + self._blade_constant(self.forms.bending),
-            "spin_stiffness": pb.spin_stiffness + self._blade_constant(soft),
-            "gyro_rate": pb.gyro_rate,
-            "circulatory": self._embed(self.base.circulatory),
-            "torque_stiffness": self._embed(self.base.torque_stiffness),
-            "axial_stiffness": self._embed(self.base.axial_stiffness),
-            "tip_geometric": self._blade_constant(self.forms.geometric),
-            "accel_stiffness": pb.accel_stiffness,
-            "spin_load": pb.spin_load,
-            "accel_load": pb.accel_load,
-        }
+        return FixedFrameParts(
+            mass=self._embed(self.base.mass) + pb.mass,
+            damping=self._embed(self.base.damping) + self._blade_constant(self.forms.damping),
+            gyroscopic=self._embed(self.base.gyroscopic) + pb.gyroscopic,
+            mass_rate=pb.mass_rate,
+            stiffness=self._embed(self.base.stiffness) + self._blade_constant(self.forms.bending),
+            spin_stiffness=pb.spin_stiffness + self._blade_constant(soft),
+            gyro_rate=pb.gyro_rate,
+            circulatory=self._embed(self.base.circulatory),
+            torque_stiffness=self._embed(self.base.torque_stiffness),
+            axial_stiffness=self._embed(self.base.axial_stiffness),
+            tip_geometric=self._blade_constant(self.forms.geometric),
+            accel_stiffness=pb.accel_stiffness,
+            spin_load=pb.spin_load,
+            accel_load=pb.accel_load,
+        )
 
     def linear_model(self, angles: str = "frozen", theta: float = 0.0) -> LinearModel:
         """Time-invariant model for eigen-analysis: the fixed-frame equations frozen at rotor angle
@@ -215,44 +267,41 @@ class BladedRotor:
         if angles not in BLADE_ANGLE_TREATMENTS:
             raise ValueError(f"blade angle treatment {angles!r} unknown; allowed: {BLADE_ANGLE_TREATMENTS}")
         p = self.parts(theta)
-        names = self.names
-        to_physical = None
-        decoupling = None
-        full_set = self.index.count >= 3 and (self.present is None or all(self.present))
+        common = dict(basis=self.base.basis, torque=self.base.torque, blade_count=self.index.count,
+                      blade_modes=self.index.per_blade)
         if angles == "coleman":
-            p, names = self._coleman(p, theta)
-            to_physical = transform(self.index.shaft, self.index.per_blade, self.index.count, theta)
-        elif full_set:
-            decoupling = transform(self.index.shaft, self.index.per_blade, self.index.count, theta)
-        keep = {k: p[k] for k in ("mass", "damping", "gyroscopic", "stiffness", "spin_stiffness",
-                                  "circulatory", "torque_stiffness", "axial_stiffness")}
-        return LinearModel(names=tuple(names), basis=self.base.basis, torque=self.base.torque,
-                           parts={"tip_geometric": p["tip_geometric"]}, blade_count=self.index.count,
-                           blade_modes=self.index.per_blade, to_physical=to_physical, decoupling=decoupling,
-                           **keep)
+            return LinearModel(**self._coleman(p, theta), **common,
+                               to_physical=transform(self.index.shaft, self.index.per_blade, self.index.count, theta))
+        full_set = self.index.count >= 3 and (self.present is None or all(self.present))
+        decoupling = transform(self.index.shaft, self.index.per_blade, self.index.count, theta) if full_set else None
+        return LinearModel(names=self.names, mass=p.mass, damping=p.damping, gyroscopic=p.gyroscopic,
+                           stiffness=p.stiffness, spin_stiffness=p.spin_stiffness, circulatory=p.circulatory,
+                           torque_stiffness=p.torque_stiffness, axial_stiffness=p.axial_stiffness,
+                           tip_geometric=p.tip_geometric, decoupling=decoupling, **common)
 
-    def _coleman(self, p: dict[str, np.ndarray], theta: float) -> tuple[dict[str, np.ndarray], list[str]]:
+    def _coleman(self, p: FixedFrameParts, theta: float) -> dict:
+        """The LinearModel matrices and names in multi-blade coordinates f = T(theta) z (all terms kept)."""
         if self.index.count < 3:
             raise ValueError("multi-blade coordinates need N >= 3 blades")
         if self.present is not None and not all(self.present):
             raise ValueError("multi-blade coordinates need the full set of identical blades")
         ns, nb, nc = self.index.shaft, self.index.per_blade, self.index.count
         t0, t1, t2 = (transform(ns, nb, nc, theta, d) for d in range(3))
-        m, cd, g = p["mass"], p["damping"], p["gyroscopic"] + p["mass_rate"]
-        ks, kw, ki = p["stiffness"], p["spin_stiffness"] + p["gyro_rate"], p["circulatory"]
-        out = {
-            "mass": t0.T @ m @ t0,
-            "damping": t0.T @ cd @ t0,
-            "gyroscopic": t0.T @ (2.0 * m @ t1 + g @ t0),
-            "stiffness": t0.T @ ks @ t0,
-            "circulatory": t0.T @ (cd @ t1 + ki @ t0),
-            "spin_stiffness": t0.T @ (m @ t2 + g @ t1 + kw @ t0),
-            "torque_stiffness": t0.T @ p["torque_stiffness"] @ t0,
-            "axial_stiffness": t0.T @ p["axial_stiffness"] @ t0,
-            "tip_geometric": t0.T @ p["tip_geometric"] @ t0,
-        }
+        m, cd, g = p.mass, p.damping, p.gyroscopic + p.mass_rate
+        ks, kw, ki = p.stiffness, p.spin_stiffness + p.gyro_rate, p.circulatory
         names = list(self.base.names) + [f"B{h}_{k}" for h in harmonic_labels(nc) for k in range(1, nb + 1)]
-        return out, names
+        return dict(
+            names=tuple(names),
+            mass=t0.T @ m @ t0,
+            damping=t0.T @ cd @ t0,
+            gyroscopic=t0.T @ (2.0 * m @ t1 + g @ t0),
+            stiffness=t0.T @ ks @ t0,
+            circulatory=t0.T @ (cd @ t1 + ki @ t0),
+            spin_stiffness=t0.T @ (m @ t2 + g @ t1 + kw @ t0),
+            torque_stiffness=t0.T @ p.torque_stiffness @ t0,
+            axial_stiffness=t0.T @ p.axial_stiffness @ t0,
+            tip_geometric=t0.T @ p.tip_geometric @ t0,
+        )
 
 
 def assemble_bladed_rotor(rotor: Rotor, basis: ShaftBasis, blade_basis: BladeBasis, *, spin_softening: bool = False,
@@ -271,9 +320,9 @@ def periodic_state_matrix(rotor: BladedRotor, speed: float, theta0: float = 0.0)
     """A(t) of the exact fixed-frame equations at constant speed Omega [rad/s], theta = theta0 + Omega t."""
     def a_of_t(t: float) -> np.ndarray:
         p = rotor.parts(theta0 + speed * t)
-        c = p["damping"] + speed * (p["gyroscopic"] + p["mass_rate"])
-        k = p["stiffness"] + speed**2 * (p["spin_stiffness"] + p["gyro_rate"]) + speed * p["circulatory"]
-        return state_matrix_of(p["mass"], c, k)
+        c = p.damping + speed * (p.gyroscopic + p.mass_rate)
+        k = p.stiffness + speed**2 * (p.spin_stiffness + p.gyro_rate) + speed * p.circulatory
+        return state_matrix_of(p.mass, c, k)
 
     return a_of_t
 

@@ -40,8 +40,8 @@ def test_asymmetric_bearing_gives_asymmetric_stiffness(rotor):
     model = _model(rotor.with_bearings(tuple(brs)))
     w = model.basis.evaluate(brs[1].position)[:, 0]
     expected = xy.planar(np.outer(w, w), brs[1].stiffness)
-    others = _model(rotor.with_bearings(tuple(b for i, b in enumerate(brs) if i != 1))).parts["bearing_stiffness"]
-    np.testing.assert_allclose(model.parts["bearing_stiffness"] - others, expected, rtol=1e-12, atol=1e-6)
+    others = _model(rotor.with_bearings(tuple(b for i, b in enumerate(brs) if i != 1))).parts.bearing_stiffness
+    np.testing.assert_allclose(model.parts.bearing_stiffness - others, expected, rtol=1e-12, atol=1e-6)
 
 
 @pytest.mark.parametrize("kind,m,tol", [("legendre", 4, 1e-8), ("paper", 6, 2e-2), ("paper", 24, 2e-4)])

@@ -13,7 +13,7 @@ from solvers import rk, transient
 from solvers.bases import BladeBasis, ShaftBasis
 from solvers.contact import filler_force, friction_coefficient, penalty_force, plough_torque
 from solvers.system import assemble_bladed_rotor
-from solvers.transient_reference import matrix_rhs
+from solvers.transient.reference import matrix_rhs
 
 W0 = 100 * np.pi
 
@@ -23,10 +23,14 @@ def _small(rotor, count=4, m=2, n=1):
     return r, assemble_bladed_rotor(r, ShaftBasis("paper", r.shaft.length, m), BladeBasis("geometric", 1.0, n))
 
 
-def _model(br, rotor, speed=None, clearance=10.0, loss=None, residual=(0.0, 0.0, 0.0), **case):
+def _model(br, rotor, speed=None, clearance=10.0, unbalances=None, **case):
     speed = speed or transient.SpeedProfile("constant")
     return transient.build(br, rotor, transient.RubCase(clearance=clearance, **case), speed,
-                           loss or transient.BladeLoss(), residual)
+                           unbalances or transient.Unbalances())
+
+
+def _run(tm, y0, duration, step, **options):
+    return transient.run(tm, y0, transient.RunOptions(duration=duration, **options), transient.Integrator(step=step))
 
 
 def _matrix_rhs(br, t, y, wdot, loss_moment=0.0, loss_angle=0.0, offset=0.0):
@@ -37,8 +41,8 @@ def _matrix_rhs(br, t, y, wdot, loss_moment=0.0, loss_angle=0.0, offset=0.0):
 def test_compiled_equations_match_the_matrix_model(rotor):
     br = assemble_bladed_rotor(rotor, ShaftBasis("paper", rotor.shaft.length, 4), BladeBasis("geometric", 1.0, 3))
     decel = 25.0
-    loss = transient.BladeLoss(moment=10.0, angle=1.1, axial_offset=0.125)
-    tm = _model(br, rotor, transient.SpeedProfile("constant_deceleration", deceleration=decel), loss=loss)
+    unb = transient.Unbalances(loss_moment=10.0, loss_angle=1.1, axial_offset=0.125)
+    tm = _model(br, rotor, transient.SpeedProfile("constant_deceleration", deceleration=decel), unbalances=unb)
     rng = np.random.default_rng(3)
     n = tm.size
     y = np.concatenate([rng.normal(size=n) * 1e-3, rng.normal(size=n) * 1e-1, [0.7, 280.0]])
@@ -52,9 +56,11 @@ def test_spin_reaction_solves_the_spin_and_lateral_equations_together(rotor):
     offset phi'') together with the matrix model's lateral equations at that W' (solved here from the
     assembled matrices, where the lateral accelerations are affine in W')."""
     br = assemble_bladed_rotor(rotor, ShaftBasis("paper", rotor.shaft.length, 4), BladeBasis("geometric", 1.0, 3))
-    polar, gas, mr, phi, off = 342.0, 1.5e-3, 10.0, 1.1, 0.125
-    speed = transient.SpeedProfile("torque_balance", polar_inertia=polar, gas_coefficient=gas, spin_reaction=True)
-    tm = _model(br, rotor, speed, loss=transient.BladeLoss(moment=mr, angle=phi, axial_offset=off))
+    gas, mr, phi, off = 1.5e-3, 10.0, 1.1, 0.125
+    rotor = replace(rotor, speed=W0)
+    polar = transient.rotor_polar_inertia(br, rotor)
+    speed = transient.SpeedProfile("torque_balance", gas_torque=gas * W0**2, spin_reaction=True)
+    tm = _model(br, rotor, speed, unbalances=transient.Unbalances(loss_moment=mr, loss_angle=phi, axial_offset=off))
     rng = np.random.default_rng(5)
     n, ns = tm.size, tm.ns
     y = np.concatenate([rng.normal(size=n) * 1e-3, rng.normal(size=n) * 1e-1, [0.7, 280.0]])
@@ -76,13 +82,13 @@ def test_steady_unbalance_state_stays_steady(rotor):
     """The initial state (Eq. 47 in multi-blade coordinates) is an exact periodic solution."""
     _, br = _small(rotor, count=6, m=3, n=2)
     y0 = transient.steady_unbalance_state(br, W0, 0.1, 0.3, 0.125)
-    tm = _model(br, rotor, loss=transient.BladeLoss(axial_offset=0.125), residual=(0.1, 0.3, 0.125))
-    res = transient.run(tm, y0, transient.RunOptions(duration=0.04, step=2e-5, decimate=5))
+    tm = _model(br, rotor, unbalances=transient.Unbalances(residual_moment=0.1, residual_angle=0.3, axial_offset=0.125))
+    res = _run(tm, y0, 0.04, 2e-5, decimate=5)
     r = np.hypot(*res.disk_centre().T)
     assert r.max() / r.min() - 1 < 1e-6
 
 
-@pytest.mark.parametrize("tab,ratio", [(transient.RK4, 16.0), (transient.RK6, 64.0)])
+@pytest.mark.parametrize("tab,ratio", [(rk.RK4, 16.0), (rk.RK6, 64.0)])
 def test_runge_kutta_order(tab, ratio):
     """Halving the step divides the error by 2^order on a smooth problem (damped oscillator)."""
     def f(t, y):
@@ -102,7 +108,7 @@ def _bounce(force, m, v0, h, steps):
     def f(t, y):
         return np.array([y[1], -force(y[0], y[1]) / m])
 
-    t, y = rk.integrate(f, np.array([-1e-3, v0]), h, steps, transient.RK4)
+    t, y = rk.integrate(f, np.array([-1e-3, v0]), h, steps, rk.RK4)
     inside = y[:, 0] > 0
     start, end = np.argmax(inside), len(inside) - np.argmax(inside[::-1])
     return t[end] - t[start], y[-1, 1], y[:, 0].max()
@@ -165,10 +171,11 @@ def test_cutting_the_lining_is_independent_of_the_step():
         cfg = compose_config(["stage=transient", "clearance=5", "rub=filler_20", "rub.filler_stiffness=2e8",
                               "transient.duration=0.15", f"transient.step={step}", "transient.decimate=1"])
         res, *_ = simulate(cfg, progress=False)
-        cutting = res.diag[:, :, 2] > 0
+        cutting = res.tips.cutting > 0
         assert cutting.any() and res.wear.max() > 0.01
-        assert (res.diag[:, :, 5][~cutting] == 0).all() and (res.diag[:, :, 5][cutting] > 0).any()
-        out.append((res.diag[:, :, 1][cutting].mean(), res.diag[:, :, 5].sum(axis=1).mean()))
+        plough = res.tips.plough_torque
+        assert (plough[~cutting] == 0).all() and (plough[cutting] > 0).any()
+        out.append((res.tips.filler[cutting].mean(), plough.sum(axis=1).mean()))
     np.testing.assert_allclose(out[1], out[0], rtol=2e-2)
 
 
@@ -178,11 +185,11 @@ def test_run_down_matches_a_converged_scipy_reference(undamped_rotor):
     rotor = undamped_rotor
     r, br = _small(rotor)
     decel = 300.0
-    loss = transient.BladeLoss(moment=10.0, angle=np.pi)
-    tm = _model(br, r, transient.SpeedProfile("constant_deceleration", deceleration=decel), loss=loss)
+    unb = transient.Unbalances(loss_moment=10.0, loss_angle=np.pi)
+    tm = _model(br, r, transient.SpeedProfile("constant_deceleration", deceleration=decel), unbalances=unb)
     y0 = np.zeros(2 * tm.size + 2)
     y0[-1] = W0
-    res = transient.run(tm, y0, transient.RunOptions(duration=0.3, step=1e-5, decimate=100))
+    res = _run(tm, y0, 0.3, 1e-5, decimate=100)
     sol = solve_ivp(lambda t, y: _matrix_rhs(br, t, y, -decel, 10.0, np.pi), (0, 0.3), y0, method="DOP853",
                     rtol=1e-10, atol=1e-12, t_eval=res.time)
     ref = sol.y[: br.index.shaft].T @ br.ops.centre.T
@@ -202,9 +209,9 @@ def test_peak_moves_below_critical_on_run_down_and_above_on_run_up(rotor):
     for sign in (+1, -1):
         start = crit + sign * 60.0
         speed = transient.SpeedProfile("constant_deceleration", deceleration=sign * rate)
-        tm = _model(br, r, speed, residual=(0.1, 0.0, 0.0))
+        tm = _model(br, r, speed, unbalances=transient.Unbalances(residual_moment=0.1))
         y0 = transient.steady_unbalance_state(br, start, 0.1)
-        res = transient.run(tm, y0, transient.RunOptions(duration=120.0 / rate, step=2e-5, decimate=20))
+        res = _run(tm, y0, 120.0 / rate, 2e-5, decimate=20)
         rad = np.hypot(*res.disk_centre().T)
         peaks[sign] = res.speed()[np.argmax(rad)]
     assert peaks[+1] < crit < peaks[-1]
@@ -212,10 +219,10 @@ def test_peak_moves_below_critical_on_run_down_and_above_on_run_up(rotor):
 
 def test_divergence_stops_the_run_with_its_data(rotor):
     r, br = _small(rotor)
-    tm = _model(br, r, loss=transient.BladeLoss(moment=500.0))
+    tm = _model(br, r, unbalances=transient.Unbalances(loss_moment=500.0))
     y0 = np.zeros(2 * tm.size + 2)
     y0[-1] = W0
-    res = transient.run(tm, y0, transient.RunOptions(duration=1.0, step=2e-5, decimate=10, divergence_limit=0.05))
+    res = _run(tm, y0, 1.0, 2e-5, decimate=10, divergence_limit=0.05)
     assert res.status == "diverged" and res.time[-1] < 1.0
     assert res.events[-1]["kind"] == "diverged"
     assert np.all(np.isfinite(res.state))
@@ -275,7 +282,7 @@ def test_local_rub_rides_through_where_the_full_rub_grows():
 
     lam, _ = _full_rub_eigenvalue()
     res, *_ = simulate(compose_config(["+experiment=full_rub", "rub=air_gap", "clearance=0.05"]), progress=False)
-    assert res.status == "ok" and res.diag[:, :, 0].sum(axis=1).max() > 1e5
+    assert res.status == "ok" and res.tips.force.sum(axis=1).max() > 1e5
     c = res.disk_centre()
     r, t = np.hypot(c[:, 0], c[:, 1]), res.time
     assert r[t > t[-1] - 1.0].max() < 1.1 * r[t < 1.0].max()
@@ -382,10 +389,10 @@ def test_energy_balance_of_the_full_model(rotor):
     within 1 %."""
     r, br = _damped_small(rotor)
     mr, phi = 10.0, 0.4
-    tm = _model(br, r, loss=transient.BladeLoss(moment=mr, angle=phi))
+    tm = _model(br, r, unbalances=transient.Unbalances(loss_moment=mr, loss_angle=phi))
     y0 = np.zeros(2 * tm.size + 2)
     y0[-1] = W0
-    res = transient.run(tm, y0, transient.RunOptions(duration=0.12, step=1e-5, decimate=2))
+    res = _run(tm, y0, 0.12, 1e-5, decimate=2)
     change, work, _ = _energy_balance(br, tm, res, mr, phi)
     assert np.abs(change).max() > 0
     np.testing.assert_allclose(change, work, atol=1e-2 * np.abs(change).max())
@@ -401,14 +408,14 @@ def test_energy_balance_with_contact_and_friction(rotor, k, exponent):
     -grad V of the penalty potential."""
     r, br = _damped_small(rotor, blade_modes=2)
     mr, phi, clearance = 10.0, 0.4, 0.01
-    loss = transient.BladeLoss(moment=mr, angle=phi)
+    unb = transient.Unbalances(loss_moment=mr, loss_angle=phi)
     case = dict(clearance=clearance, penalty_stiffness=k, penalty_exponent=exponent)
-    tm = _model(br, r, loss=loss, **case)
-    free = _model(br, r, loss=loss, mu_static=0.0, mu_dynamic=0.0, **case)
+    tm = _model(br, r, unbalances=unb, **case)
+    free = _model(br, r, unbalances=unb, friction_static=0.0, friction_dynamic=0.0, **case)
     y0 = np.zeros(2 * tm.size + 2)
     y0[-1] = W0
-    res = transient.run(tm, y0, transient.RunOptions(duration=0.08, step=5e-6, decimate=2))
-    loads = res.diag[:, :, 0].sum(axis=1)
+    res = _run(tm, y0, 0.08, 5e-6, decimate=2)
+    loads = res.tips.force.sum(axis=1)
     assert res.status == "ok" and loads.max() > 1e5
     change, work, friction = _energy_balance(br, tm, res, mr, phi, free, clearance, k, exponent)
     np.testing.assert_allclose(change, work, atol=1e-2 * np.abs(change).max())
@@ -444,15 +451,17 @@ def test_spin_reaction_closes_the_run_down_energy_balance(rotor):
     without it the balance is off by more than 5 % (the unbalance works on the lateral motion for
     free). The reaction also makes the rotor run down faster through the resonance."""
     r, br = _damped_small(rotor, blade_modes=2)
-    mr, phi, offset, polar, gas = 3.0, 0.4, 0.125, 342.0, 1.5e5 / W0**2
+    r = replace(r, speed=W0)
+    mr, phi, offset, gas = 3.0, 0.4, 0.125, 1.5e5 / W0**2
+    polar = transient.rotor_polar_inertia(br, r)
     errors, speeds = [], []
     for reaction in (True, False):
-        speed = transient.SpeedProfile("torque_balance", polar_inertia=polar, gas_coefficient=gas,
-                                       spin_reaction=reaction)
-        tm = _model(br, r, speed, loss=transient.BladeLoss(moment=mr, angle=phi, axial_offset=offset))
+        speed = transient.SpeedProfile("torque_balance", gas_torque=1.5e5, spin_reaction=reaction)
+        unb = transient.Unbalances(loss_moment=mr, loss_angle=phi, axial_offset=offset)
+        tm = _model(br, r, speed, unbalances=unb)
         y0 = np.zeros(2 * tm.size + 2)
         y0[-1] = W0
-        res = transient.run(tm, y0, transient.RunOptions(duration=0.4, step=1e-5, decimate=4))
+        res = _run(tm, y0, 0.4, 1e-5, decimate=4)
         change, work = _run_down_energy(br, tm, res, mr, phi, offset, polar, gas)
         errors.append(np.abs(change - work).max() / np.abs(change).max())
         speeds.append(res.speed()[-1])
@@ -603,7 +612,7 @@ def test_explicit_unbalance_is_the_missing_blades_inertia(rotor):
     p = missing.parts(theta)
     ang = theta + 2 * np.pi * (lost + 1) / 6 + np.pi  # opposite the lost blade (blade j at theta_j)
     for wdot in (-400.0, 300.0):
-        from_blades = (w**2 * p["spin_load"] + wdot * p["accel_load"])[:ns]
+        from_blades = (w**2 * p.spin_load + wdot * p.accel_load)[:ns]
         fu = br.forms.radius_first * np.array([w**2 * np.cos(ang) + wdot * np.sin(ang),
                                                w**2 * np.sin(ang) - wdot * np.cos(ang)])
         np.testing.assert_allclose(from_blades, br.ops.centre.T @ fu, rtol=1e-10,

@@ -27,58 +27,37 @@ from ..io.recording import recording, send_series
 log = logging.getLogger(__name__)
 
 
-def speed_profile(cfg, br, omega0: float) -> transient.SpeedProfile:
-    tc = cfg.transient
-    polar = br.index.count * br.forms.radius_second + rotor_polar_inertia(cfg)
-    return transient.SpeedProfile(
+def transient_inputs(cfg):
+    """(rub case, speed profile, blade loss, run options, integrator) of a validated config."""
+    r, tc = cfg.rub, cfg.transient
+    case = transient.RubCase(
+        clearance=float(cfg.clearance) * CM, name=str(r.name), penalty_stiffness=float(tc.penalty_stiffness),
+        penalty_damping=float(tc.penalty_damping), penalty_exponent=float(tc.penalty_exponent),
+        filler_stiffness=float(r.filler_stiffness), filler_gap=float(r.filler_gap),
+        shear_strength=float(r.shear_strength), filler_density=float(r.filler_density),
+        friction_static=float(r.friction_static), friction_dynamic=float(r.friction_dynamic),
+        friction_velocity=float(tc.friction_velocity), stribeck_velocity=float(tc.stribeck_velocity))
+    speed = transient.SpeedProfile(
         kind=tc.speed_profile, deceleration=float(tc.deceleration_rpm_per_s) * RPM,
         time_constant=float(tc.time_constant), table_time=tuple(float(x) for x in tc.table_time),
-        table_speed=tuple(float(x) * RPM for x in tc.table_rpm), polar_inertia=polar,
-        gas_coefficient=float(tc.gas_torque) / omega0**2 if omega0 > 0 else 0.0,
-        drive_torque=float(tc.drive_torque), min_speed=float(tc.min_rpm) * RPM,
-        spin_reaction=bool(tc.spin_reaction))
-
-
-def rotor_polar_inertia(cfg) -> float:
-    """Polar inertia of disk and shaft [kg m^2] (the blades' is added from their forms)."""
-    s = cfg.rotor.shaft
-    shaft = 0.5 * s.density * np.pi * (s.outer_radius**4 - s.inner_radius**4) * s.length
-    return float(cfg.rotor.disk.polar_inertia) + shaft
-
-
-def rub_case(cfg, count: int) -> transient.RubCase:
-    r, tc = cfg.rub, cfg.transient
-    return transient.RubCase(
-        clearance=float(cfg.clearance) * CM, penalty_stiffness=float(tc.penalty_stiffness),
-        penalty_damping=float(tc.penalty_damping), penalty_exponent=float(tc.penalty_exponent),
-        filler_stiffness=2.0 * float(r.filler_stiffness) / count,
-        filler_gap=float(r.filler_gap), shear_strength=float(r.shear_strength), filler_density=float(r.filler_density),
-        chord=float(cfg.rotor.blades.chord), mu_static=float(r.friction_static), mu_dynamic=float(r.friction_dynamic),
-        friction_velocity=float(tc.friction_velocity), stribeck_velocity=float(tc.stribeck_velocity))
+        table_speed=tuple(float(x) * RPM for x in tc.table_rpm), gas_torque=float(tc.gas_torque),
+        drive_torque=float(tc.drive_torque), min_speed=float(tc.min_rpm) * RPM, spin_reaction=bool(tc.spin_reaction))
+    loss = transient.BladeLoss(loss_time=float(tc.loss_time), loss_angle=np.radians(float(tc.loss_angle_deg)),
+                               remove_blade=bool(tc.remove_blade), residual_unbalance=float(tc.residual_unbalance))
+    options = transient.RunOptions(duration=float(tc.duration), decimate=int(tc.decimate),
+                                   divergence_limit=float(tc.divergence_limit),
+                                   bearing_failure=bool(tc.bearing_failure))
+    return case, speed, loss, options, transient.Integrator(method=tc.method, step=float(tc.step))
 
 
 def simulate(cfg, progress: bool = True):
     """Build the model from a validated config and run it. Returns (result, rotor, disc, br)."""
     rotor, disc = rotor_from(cfg), discretisation_from(cfg)
     br = bladed_rotor(rotor, disc)
-    tc = cfg.transient
-    omega0 = float(cfg.rotor.speed_rpm) * RPM
+    case, speed, loss, opts, integrator = transient_inputs(cfg)
+    model = transient.build(br, rotor, case, speed, transient.unbalances_of(loss, rotor))
     ub = rotor.unbalance
-    remove = int(tc.remove_blade)
-    # the lost blade: the one nearest the loss angle at t = loss_time (rotor angle theta(0) = 0)
-    loss_angle = np.radians(float(tc.loss_angle_deg))
-    lost = int(round(loss_angle / (2 * np.pi) * rotor.blades.count)) - 1
-    lost %= rotor.blades.count
-    loss = transient.BladeLoss(time=float(tc.loss_time), moment=0.0 if remove else ub.moment,
-                               angle=loss_angle - omega0 * float(tc.loss_time), remove_blade=lost if remove else -1,
-                               axial_offset=ub.axial_offset)
-    residual = (float(tc.residual_unbalance), ub.phase, ub.axial_offset)
-    model = transient.build(br, rotor, rub_case(cfg, rotor.blades.count), speed_profile(cfg, br, omega0), loss,
-                            residual)
-    y0 = transient.steady_unbalance_state(br, omega0, residual[0], residual[1], residual[2])
-    opts = transient.RunOptions(duration=float(tc.duration), step=float(tc.step), method=tc.method,
-                                decimate=int(tc.decimate), divergence_limit=float(tc.divergence_limit),
-                                bearing_failure=bool(tc.bearing_failure))
+    y0 = transient.steady_unbalance_state(br, rotor.speed, loss.residual_unbalance, ub.phase, ub.axial_offset)
     bar = tqdm(total=opts.duration, unit="s sim", desc="transient", disable=not progress,
                bar_format="{l_bar}{bar}| {n:.3f}/{total:.3f} s simulated [{elapsed}<{remaining}]")
 
@@ -91,7 +70,7 @@ def simulate(cfg, progress: bool = True):
         if fault_here and t >= float(cfg.debug.fault_at) * total:
             inject_fault(fault)
 
-    res = transient.run(model, y0, opts, progress=tick)
+    res = transient.run(model, y0, opts, integrator, progress=tick)
     bar.close()
     return res, rotor, disc, br
 
@@ -122,17 +101,17 @@ def timeseries_table(res, rotor) -> tuple[pd.DataFrame, dict[str, str]]:
     data = {
         "time": res.time, "speed_rpm": res.speed() / RPM, "theta": res.angle(),
         "disk_u": c[:, 0], "disk_v": c[:, 1], "disk_radial": np.hypot(c[:, 0], c[:, 1]),
-        "total_contact_load": res.diag[:, :, 0].sum(axis=1),
-        "contact_count": (res.diag[:, :, 0] > 0).sum(axis=1).astype(np.int64),
-        "friction_torque": res.diag[:, :, 4].sum(axis=1), "plough_torque": res.diag[:, :, 5].sum(axis=1),
+        "total_contact_load": res.tips.force.sum(axis=1),
+        "contact_count": (res.tips.force > 0).sum(axis=1).astype(np.int64),
+        "friction_torque": res.tips.friction_torque.sum(axis=1), "plough_torque": res.tips.plough_torque.sum(axis=1),
     }
     units = {"time": "s", "speed_rpm": "rpm", "theta": "rad", "disk_u": "m", "disk_v": "m", "disk_radial": "m",
              "total_contact_load": "N", "contact_count": "-", "friction_torque": "N m", "plough_torque": "N m"}
     for j in range(n_blades):
-        data[f"tip_load_{j + 1}"] = res.diag[:, j, 0]
+        data[f"tip_load_{j + 1}"] = res.tips.force[:, j]
         units[f"tip_load_{j + 1}"] = "N"
     for j in range(n_blades):
-        data[f"tip_deflection_{j + 1}"] = res.diag[:, j, 3]
+        data[f"tip_deflection_{j + 1}"] = res.tips.deflection[:, j]
         units[f"tip_deflection_{j + 1}"] = "m"
     disp = res.bearing_displacement()
     for i, name in enumerate(res.model.bearing_names):
@@ -170,7 +149,7 @@ def summary_row(cfg, res, ts: pd.DataFrame, rotor, disc: Discretisation) -> dict
         duration = float(t[after][0] - first) if after.any() else float(t[-1] - first)
     forms = blade_forms(rotor.blades, blade_basis_for(disc, rotor))
     p_cr = critical_tip_loads(forms, float(cfg.rotor.speed_rpm) * RPM)[0]
-    tip_loads = res.diag[:, :, 0]
+    tip_loads = res.tips.force
     fp = first_peak(ts.time.to_numpy(), ts.disk_radial.to_numpy())
     return {
         "status": res.status, "clearance": float(cfg.clearance) * CM,
@@ -186,11 +165,11 @@ def summary_row(cfg, res, ts: pd.DataFrame, rotor, disc: Discretisation) -> dict
         "first_contact_duration": float(duration),
         "blades_beyond_critical_load": int((tip_loads.max(axis=0) > p_cr).sum()),
         "critical_tip_load_rotating": float(p_cr),
-        "max_tip_deflection": float(np.abs(res.diag[:, :, 3]).max()),
+        "max_tip_deflection": float(np.abs(res.tips.deflection).max()),
         "bearings_failed": int((~res.bearings_alive).sum()),
         "unbalance_force": float(rotor.unbalance.moment * (float(cfg.rotor.speed_rpm) * RPM) ** 2),
         "tip_radius": float(rotor.blades.tip_radius),
-        "max_tip_deflection_ratio": float(np.abs(res.diag[:, :, 3]).max() / rotor.blades.length),
+        "max_tip_deflection_ratio": float(np.abs(res.tips.deflection).max() / rotor.blades.length),
         **{f"peak_bearing_load_{n}": float(res.bearing_load[:, j].max())
            for j, n in enumerate(res.model.bearing_names)},
         **{f"peak_bearing_displacement_{n}": float(np.hypot(*res.bearing_displacement()[:, j].T).max())
@@ -249,7 +228,7 @@ def record(job: Job, res, ts: pd.DataFrame, rotor, disc: Discretisation) -> None
         send_series(rec, "series/disk/u", "time", t, ts.disk_u.to_numpy())
         send_series(rec, "series/disk/v", "time", t, ts.disk_v.to_numpy())
         send_series(rec, "series/contact/total", "time", t, ts.total_contact_load.to_numpy())
-        send_series(rec, "series/contact/tip_loads", "time", t, res.diag[:, :, 0])
+        send_series(rec, "series/contact/tip_loads", "time", t, res.tips.force)
         send_series(rec, "series/speed/rpm", "time", t, ts.speed_rpm.to_numpy())
         send_series(rec, "series/bearings/loads", "time", t, res.bearing_load)
         for name in res.model.bearing_names:
@@ -266,11 +245,10 @@ def record(job: Job, res, ts: pd.DataFrame, rotor, disc: Discretisation) -> None
                                                colors=[[150, 150, 150]]), static=True)
         frames = np.unique(np.linspace(0, len(t) - 1, int(job.cfg.transient.replay_frames)).astype(int))
         bb = blade_basis_for(disc, rotor)
-        basis = res.model
-        ns, nb, count = basis.ns, basis.nb, basis.count
+        ns, nb, count = res.model.ns, res.model.modes, res.model.count
         z = np.linspace(0.0, rotor.shaft.length, 40)
         shaft_basis = disc.shaft_basis_for(rotor.shaft.length)
-        load_scale = max(float(res.diag[:, :, 0].max()), 1.0)
+        load_scale = max(float(res.tips.force.max()), 1.0)
         for fi in frames:
             rec.set_time("time", duration=float(t[fi]))
             f = res.state[fi, :ns]
@@ -279,7 +257,7 @@ def record(job: Job, res, ts: pd.DataFrame, rotor, disc: Discretisation) -> None
             rec.log("replay/shaft", rr.LineStrips3D([geometry.shaft_line(shaft_basis, f, z)], colors=[[30, 144, 255]]))
             rec.log("replay/disk", rr.LineStrips3D([geometry.disk_rim(rotor, cen, sl)], colors=[[200, 200, 50]]))
             lines = geometry.blade_lines(rotor, bb, cen, sl, x, float(res.state[fi, -2]))
-            rec.log("replay/blades", rr.LineStrips3D(list(lines), colors=_load_colours(res.diag[fi, :, 0], load_scale)))
+            rec.log("replay/blades", rr.LineStrips3D(list(lines), colors=_load_colours(res.tips.force[fi], load_scale)))
             rec.log("orbit/disk", rr.Points2D([c[fi] * 100.0 / rotor.blades.tip_radius], radii=0.05))
     job.written.append(path)
 

@@ -8,7 +8,7 @@ from collections.abc import Iterable
 
 import numpy as np
 
-from .system import BladedRotor
+from ..system import BladedRotor
 
 
 def matrix_rhs(br: BladedRotor, y: np.ndarray, wdot: float,
@@ -21,12 +21,11 @@ def matrix_rhs(br: BladedRotor, y: np.ndarray, wdot: float,
     n = br.index.size
     q, qd, theta, w = y[:n], y[n:2 * n], y[2 * n], y[2 * n + 1]
     p = br.parts(theta)
-    c = p["damping"] + w * (p["gyroscopic"] + p["mass_rate"])
-    k = (p["stiffness"] + w**2 * (p["spin_stiffness"] + p["gyro_rate"]) + w * p["circulatory"]
-         + wdot * p["accel_stiffness"])
-    force = w**2 * p["spin_load"] + wdot * p["accel_load"]
+    c = p.damping + w * (p.gyroscopic + p.mass_rate)
+    k = p.stiffness + w**2 * (p.spin_stiffness + p.gyro_rate) + w * p.circulatory + wdot * p.accel_stiffness
+    force = w**2 * p.spin_load + wdot * p.accel_load
     for moment, angle, offset in unbalances:
         ang = theta + angle
         fu = moment * np.array([w**2 * np.cos(ang) + wdot * np.sin(ang), w**2 * np.sin(ang) - wdot * np.cos(ang)])
         force[: br.index.shaft] += br.ops.centre.T @ fu + offset * br.ops.slope.T @ fu
-    return np.concatenate([qd, np.linalg.solve(p["mass"], force - c @ qd - k @ q), [w, wdot]])
+    return np.concatenate([qd, np.linalg.solve(p.mass, force - c @ qd - k @ q), [w, wdot]])

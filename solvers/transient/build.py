@@ -1,0 +1,155 @@
+"""The kernel's arrays from the bladed rotor and the run's inputs, built once per run."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..params import Rotor
+from ..system import BladedRotor
+from .inputs import RubCase, SpeedProfile, Unbalances
+from .structures import BearingArrays, BladeArrays, ContactLaw, Kernel, Scratch, ShaftArrays, SpeedLaw, UnbalanceTerms
+
+
+@dataclass(frozen=True)
+class TransientModel:
+    """The compiled kernel's model (``kernel``) with the names of its coordinates and bearings."""
+
+    kernel: Kernel
+    names: tuple[str, ...] = ()
+    bearing_names: tuple[str, ...] = ()
+
+    @property
+    def ns(self) -> int:
+        """Number of shaft coordinates n_s."""
+        return self.kernel.shaft.centre.shape[1]
+
+    @property
+    def count(self) -> int:
+        """Number of blades N."""
+        return self.kernel.blades.count
+
+    @property
+    def modes(self) -> int:
+        """Coordinates per blade n."""
+        return self.kernel.blades.modes
+
+    @property
+    def size(self) -> int:
+        """Number of generalized coordinates n_s + N n (the state has 2 size + 2 entries)."""
+        return self.ns + self.count * self.modes
+
+    @property
+    def centre(self) -> np.ndarray:
+        """S_c (2, n_s): disk centre (u, v)(l) [m] of the shaft coordinates."""
+        return self.kernel.shaft.centre
+
+    @property
+    def stations(self) -> np.ndarray:
+        """(bearings, 2, n_s): the shaft's (u, v) [m] at each bearing."""
+        return self.kernel.bearings.station
+
+
+def shaft_arrays(br: BladedRotor) -> ShaftArrays:
+    """The shaft and disk of the bladed rotor without the bearings (the kernel adds those itself)."""
+    base = br.base
+    sc = br.ops.centre.copy()
+    return ShaftArrays(centre=sc, slope=br.ops.slope.copy(), centre_gram=sc.T @ sc, mass=base.mass.copy(),
+                       damping=base.parts.internal_damping.copy(), gyroscopic=base.gyroscopic.copy(),
+                       stiffness=(base.stiffness - base.parts.bearing_stiffness).copy(),
+                       circulatory=base.circulatory.copy(), torque_operator=base.torque_stiffness.copy(),
+                       torque=float(base.torque))
+
+
+def bearing_arrays(br: BladedRotor, rotor: Rotor) -> BearingArrays:
+    ns = br.index.shaft
+    return BearingArrays(
+        station=np.array([br.base.station(b.position)[:, :ns] for b in rotor.bearings]).reshape(-1, 2, ns),
+        stiffness=np.array([b.stiffness for b in rotor.bearings]).reshape(-1, 2, 2),
+        damping=np.array([b.damping for b in rotor.bearings]).reshape(-1, 2, 2),
+        capacity=np.array([b.capacity for b in rotor.bearings], dtype=float))
+
+
+def blade_arrays(br: BladedRotor, rotor: Rotor) -> BladeArrays:
+    f = br.forms
+    minv = np.linalg.inv(f.mass)
+    schur = np.array([[f.first_moment @ minv @ f.first_moment, f.first_moment @ minv @ f.radius_moment],
+                      [f.radius_moment @ minv @ f.first_moment, f.radius_moment @ minv @ f.radius_moment]])
+    return BladeArrays(
+        count=int(br.index.count), modes=int(br.index.per_blade), cos_stagger=float(np.cos(f.stagger)),
+        sin_stagger=float(np.sin(f.stagger)), total_mass=float(f.total_mass), radius_first=float(f.radius_first),
+        radius_second=float(f.radius_second), spin_softening=bool(br.spin_softening),
+        tip_radius=float(rotor.blades.tip_radius), mass=f.mass.copy(), mass_inv=minv,
+        first_moment=f.first_moment.copy(), radius_moment=f.radius_moment.copy(), bending=f.bending.copy(),
+        centrifugal=f.centrifugal.copy(), geometric=f.geometric.copy(), damping=f.damping.copy(), tip=f.tip.copy(),
+        schur=schur)
+
+
+def contact_law(case: RubCase, rotor: Rotor) -> ContactLaw:
+    return ContactLaw(
+        clearance=float(case.clearance), penalty_stiffness=float(case.penalty_stiffness),
+        penalty_damping=float(case.penalty_damping), penalty_exponent=float(case.penalty_exponent),
+        filler_stiffness=float(case.filler_stiffness_per_tip(rotor.blades.count)), filler_gap=float(case.filler_gap),
+        shear_strength=float(case.shear_strength), filler_density=float(case.filler_density),
+        chord=float(rotor.blades.chord), mu_static=float(case.friction_static),
+        mu_dynamic=float(case.friction_dynamic), friction_velocity=float(case.friction_velocity),
+        stribeck_velocity=float(case.stribeck_velocity), wear_bins=int(case.wear_bins))
+
+
+def rotor_polar_inertia(br: BladedRotor, rotor: Rotor) -> float:
+    """J [kg m^2] of the spin: the blades' N int rhoA (r+s)^2, the disk's J_pD and the shaft's."""
+    return br.index.count * br.forms.radius_second + (rotor.disk.polar_inertia + rotor.shaft.polar_inertia)
+
+
+def speed_law(speed: SpeedProfile, br: BladedRotor, rotor: Rotor) -> SpeedLaw:
+    """The speed law with the rotor's polar inertia and the gas coefficient gas_torque / Omega_0^2 at the
+    operating speed Omega_0 = ``rotor.speed`` (0 for a rotor at rest)."""
+    w0 = rotor.speed
+    return SpeedLaw(kind=speed.code(), deceleration=float(speed.deceleration), time_constant=float(speed.time_constant),
+                    polar_inertia=float(rotor_polar_inertia(br, rotor)),
+                    gas_coefficient=float(speed.gas_torque) / w0**2 if w0 > 0 else 0.0,
+                    drive_torque=float(speed.drive_torque), min_speed=float(speed.min_speed),
+                    spin_reaction=bool(speed.spin_reaction),
+                    table_time=np.asarray(speed.table_time, dtype=float),
+                    table_speed=np.asarray(speed.table_speed, dtype=float))
+
+
+def unbalance_terms(unb: Unbalances) -> UnbalanceTerms:
+    return UnbalanceTerms(loss_time=float(unb.loss_time), loss_moment=float(unb.loss_moment),
+                          loss_angle=float(unb.loss_angle), removed_blade=int(unb.removed_blade),
+                          residual_moment=float(unb.residual_moment), residual_angle=float(unb.residual_angle),
+                          axial_offset=float(unb.axial_offset))
+
+
+def scratch(shaft_size: int, modes: int, count: int) -> Scratch:
+    """Fresh work arrays for a model of these sizes."""
+    size = shaft_size + count * modes
+    per_blade = {name: np.zeros(count) for name in ("blade_angle", "cos_angle", "sin_angle", "reach", "reach_rate",
+                                                    "slide", "slope_t", "slope_rate_t")}
+    return Scratch(**per_blade, frame_sums=np.zeros((3, 2, 2)), shaft_rhs=np.zeros(shaft_size),
+                   effective_mass=np.zeros((shaft_size, shaft_size)),
+                   factor=np.zeros((shaft_size, shaft_size)), blade_stiffness=np.zeros((modes, modes)),
+                   blade_vector=np.zeros(modes), blade_rhs=np.zeros((count, modes)), blade_solve=np.zeros(modes),
+                   spare_rate=np.zeros(2 * size + 2))
+
+
+def build(br: BladedRotor, rotor: Rotor, case: RubCase, speed: SpeedProfile, unbalances: Unbalances) -> TransientModel:
+    """The transient's model of the bladed rotor ``br`` (fixed frame; see ``system.assemble_bladed_rotor``)
+    of ``rotor`` with the rub case, the speed law and the unbalances.
+
+    Args:
+        br: the bladed rotor's matrices and blade forms.
+        rotor: its physical description (bearings, blade tip radius and chord, polar inertias,
+            operating speed [rad/s]).
+        case: the case, its lining and the contact laws (``RubCase``).
+        speed: the spin-speed law (``SpeedProfile``; Eq. 25 for the torque balance).
+        unbalances: the residual and the lost blade's unbalance (``Unbalances``, e.g. ``unbalances_of``).
+
+    Returns:
+        The kernel's model, to ``run``."""
+    kernel = Kernel(shaft=shaft_arrays(br), bearings=bearing_arrays(br, rotor), blades=blade_arrays(br, rotor),
+                    contact=contact_law(case, rotor), speed=speed_law(speed, br, rotor),
+                    unbalance=unbalance_terms(unbalances),
+                    scratch=scratch(br.index.shaft, br.index.per_blade, br.index.count))
+    return TransientModel(kernel=kernel, names=br.names, bearing_names=tuple(b.name for b in rotor.bearings))

@@ -1,0 +1,128 @@
+"""What happens after an accepted step, on its own: contact starts and ends, the lining's wear, bearing
+failure, recording every ``decimate`` steps, and divergence. Events are rows (time, kind, index,
+value) of ``Recorder.events``; they are recorded, not used to stop the integration (but divergence)."""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from ..blade_kinematics import blade_angle, lining_cell, tip_reach
+
+CONTACT_START, CONTACT_END, BEARING_FAILURE, DIVERGED = 1, 2, 3, 4
+EVENT_KINDS = {CONTACT_START: "contact_start", CONTACT_END: "contact_end", BEARING_FAILURE: "bearing_failure",
+               DIVERGED: "diverged"}
+
+
+@njit(cache=True)
+def add_event(events, count, t, kind, index, value):
+    """Append the event (t [s], kind, index, value) at row ``count`` if there is room; the new count."""
+    if count < events.shape[0]:
+        events[count, 0] = t
+        events[count, 1] = kind
+        events[count, 2] = index
+        events[count, 3] = value
+        return count + 1
+    return count
+
+
+@njit(cache=True)
+def contact_events(t, state, events, count):
+    """A contact_start or contact_end event for each tip whose contact state changed; the new count."""
+    force, in_contact = state.tips.force, state.in_contact
+    for j in range(force.shape[0]):
+        touching = force[j] > 0.0
+        if touching != (in_contact[j] > 0):
+            count = add_event(events, count, t, CONTACT_START if touching else CONTACT_END, j, force[j])
+            in_contact[j] = 1 if touching else 0
+    return count
+
+
+@njit(cache=True)
+def leave_cell(state, j):
+    """Tip j leaves the lining cell it was cutting: the cell keeps the deepest incursion."""
+    c = state.cut_cell[j]
+    if c >= 0 and state.cut_depth[j] > state.wear[c]:
+        state.wear[c] = state.cut_depth[j]
+    state.cut_cell[j] = -1
+
+
+@njit(cache=True)
+def update_wear(y, kernel, state):
+    """Wear of a cut lining: tip j cutting in cell ``cut_cell[j]`` keeps its deepest incursion there in
+    ``cut_depth[j]`` and leaves it in ``wear`` when it moves on (or stops cutting), so that a tip cuts
+    against the groove of the blades before it, not against its own last step."""
+    blades, law = kernel.blades, kernel.contact
+    sc, geo = kernel.shaft.centre, blades.geometric
+    cutting, cut_cell, cut_depth = state.tips.cutting, state.cut_cell, state.cut_depth
+    ns = sc.shape[1]
+    n = ns + blades.count * blades.modes
+    for j in range(blades.count):
+        if cutting[j] > 0.0:
+            th = blade_angle(y[2 * n], j, blades.count)
+            cell = lining_cell(th, law.wear_bins)
+            x = y[ns + j * blades.modes: ns + (j + 1) * blades.modes]
+            c = sc @ y[:ns]
+            inc = tip_reach(np.cos(th), np.sin(th), c[0], c[1], x @ (geo @ x)) - law.filler_gap
+            if cell != cut_cell[j]:
+                leave_cell(state, j)
+                cut_cell[j] = cell
+                cut_depth[j] = inc
+            elif inc > cut_depth[j]:
+                cut_depth[j] = inc
+        elif cut_cell[j] >= 0:
+            leave_cell(state, j)
+
+
+@njit(cache=True)
+def bearing_checks(t, y, n, kernel, state, guards, record, rec, row, events, count):
+    """Each bearing's load |S (u, v) + D (u', v')| [N] (0 once failed), recorded at ``row`` if ``record``;
+    a bearing beyond its capacity fails (with ``guards.bearing_failure``): an event. The new count."""
+    st, k, c, capacity = kernel.bearings.station, kernel.bearings.stiffness, kernel.bearings.damping, \
+        kernel.bearings.capacity
+    alive, loads = state.alive, rec.bearing_load
+    ns = kernel.shaft.centre.shape[1]
+    qs = y[:ns]
+    qsd = y[n:n + ns]
+    for i in range(st.shape[0]):
+        uv = st[i] @ qs
+        uvd = st[i] @ qsd
+        fb = k[i] @ uv + c[i] @ uvd
+        load = np.sqrt(fb[0] ** 2 + fb[1] ** 2) if alive[i] else 0.0
+        if record and row < loads.shape[0]:
+            loads[row, i] = load
+        if alive[i] and guards.bearing_failure and load > capacity[i]:
+            alive[i] = False
+            count = add_event(events, count, t, BEARING_FAILURE, i, load)
+    return count
+
+
+@njit(cache=True)
+def record_row(t, y, tips, rec, row):
+    """Store the sample (t, y, tips) at ``row`` if there is room; the next row."""
+    if row >= rec.time.shape[0]:
+        return row
+    rec.time[row] = t
+    rec.state[row] = y
+    rec.tips.force[row] = tips.force
+    rec.tips.filler[row] = tips.filler
+    rec.tips.cutting[row] = tips.cutting
+    rec.tips.deflection[row] = tips.deflection
+    rec.tips.friction_torque[row] = tips.friction_torque
+    rec.tips.plough_torque[row] = tips.plough_torque
+    return row + 1
+
+
+@njit(cache=True)
+def disk_radius(y, kernel):
+    """|c| [m] of the disk centre at the state y."""
+    ns = kernel.shaft.centre.shape[1]
+    c = kernel.shaft.centre @ y[:ns]
+    return np.sqrt(c[0] ** 2 + c[1] ** 2)
+
+
+@njit(cache=True)
+def diverged(y, kernel, guards):
+    """(the run diverged: a disk-centre radius beyond the limit or a non-finite state, the radius [m])."""
+    radius = disk_radius(y, kernel)
+    return not np.isfinite(radius) or not np.all(np.isfinite(y)) or radius > guards.divergence_limit, radius

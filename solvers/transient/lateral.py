@@ -1,0 +1,277 @@
+"""The lateral equations of the shaft and the blades at a given spin acceleration (``coupling`` with the
+blade angles exact, in closed form per blade, so that the hot loop assembles no matrix per blade).
+
+For blade j, with c = S_c f, phi = S_phi f (disk centre and slopes), p_t = e_t . phi,
+c_b = cos(beta), s_b = sin(beta), y1 = int rhoA Y, yr = int rhoA (r+s) Y:
+
+  blade:  m X'' + c_b y1 (e_t . c'') + s_b yr (e_r . phi'') + 2 Omega s_b yr (e_t . phi')
+          + C_b X' + (K_b + Omega^2 K_cf [- Omega^2 c_b^2 m] - F_j G) X + dOmega s_b yr p_t
+          = -dOmega c_b yr - mu F_j c_b Y(L)
+  shaft:  the same Lagrangian's shaft rows, collected as loads on S_c^T and S_phi^T (``disk_loads``),
+          plus the shaft, disk and bearing terms (``shaft_forces``), the unbalances and the contact
+          forces -F_j e_r - mu F_j e_t at the tip.
+
+F_j >= 0 is the radial contact force on tip j, which enters the blade's geometric stiffness as the
+compressive tip load F_a = -F_j (pulse buckling). The mass matrix is time-varying; its solve is
+reduced to the shaft coordinates by a Schur complement of the blade blocks (``effective_mass``),
+built from 2x2 sums of the blades' frames. Each function works on every blade at once (see
+``contacts``), with the blade frames of ``contacts.blade_frames`` in the scratch."""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .linalg import cholesky_solve, matvec, plane_form
+
+
+@njit(cache=True, inline='always')
+def shaft_forces(y, n, kernel, alive, out):
+    """out = -C f' - Omega G f' - K f - Omega K_I f - T_0 K_T f - the bearing forces [N]: the shaft's
+    right-hand side without the blades and the unbalances (bearings that failed carry nothing)."""
+    shaft, brg = kernel.shaft, kernel.bearings
+    ns = shaft.centre.shape[1]
+    w = y[2 * n + 1]
+    qs = y[:ns]
+    qsd = y[n:n + ns]
+    matvec(shaft.damping, qsd, out, -1.0, False)
+    matvec(shaft.gyroscopic, qsd, out, -w, True)
+    matvec(shaft.stiffness, qs, out, -1.0, True)
+    matvec(shaft.circulatory, qs, out, -w, True)
+    matvec(shaft.torque_operator, qs, out, -shaft.torque, True)
+    st, k, c = brg.station, brg.stiffness, brg.damping
+    for i in range(st.shape[0]):
+        if alive[i]:
+            u = v = ud = vd = 0.0
+            for m in range(ns):
+                u += st[i, 0, m] * qs[m]
+                v += st[i, 1, m] * qs[m]
+                ud += st[i, 0, m] * qsd[m]
+                vd += st[i, 1, m] * qsd[m]
+            fx = k[i, 0, 0] * u + k[i, 0, 1] * v + c[i, 0, 0] * ud + c[i, 0, 1] * vd
+            fy = k[i, 1, 0] * u + k[i, 1, 1] * v + c[i, 1, 0] * ud + c[i, 1, 1] * vd
+            for m in range(ns):
+                out[m] -= st[i, 0, m] * fx + st[i, 1, m] * fy
+
+
+@njit(cache=True, inline='always')
+def unbalance(t, theta, unb, which):
+    """(m_r [kg m], fixed-frame angle [rad]) of unbalance ``which``: 0 the residual one (always), 1 the
+    lost blade's (m_r = 0 before the loss)."""
+    if which == 0:
+        return unb.residual_moment, theta + unb.residual_angle
+    return (unb.loss_moment if t >= unb.loss_time else 0.0), theta + unb.loss_angle
+
+
+@njit(cache=True, inline='always')
+def unbalance_force(t, theta, w, wdot, unb):
+    """Total force [N] (x, y) of the unbalances at the disk, m_r (Omega^2 e_u - dOmega/dt e_t)."""
+    fux = fuy = 0.0
+    for which in range(2):
+        mr, ang = unbalance(t, theta, unb, which)
+        fux += mr * (w * w * np.cos(ang) + wdot * np.sin(ang))
+        fuy += mr * (w * w * np.sin(ang) - wdot * np.cos(ang))
+    return fux, fuy
+
+
+@njit(cache=True, inline='always')
+def blade_stiffness(w, blades, out):
+    """out = K_b + Omega^2 K_cf [- Omega^2 cos^2(beta) M_b] [N/m]: a blade's stiffness at spin w."""
+    cb, soft = blades.cos_stagger, blades.spin_softening
+    kb, kcf, mb = blades.bending, blades.centrifugal, blades.mass
+    for a in range(blades.modes):
+        for b in range(blades.modes):
+            out[a, b] = kb[a, b] + w * w * kcf[a, b]
+            if soft:
+                out[a, b] -= w * w * cb * cb * mb[a, b]
+
+
+@njit(cache=True, inline='always')
+def tangential_slopes(y, n, kernel, present):
+    """p_t = e_t . phi [rad] and p_t' [rad/s] of every present blade, into the scratch."""
+    sp, s = kernel.shaft.slope, kernel.scratch
+    cos_j, sin_j, pt, pdt = s.cos_angle, s.sin_angle, s.slope_t, s.slope_rate_t
+    phx = phy = pdx = pdy = 0.0
+    for k in range(sp.shape[1]):
+        phx += sp[0, k] * y[k]
+        phy += sp[1, k] * y[k]
+        pdx += sp[0, k] * y[n + k]
+        pdy += sp[1, k] * y[n + k]
+    for j in range(present.shape[0]):
+        if present[j]:
+            et0, et1 = -sin_j[j], cos_j[j]
+            pt[j] = et0 * phx + et1 * phy
+            pdt[j] = et0 * pdx + et1 * pdy
+
+
+@njit(cache=True, inline='always')
+def blade_right_hand_sides(y, n, wdot, kernel, state):
+    """rb_j [N] of every present blade (scratch.blade_rhs), its equation without the disk
+    accelerations: -(K(Omega) - F_j G) X - C_b X' - 2 Omega s_b yr p_t' - dOmega s_b yr p_t
+    - dOmega c_b yr - mu F_j c_b Y(L)."""
+    blades, s, tips = kernel.blades, kernel.scratch, state.tips
+    nb, ns, w = blades.modes, kernel.shaft.centre.shape[1], y[2 * n + 1]
+    cb, sb, R = blades.cos_stagger, blades.sin_stagger, blades.tip_radius
+    kw, geo, cbl, ytip, yr = s.blade_stiffness, blades.geometric, blades.damping, blades.tip, blades.radius_moment
+    rb, pt, pdt, present = s.blade_rhs, s.slope_t, s.slope_rate_t, state.present
+    blade_stiffness(w, blades, kw)
+    for j in range(blades.count):
+        if not present[j]:
+            continue
+        base = ns + j * nb
+        force = tips.force[j]
+        mu_f = tips.friction_torque[j] / R
+        for a in range(nb):
+            acc = 0.0
+            for b in range(nb):
+                acc += (kw[a, b] - force * geo[a, b]) * y[base + b] + cbl[a, b] * y[n + base + b]
+            rb[j, a] = (-acc - 2.0 * w * sb * pdt[j] * yr[a] - wdot * sb * pt[j] * yr[a] - wdot * cb * yr[a]
+                        - mu_f * cb * ytip[a])
+
+
+@njit(cache=True, inline='always')
+def disk_loads(t, y, n, wdot, kernel, state):
+    """The blades' and the unbalances' loads on the disk, (centre x, centre y, slope x, slope y) [N, N m],
+    each blade's as coefficients of e_r, e_t with the Schur correction by its own right-hand side
+    (-c_b t_c (y1 M_b^-1 rb) - s_b r_p (yr M_b^-1 rb)); the sums of the blades' frames into
+    scratch.frame_sums. Returns the loads and the present blades' total mass [kg]."""
+    blades, s, unb, tips = kernel.blades, kernel.scratch, kernel.unbalance, state.tips
+    nb, ns, theta, w = blades.modes, kernel.shaft.centre.shape[1], y[2 * n], y[2 * n + 1]
+    cb, sb, j1, j2 = blades.cos_stagger, blades.sin_stagger, blades.radius_first, blades.radius_second
+    y1, yr, minv, R = blades.first_moment, blades.radius_moment, blades.mass_inv, blades.tip_radius
+    rb, solve, frames, pt, pdt = s.blade_rhs, s.blade_solve, s.frame_sums, s.slope_t, s.slope_rate_t
+    acx, acy = unbalance_force(t, theta, w, wdot, unb)
+    apx, apy = unb.axial_offset * acx, unb.axial_offset * acy
+    frames[:] = 0.0
+    mass = 0.0
+    for j in range(blades.count):
+        if not state.present[j]:
+            continue
+        base = ns + j * nb
+        mass += blades.total_mass
+        er = (s.cos_angle[j], s.sin_angle[j])
+        et = (-er[1], er[0])
+        y1x = yrx = y1xd = 0.0
+        for a in range(nb):
+            y1x += y1[a] * y[base + a]
+            yrx += yr[a] * y[base + a]
+            y1xd += y1[a] * y[n + base + a]
+        force = tips.force[j]
+        mu_f = tips.friction_torque[j] / R
+        rc = 2.0 * w * cb * y1xd + wdot * cb * y1x + w * w * j1 - force
+        tc = w * w * cb * y1x - wdot * j1 - mu_f
+        rp = -2.0 * w * j2 * pdt[j] - w * w * sb * yrx - wdot * j2 * pt[j]
+        my1 = myr = 0.0
+        for a in range(nb):
+            acc = 0.0
+            for b in range(nb):
+                acc += minv[a, b] * rb[j, b]
+            solve[a] = acc
+            my1 += y1[a] * acc
+            myr += yr[a] * acc
+        tc -= cb * my1
+        rp -= sb * myr
+        acx += rc * er[0] + tc * et[0]
+        acy += rc * er[1] + tc * et[1]
+        apx += rp * er[0]
+        apy += rp * er[1]
+        for a in range(2):
+            for b in range(2):
+                frames[0, a, b] += er[a] * er[b]
+                frames[1, a, b] += et[a] * et[b]
+                frames[2, a, b] += et[a] * er[b]
+    return acx, acy, apx, apy, mass
+
+
+@njit(cache=True, inline='always')
+def effective_mass(kernel, blade_mass, out):
+    """The shaft's effective mass [kg] with the blade blocks eliminated (their Schur complement):
+    M_0 + m_b S_c^T S_c + (j2 - s_b^2 a22) S_phi^T (sum e_r e_r^T) S_phi - c_b^2 a11 S_c^T (sum e_t e_t^T)
+    S_c - c_b s_b a12 (S_c^T (sum e_t e_r^T) S_phi + its transpose), a = [y1; yr] M_b^-1 [y1, yr]."""
+    shaft, blades = kernel.shaft, kernel.blades
+    sc, sp, m0, gram = shaft.centre, shaft.slope, shaft.mass, shaft.centre_gram
+    cb, sb = blades.cos_stagger, blades.sin_stagger
+    a2 = blades.schur
+    alpha = blades.radius_second - sb * sb * a2[1, 1]
+    beta = cb * cb * a2[0, 0]
+    gam = cb * sb * a2[0, 1]
+    frames = kernel.scratch.frame_sums
+    rr, tt, tr = frames[0], frames[1], frames[2]
+    for r in range(sc.shape[1]):
+        pr0, pr1 = sp[0, r], sp[1, r]
+        cr0, cr1 = sc[0, r], sc[1, r]
+        for k in range(r + 1):
+            pk0, pk1 = sp[0, k], sp[1, k]
+            ck0, ck1 = sc[0, k], sc[1, k]
+            prr = plane_form(pr0, pr1, rr, pk0, pk1)
+            ctt = plane_form(cr0, cr1, tt, ck0, ck1)
+            ctp = plane_form(cr0, cr1, tr, pk0, pk1)
+            ptc = plane_form(pr0, pr1, tr.T, ck0, ck1)
+            val = m0[r, k] + blade_mass * gram[r, k] + alpha * prr - beta * ctt - gam * (ctp + ptc)
+            out[r, k] = val
+            out[k, r] = val
+
+
+@njit(cache=True, inline='always')
+def disk_acceleration(rate, shaft, n):
+    """(c''_x, c''_y, phi''_x, phi''_y) of the disk from the shaft accelerations rate[n:n + n_s]."""
+    sc, sp = shaft.centre, shaft.slope
+    cx = cy = px = py = 0.0
+    for k in range(sc.shape[1]):
+        a = rate[n + k]
+        cx += sc[0, k] * a
+        cy += sc[1, k] * a
+        px += sp[0, k] * a
+        py += sp[1, k] * a
+    return cx, cy, px, py
+
+
+@njit(cache=True, inline='always')
+def blade_accelerations(n, kernel, present, out):
+    """X_j'' = M_b^-1 (rb_j - c_b (e_t . c'') y1 - s_b (e_r . phi'') yr) of every blade (0 if absent),
+    with the disk accelerations from out[n:n + n_s]."""
+    shaft, blades, s = kernel.shaft, kernel.blades, kernel.scratch
+    ns, nb = shaft.centre.shape[1], blades.modes
+    cb, sb = blades.cos_stagger, blades.sin_stagger
+    cddx, cddy, pddx, pddy = disk_acceleration(out, shaft, n)
+    vx, rb, cos_j, sin_j = s.blade_vector, s.blade_rhs, s.cos_angle, s.sin_angle
+    y1, yr, minv = blades.first_moment, blades.radius_moment, blades.mass_inv
+    for j in range(blades.count):
+        base = n + ns + j * nb
+        if not present[j]:
+            for a in range(nb):
+                out[base + a] = 0.0
+            continue
+        er0, er1 = cos_j[j], sin_j[j]
+        tcdd = -er1 * cddx + er0 * cddy
+        rpdd = er0 * pddx + er1 * pddy
+        for a in range(nb):
+            vx[a] = rb[j, a] - cb * tcdd * y1[a] - sb * rpdd * yr[a]
+        matvec(minv, vx, out[base:base + nb], 1.0, False)
+
+
+@njit(cache=True, inline='always')
+def lateral(t, y, out, wdot, kernel, state):
+    """dy/dt of the lateral (shaft and blade) coordinates at the spin acceleration ``wdot`` [rad/s^2], with
+    the tips' contact forces in ``state.tips`` and the blade frames in the scratch; out[2n] = Omega,
+    out[2n + 1] = wdot."""
+    sc, sp = kernel.shaft.centre, kernel.shaft.slope
+    ns = sc.shape[1]
+    n = ns + kernel.blades.count * kernel.blades.modes
+    rs = kernel.scratch.shaft_rhs
+    shaft_forces(y, n, kernel, state.alive, rs)
+    tangential_slopes(y, n, kernel, state.present)
+    blade_right_hand_sides(y, n, wdot, kernel, state)
+    acx, acy, apx, apy, mass = disk_loads(t, y, n, wdot, kernel, state)
+    for k in range(ns):
+        rs[k] += sc[0, k] * acx + sc[1, k] * acy + sp[0, k] * apx + sp[1, k] * apy
+    meff = kernel.scratch.effective_mass
+    effective_mass(kernel, mass, meff)
+    for k in range(ns):
+        out[n + k] = rs[k]
+    cholesky_solve(meff, out[n:n + ns], kernel.scratch.factor)
+    for k in range(n):
+        out[k] = y[n + k]
+    blade_accelerations(n, kernel, state.present, out)
+    out[2 * n] = y[2 * n + 1]
+    out[2 * n + 1] = wdot

@@ -1,0 +1,51 @@
+"""Small dense linear algebra for the compiled kernel, without temporaries."""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True)
+def matvec(a, x, out, scale, accumulate):
+    """out (+)= scale * a @ x: into ``out`` (``accumulate`` False) or added to it."""
+    for r in range(a.shape[0]):
+        acc = 0.0
+        for k in range(a.shape[1]):
+            acc += a[r, k] * x[k]
+        if accumulate:
+            out[r] += scale * acc
+        else:
+            out[r] = scale * acc
+
+
+@njit(cache=True)
+def cholesky_solve(a, b, work):
+    """Solve a x = b for a symmetric positive definite ``a`` (its Cholesky factor goes into ``work``);
+    x overwrites b."""
+    n = a.shape[0]
+    for i in range(n):
+        for j in range(i + 1):
+            acc = a[i, j]
+            for k in range(j):
+                acc -= work[i, k] * work[j, k]
+            if i == j:
+                work[i, i] = np.sqrt(acc)
+            else:
+                work[i, j] = acc / work[j, j]
+    for i in range(n):
+        acc = b[i]
+        for k in range(i):
+            acc -= work[i, k] * b[k]
+        b[i] = acc / work[i, i]
+    for i in range(n - 1, -1, -1):
+        acc = b[i]
+        for k in range(i + 1, n):
+            acc -= work[k, i] * b[k]
+        b[i] = acc / work[i, i]
+
+
+@njit(cache=True)
+def plane_form(u0, u1, m, v0, v1):
+    """u . (m v) for the 2-vectors u = (u0, u1), v = (v0, v1) and a 2x2 matrix m."""
+    return u0 * (m[0, 0] * v0 + m[0, 1] * v1) + u1 * (m[1, 0] * v0 + m[1, 1] * v1)

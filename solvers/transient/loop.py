@@ -1,0 +1,56 @@
+"""The integration loop: fixed explicit Runge-Kutta steps over a Butcher tableau (``solvers.rk``), each
+followed by the post-step events (``events``). It knows the physics only through ``rhs``."""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .events import DIVERGED, add_event, bearing_checks, contact_events, diverged, record_row, update_wear
+from .rhs import rhs
+from .structures import Counters
+
+
+@njit(cache=True, inline='always')
+def rk_step(t, y, h, tableau, kernel, state, stages, tmp):
+    """One step of size h [s] from (t, y) in place; ``stages`` (s, len(y)) and ``tmp`` are work arrays."""
+    a, b, c = tableau.a, tableau.b, tableau.c
+    for s in range(b.shape[0]):
+        tmp[:] = y
+        for r in range(s):
+            if a[s, r] != 0.0:
+                tmp += h * a[s, r] * stages[r]
+        rhs(t + c[s] * h, tmp, stages[s], kernel, state)
+    for s in range(b.shape[0]):
+        if b[s] != 0.0:
+            y += h * b[s] * stages[s]
+
+
+@njit(cache=True)
+def integrate(y, start, nsteps, h, tableau, kernel, state, rec, guards):
+    """Advance ``nsteps`` steps of h [s] from the state y at ``start`` (Counters: time, and the rows and
+    events recorded so far), recording every ``guards.decimate`` steps into ``rec``; stops early when the
+    run diverges. Returns the Counters where it ended."""
+    n = kernel.shaft.centre.shape[1] + kernel.blades.count * kernel.blades.modes
+    stages = np.zeros((tableau.b.shape[0], y.shape[0]))
+    tmp = np.zeros(y.shape[0])
+    t, row, count = start.time, start.rows, start.events
+    unb = kernel.unbalance
+    removed = unb.removed_blade
+    for step in range(nsteps):
+        if removed >= 0 and t >= unb.loss_time and state.present[removed]:
+            state.present[removed] = False
+        rk_step(t, y, h, tableau, kernel, state, stages, tmp)
+        t += h
+        rhs(t, y, tmp, kernel, state)  # the tips' diagnostics at the accepted state
+        count = contact_events(t, state, rec.events, count)
+        update_wear(y, kernel, state)
+        record = (step + 1) % guards.decimate == 0
+        count = bearing_checks(t, y, n, kernel, state, guards, record, rec, row, rec.events, count)
+        if record:
+            row = record_row(t, y, state.tips, rec, row)
+        gone, radius = diverged(y, kernel, guards)
+        if gone:
+            count = add_event(rec.events, count, t, DIVERGED, -1, radius)
+            return Counters(t, step + 1, row, count, 1)
+    return Counters(t, nsteps, row, count, 0)

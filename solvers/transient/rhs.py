@@ -1,0 +1,60 @@
+"""The right-hand side of the blade-loss transient: contacts -> speed rate -> lateral equations, for the
+state y = (f, X, f', X', theta, Omega) (shaft coordinates, blade coordinates, their rates, rotor angle,
+spin)."""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .contacts import blade_frames, tip_contacts
+from .lateral import disk_acceleration, lateral, unbalance
+from .speed import TORQUE_BALANCE, speed_rate
+
+
+@njit(cache=True, inline='always')
+def unbalance_reaction(t, y, rate, kernel):
+    """sum_k m_k e_t(theta + phi_k) . (c'' + offset phi'') [N m]: the torque with which the unbalances'
+    lateral acceleration acts against the spin (the theta equation of the unbalance's kinetic energy
+    m_k Omega e_t . (c' + offset phi')); c'', phi'' from ``rate``."""
+    shaft, unb = kernel.shaft, kernel.unbalance
+    n = shaft.centre.shape[1] + kernel.blades.count * kernel.blades.modes
+    theta = y[2 * n]
+    cx, cy, px, py = disk_acceleration(rate, shaft, n)
+    total = 0.0
+    for which in range(2):
+        mr, ang = unbalance(t, theta, unb, which)
+        et0, et1 = -np.sin(ang), np.cos(ang)
+        total += mr * (et0 * (cx + unb.axial_offset * px) + et1 * (cy + unb.axial_offset * py))
+    return total
+
+
+@njit(cache=True)
+def rhs(t, y, out, kernel, state):
+    """dy/dt into ``out``, the tips' diagnostics into ``state.tips``. With ``spin_reaction`` under the
+    torque balance the spin equation carries the unbalances' reaction,
+    J Omega' = T - sum_k m_k e_t . (c'' + offset phi''), solved with the lateral equations at once:
+    both are affine in Omega', so two lateral solves give the exact Omega'."""
+    law = kernel.speed
+    n = kernel.shaft.centre.shape[1] + kernel.blades.count * kernel.blades.modes
+    w = y[2 * n + 1]
+    blade_frames(y[2 * n], kernel.scratch)
+    rub_torque = tip_contacts(y, kernel, state)
+    wdot = speed_rate(t, w, law, rub_torque)
+    held = w <= law.min_speed and wdot == 0.0
+    if not law.spin_reaction or law.kind != TORQUE_BALANCE or held:
+        lateral(t, y, out, wdot, kernel, state)
+        return
+    spare = kernel.scratch.spare_rate
+    lateral(t, y, spare, wdot, kernel, state)
+    r0 = unbalance_reaction(t, y, spare, kernel)
+    lateral(t, y, out, wdot + 1.0, kernel, state)
+    slope = unbalance_reaction(t, y, out, kernel) - r0
+    jp = law.polar_inertia
+    wd = (jp * wdot - r0 + wdot * slope) / (jp + slope)
+    if w <= law.min_speed and wd < 0.0:
+        wd = 0.0
+    for k in range(2 * n):
+        out[k] = spare[k] + (wd - wdot) * (out[k] - spare[k])
+    out[2 * n] = w
+    out[2 * n + 1] = wd

@@ -1,0 +1,209 @@
+"""The Python driver of the compiled transient: a run in chunks (progress, a partial result when
+stopped), its result, the right-hand side for tests and baselines, and the steady initial state."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..rk import Integrator
+from ..system import BladedRotor
+from .build import TransientModel, scratch
+from .events import EVENT_KINDS, leave_cell
+from .inputs import RunOptions
+from .loop import integrate
+from .rhs import rhs as compiled_rhs
+from .structures import Counters, Guards, Kernel, Recorder, RunState, TipDiagnostics, tip_diagnostics
+
+#: rows of the events table a run can hold
+EVENT_CAPACITY = 20000
+
+
+class TransientFailed(RuntimeError):
+    """A run stopped by an exception (a signal, a failing callback): ``result`` holds the samples up
+    to the last completed chunk, with status 'failed' and the cause as its reason."""
+
+    def __init__(self, result: TransientResult):
+        super().__init__(result.reason)
+        self.result = result
+
+
+@dataclass
+class TransientResult:
+    """Recorded samples (every ``decimate`` steps) and events of one run.
+
+    time [s]; state (rows, 2n + 2): (f, X, f', X', theta [rad], Omega [rad/s]); tips: per-blade
+    contact force [N], its filler part [N], cutting flag, tip deflection eta(L) [m], friction torque
+    [N m], ploughing torque [N m], each (rows, N); bearing_load (rows, bearings) [N]; events: list of
+    dicts (time [s], kind, index, value); status 'ok' | 'diverged' | 'failed' (see TransientFailed);
+    reason; steps taken; the lining's final wear per cell [m]; which bearings are still intact."""
+
+    time: np.ndarray
+    state: np.ndarray
+    tips: TipDiagnostics
+    bearing_load: np.ndarray
+    events: list[dict]
+    status: str
+    reason: str
+    steps: int
+    wear: np.ndarray
+    bearings_alive: np.ndarray
+    model: TransientModel = field(repr=False)
+
+    def shaft(self) -> np.ndarray:
+        """(rows, n_s) shaft coordinates f."""
+        return self.state[:, : self.model.ns]
+
+    def disk_centre(self) -> np.ndarray:
+        """(rows, 2) disk-centre displacement (u, v)(l) [m]."""
+        return self.shaft() @ self.model.centre.T
+
+    def bearing_displacement(self) -> np.ndarray:
+        """(rows, bearings, 2) shaft displacement (u, v) at each bearing [m] (Fig. 8: v at bearing 3)."""
+        return np.einsum("bik,tk->tbi", self.model.stations, self.shaft())
+
+    def speed(self) -> np.ndarray:
+        """(rows,) spin Omega [rad/s]."""
+        return self.state[:, -1]
+
+    def angle(self) -> np.ndarray:
+        """(rows,) rotor angle theta [rad]."""
+        return self.state[:, -2]
+
+
+def bearing_loads(model: TransientModel, y: np.ndarray) -> np.ndarray:
+    """|S_i (u, v) + D_i (u', v')| [N] of every bearing at state y (all bearings intact)."""
+    brg = model.kernel.bearings
+    n = model.size
+    uv = brg.station @ y[: model.ns]
+    uvd = brg.station @ y[n:n + model.ns]
+    f = np.einsum("bij,bj->bi", brg.stiffness, uv) + np.einsum("bij,bj->bi", brg.damping, uvd)
+    return np.hypot(f[:, 0], f[:, 1])
+
+
+def new_state(kernel: Kernel, present: np.ndarray | None = None, alive: np.ndarray | None = None,
+              wear: np.ndarray | None = None) -> RunState:
+    """A run's starting state: every blade present and bearing intact (unless given), no wear."""
+    count = kernel.blades.count
+    return RunState(present=np.ones(count, dtype=np.bool_) if present is None else present,
+                    alive=np.ones(kernel.bearings.capacity.size, dtype=np.bool_) if alive is None else alive,
+                    wear=np.zeros(kernel.contact.wear_bins) if wear is None else wear,
+                    tips=tip_diagnostics(count), in_contact=np.zeros(count, dtype=np.int64),
+                    cut_cell=np.full(count, -1, dtype=np.int64), cut_depth=np.zeros(count))
+
+
+def fresh(model: TransientModel) -> Kernel:
+    """The model's kernel with its own work arrays (two runs never share them)."""
+    k = model.kernel
+    return k._replace(scratch=scratch(model.ns, model.modes, model.count))
+
+
+def rhs(model: TransientModel, t: float, y: np.ndarray, present: np.ndarray | None = None,
+        alive: np.ndarray | None = None, wear: np.ndarray | None = None) -> tuple[np.ndarray, TipDiagnostics]:
+    """dy/dt at (t [s], y) and the tips' diagnostics there (for tests and baselines), with every blade
+    present and every bearing intact unless ``present`` / ``alive`` say otherwise, and no wear unless
+    ``wear`` [m] per cell is given."""
+    kernel = fresh(model)
+    state = new_state(kernel, present, alive, wear)
+    out = np.zeros_like(y, dtype=float)
+    compiled_rhs(t, np.ascontiguousarray(y, dtype=float), out, kernel, state)
+    return out, state.tips
+
+
+def recorder(model: TransientModel, rows: int) -> Recorder:
+    return Recorder(time=np.zeros(rows), state=np.zeros((rows, 2 * model.size + 2)),
+                    tips=tip_diagnostics(model.count, rows), bearing_load=np.zeros((rows, model.stations.shape[0])),
+                    events=np.zeros((EVENT_CAPACITY, 4)))
+
+
+def chunk_steps(nsteps: int, options: RunOptions) -> int:
+    """Steps per kernel call: about nsteps / chunks, a multiple of the decimation."""
+    per_chunk = max(1, -(-nsteps // max(options.chunks, 1)))
+    return max(options.decimate, (per_chunk // options.decimate) * options.decimate)
+
+
+def result_of(model: TransientModel, rec: Recorder, state: RunState, at: Counters, status: str,
+              reason: str) -> TransientResult:
+    """The result from the recorder up to ``at``; the cells still being cut keep their groove."""
+    for j in range(model.count):
+        leave_cell(state, j)
+    events = [{"time": float(e[0]), "kind": EVENT_KINDS[int(e[1])], "index": int(e[2]), "value": float(e[3])}
+              for e in rec.events[:at.events]]
+    tips = TipDiagnostics(*(a[:at.rows] for a in rec.tips))
+    return TransientResult(time=rec.time[:at.rows], state=rec.state[:at.rows], tips=tips,
+                           bearing_load=rec.bearing_load[:at.rows], events=events, status=status, reason=reason,
+                           steps=at.steps, wear=state.wear, bearings_alive=state.alive, model=model)
+
+
+def run(model: TransientModel, y0: np.ndarray, options: RunOptions, integrator: Integrator | None = None,
+        progress: Callable[[float, float], None] | None = None) -> TransientResult:
+    """Integrate from ``y0`` at t = 0 with fixed steps.
+
+    Args:
+        model: from ``build``.
+        y0: the initial state (f, X, f', X', theta [rad], Omega [rad/s]), e.g. ``steady_unbalance_state``.
+        options: duration [s], decimation, divergence limit [m], bearing failure (``RunOptions``).
+        integrator: the Runge-Kutta method and step [s] (``rk.Integrator``; default RK4 at 20 us).
+        progress: called as progress(t, duration) [s] between chunks; an exception it raises (e.g. on
+            SIGTERM) stops the run with ``TransientFailed`` holding the samples computed so far.
+
+    Returns:
+        The samples and events; status 'ok', or 'diverged' when the disk-centre radius passed the
+        limit or the state became non-finite (the run stops there). The blade of
+        ``Unbalances.removed_blade`` is removed by the kernel at the loss time."""
+    integrator = integrator or Integrator()
+    kernel = fresh(model)
+    guards = Guards(decimate=int(options.decimate), divergence_limit=float(options.divergence_limit),
+                    bearing_failure=bool(options.bearing_failure))
+    nsteps = int(round(options.duration / integrator.step))
+    rec = recorder(model, nsteps // options.decimate + 1)
+    state = new_state(kernel)
+    y = np.array(y0, dtype=float)
+    compiled_rhs(0.0, y, np.zeros(y.size), kernel, state)  # the tips at the start
+    rec.time[0] = 0.0
+    rec.state[0] = y
+    for recorded, now in zip(rec.tips, state.tips):
+        recorded[0] = now
+    rec.bearing_load[0] = bearing_loads(model, y)
+    at = Counters(time=0.0, steps=0, rows=1, events=0, status=0)
+    per_chunk = chunk_steps(nsteps, options)
+    tableau = integrator.tableau.arrays()
+    try:
+        while at.steps < nsteps and at.status == 0:
+            c = integrate(y, at, min(per_chunk, nsteps - at.steps), integrator.step, tableau, kernel, state, rec,
+                          guards)
+            at = Counters(time=c.time, steps=at.steps + c.steps, rows=c.rows, events=c.events, status=c.status)
+            if progress is not None:
+                progress(at.time, options.duration)
+    except Exception as err:  # e.g. SIGTERM raised in the progress callback: keep what was computed
+        raise TransientFailed(result_of(model, rec, state, at, "failed", f"{type(err).__name__}: {err}")) from err
+    if at.status == 0:
+        return result_of(model, rec, state, at, "ok", "")
+    return result_of(model, rec, state, at, "diverged",
+                     f"disk-centre radius beyond {options.divergence_limit} m or non-finite state")
+
+
+def steady_unbalance_state(br: BladedRotor, speed: float, moment: float, phase: float = 0.0,
+                           axial_offset: float = 0.0) -> np.ndarray:
+    """The initial state y0 = (f, X, f', X', theta = 0, Omega): the exact steady response to a rotating
+    unbalance m_r = ``moment`` [kg m] at ``phase`` [rad], ``axial_offset`` [m] from the disk centre, at the
+    constant spin ``speed`` [rad/s] (Eq. 47), solved in multi-blade coordinates where the bladed rotor is
+    time-invariant (N >= 3 identical blades, isotropic rotor), then mapped to the blades."""
+    from ..modal import unbalance_response
+    from ..multiblade import transform
+
+    n = br.index.size
+    y0 = np.zeros(2 * n + 2)
+    y0[-1] = speed
+    if moment == 0.0 or speed == 0.0:
+        return y0
+    lm = br.linear_model("coleman", 0.0)
+    p_hat = unbalance_response(lm, np.array([speed]), moment, phase, axial_offset)[0]
+    t0 = transform(br.index.shaft, br.index.per_blade, br.index.count, 0.0, 0)
+    t1 = transform(br.index.shaft, br.index.per_blade, br.index.count, 0.0, 1)
+    p0, pd0 = p_hat.real, (1j * speed * p_hat).real
+    y0[:n] = t0 @ p0
+    y0[n:2 * n] = t0 @ pd0 + speed * (t1 @ p0)
+    return y0

@@ -1,0 +1,224 @@
+"""The compiled kernel's inputs and state as named structures (named tuples, which numba compiles):
+no positional tuples, no parameter indices. ``build`` fills the model parts from the bladed rotor and
+the run's inputs; ``run`` makes the state and the recorder."""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+
+class ShaftArrays(NamedTuple):
+    """The shaft and disk over the n_s shaft coordinates f (fixed frame), bearings apart:
+
+    centre S_c, slope S_phi (2, n_s): disk centre (u, v)(l) [m] and slopes (u', v')(l) [rad] of f;
+    centre_gram S_c^T S_c; mass M [kg] (shaft, disk M_D, J_D); damping C [N s/m] (shaft internal
+    damping); gyroscopic G [kg m^2] per rad/s; stiffness K [N/m] (bending, steady axial load);
+    circulatory K_I [N s/m] per rad/s (internal damping); torque_operator K_T per N m; torque T_0 [N m]."""
+
+    centre: np.ndarray
+    slope: np.ndarray
+    centre_gram: np.ndarray
+    mass: np.ndarray
+    damping: np.ndarray
+    gyroscopic: np.ndarray
+    stiffness: np.ndarray
+    circulatory: np.ndarray
+    torque_operator: np.ndarray
+    torque: float
+
+
+class BearingArrays(NamedTuple):
+    """Bearing stations: station (b, 2, n_s) giving the shaft's (u, v) [m] there; stiffness (b, 2, 2)
+    [N/m], damping (b, 2, 2) [N s/m]; capacity (b,) [N], the load at which a bearing fails."""
+
+    station: np.ndarray
+    stiffness: np.ndarray
+    damping: np.ndarray
+    capacity: np.ndarray
+
+
+class BladeArrays(NamedTuple):
+    """N identical blades of n modes (``blades.BladeForms``): count N; modes n; cos_stagger, sin_stagger;
+    total_mass int rhoA [kg], radius_first int rhoA (r+s) [kg m], radius_second int rhoA (r+s)^2
+    [kg m^2]; spin_softening (the -Omega^2 cos^2(beta) M term); tip_radius R [m]; mass M_b, its inverse,
+    first_moment y1 = int rhoA Y [kg], radius_moment yr = int rhoA (r+s) Y [kg m], bending K_b [N/m],
+    centrifugal K_cf [kg] per (rad/s)^2, geometric G [1/m] per N of tip force, damping C_b [N s/m],
+    tip Y(L) [-]; schur (2, 2): [y1; yr] M_b^-1 [y1, yr] (the blades' part of the shaft's effective mass)."""
+
+    count: int
+    modes: int
+    cos_stagger: float
+    sin_stagger: float
+    total_mass: float
+    radius_first: float
+    radius_second: float
+    spin_softening: bool
+    tip_radius: float
+    mass: np.ndarray
+    mass_inv: np.ndarray
+    first_moment: np.ndarray
+    radius_moment: np.ndarray
+    bending: np.ndarray
+    centrifugal: np.ndarray
+    geometric: np.ndarray
+    damping: np.ndarray
+    tip: np.ndarray
+    schur: np.ndarray
+
+
+class ContactLaw(NamedTuple):
+    """The tip-case contact of ``RubCase`` in the kernel's terms: clearance [m]; the case's penalty
+    stiffness [N/m^e], damping [N s/m] and exponent e; the lining's stiffness per tip 2 K_rub / N [N/m],
+    gap [m], shear strength tau [Pa] and density [kg/m^3]; the blade chord c [m]; friction mu_static,
+    mu_dynamic, regularisation and Stribeck velocities [m/s]; wear_bins cells of the lining."""
+
+    clearance: float
+    penalty_stiffness: float
+    penalty_damping: float
+    penalty_exponent: float
+    filler_stiffness: float
+    filler_gap: float
+    shear_strength: float
+    filler_density: float
+    chord: float
+    mu_static: float
+    mu_dynamic: float
+    friction_velocity: float
+    stribeck_velocity: float
+    wear_bins: int
+
+
+class SpeedLaw(NamedTuple):
+    """``SpeedProfile`` in the kernel's terms: kind (index in SPEED_PROFILES); deceleration [rad/s^2];
+    time_constant [s]; polar_inertia J [kg m^2] of the whole rotor; gas_coefficient [N m s^2] (gas
+    torque = coefficient Omega |Omega|); drive_torque [N m]; min_speed [rad/s]; spin_reaction; the
+    table (time [s], speed [rad/s])."""
+
+    kind: int
+    deceleration: float
+    time_constant: float
+    polar_inertia: float
+    gas_coefficient: float
+    drive_torque: float
+    min_speed: float
+    spin_reaction: bool
+    table_time: np.ndarray
+    table_speed: np.ndarray
+
+
+class UnbalanceTerms(NamedTuple):
+    """``Unbalances`` for the kernel (moments [kg m], angles [rad] from the rotor angle, time [s],
+    axial offset [m], the removed blade's index or -1)."""
+
+    loss_time: float
+    loss_moment: float
+    loss_angle: float
+    removed_blade: int
+    residual_moment: float
+    residual_angle: float
+    axial_offset: float
+
+
+class Scratch(NamedTuple):
+    """Work arrays of one right-hand-side evaluation. Per blade (N,): blade_angle theta_j [rad] and its
+    cos_angle, sin_angle; the tip's reach [m], reach_rate and slide (sliding velocity) [m/s]; slope_t
+    p_t = e_t . phi [rad] and slope_rate_t [rad/s]. frame_sums (3, 2, 2): sums of e_r e_r^T, e_t e_t^T,
+    e_t e_r^T over the present blades. shaft_rhs (n_s), effective_mass and its factor (n_s, n_s),
+    blade_stiffness (n, n) at the current speed, blade_vector (n), blade_rhs (N, n), blade_solve (n),
+    spare_rate (2 n_total + 2) for the spin-reaction solve."""
+
+    blade_angle: np.ndarray
+    cos_angle: np.ndarray
+    sin_angle: np.ndarray
+    reach: np.ndarray
+    reach_rate: np.ndarray
+    slide: np.ndarray
+    slope_t: np.ndarray
+    slope_rate_t: np.ndarray
+    frame_sums: np.ndarray
+    shaft_rhs: np.ndarray
+    effective_mass: np.ndarray
+    factor: np.ndarray
+    blade_stiffness: np.ndarray
+    blade_vector: np.ndarray
+    blade_rhs: np.ndarray
+    blade_solve: np.ndarray
+    spare_rate: np.ndarray
+
+
+class Kernel(NamedTuple):
+    """Everything the compiled right-hand side reads."""
+
+    shaft: ShaftArrays
+    bearings: BearingArrays
+    blades: BladeArrays
+    contact: ContactLaw
+    speed: SpeedLaw
+    unbalance: UnbalanceTerms
+    scratch: Scratch
+
+
+class TipDiagnostics(NamedTuple):
+    """Per blade at one instant (arrays (N,), or (rows, N) when recorded): force F_j [N] on the tip
+    (case and lining), filler its lining part [N], cutting (1 while the tip cuts the lining), deflection
+    eta_j(L) [m], friction_torque and plough_torque [N m]."""
+
+    force: np.ndarray
+    filler: np.ndarray
+    cutting: np.ndarray
+    deflection: np.ndarray
+    friction_torque: np.ndarray
+    plough_torque: np.ndarray
+
+
+class RunState(NamedTuple):
+    """What changes along a run besides the state vector: present blades, alive bearings, the lining's
+    wear [m] per cell, the tips' diagnostics of the last evaluation, each tip's contact state (0/1), and
+    the cell each tip is cutting (-1: none) with its deepest incursion there [m]."""
+
+    present: np.ndarray
+    alive: np.ndarray
+    wear: np.ndarray
+    tips: TipDiagnostics
+    in_contact: np.ndarray
+    cut_cell: np.ndarray
+    cut_depth: np.ndarray
+
+
+class Recorder(NamedTuple):
+    """Recorded samples (every ``decimate`` steps): time (rows,) [s], state (rows, 2 n + 2), tips (each
+    (rows, N)), bearing_load (rows, b) [N]; events (capacity, 4): time, kind (EVENT_KINDS), index, value."""
+
+    time: np.ndarray
+    state: np.ndarray
+    tips: TipDiagnostics
+    bearing_load: np.ndarray
+    events: np.ndarray
+
+
+class Guards(NamedTuple):
+    """The loop's settings besides the step: record every ``decimate`` steps; stop as diverged beyond
+    ``divergence_limit`` [m]; let bearings fail (``bearing_failure``)."""
+
+    decimate: int
+    divergence_limit: float
+    bearing_failure: bool
+
+
+class Counters(NamedTuple):
+    """Where a chunk of the loop ended: time [s], steps done, rows recorded, events recorded, status
+    (0 running or done, 1 diverged)."""
+
+    time: float
+    steps: int
+    rows: int
+    events: int
+    status: int
+
+
+def tip_diagnostics(count: int, rows: int | None = None) -> TipDiagnostics:
+    """Zeroed diagnostics for ``count`` blades (and ``rows`` samples)."""
+    shape = (count,) if rows is None else (rows, count)
+    return TipDiagnostics(*(np.zeros(shape) for _ in TipDiagnostics._fields))
