@@ -48,7 +48,8 @@ def main(duration: float = 0.2) -> None:
     cfg = config(over)
     simulate(config(over[:-2] + ["transient.duration=0.002"]), progress=False)  # compile (cached afterwards)
     t0 = time.perf_counter()
-    res, rotor, disc, br = simulate(cfg, progress=False)
+    sim = simulate(cfg, progress=False)
+    res, br = sim.result, sim.bladed
     ours = time.perf_counter() - t0
     c_ours = res.disk_centre()
     y0 = res.state[0]
@@ -72,7 +73,7 @@ def main(duration: float = 0.2) -> None:
     base = results["DOP853 + NumPy matrices"][0]
     print(f"  speed-up against DOP853 + NumPy: {base / ours:.0f}x; against DOP853 + compiled RHS: "
           f"{results['DOP853 + compiled RHS'][0] / ours:.1f}x")
-    for label, extra in (("default job", []), ("with transient.spin_reaction=true", ["transient.spin_reaction=true"])):
+    for label, extra in (("default job", []), ("with speed.spin_reaction=true", ["speed.spin_reaction=true"])):
         full = config(["model.blade_modes=3", "stage=transient", *extra])
         t0 = time.perf_counter()
         simulate(full, progress=False)

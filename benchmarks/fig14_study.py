@@ -22,18 +22,18 @@ import pandas as pd
 from hydra import compose, initialize_config_dir
 
 from pipeline.aggregate import stiffness_peak
-from pipeline.stages.transient import simulate, summary_row, timeseries_table
+from pipeline.stages.transient import simulate, summary_row
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
 CLEARANCES_CM = (0.5, 1.0, 2.0, 4.0, 5.0, 7.0)
 VARIANTS = {
     "default (linear penalty 1 GN/m)": [],
-    "softer contact 0.3 GN/m": ["transient.penalty_stiffness=3e8"],
-    "softer contact 0.1 GN/m": ["transient.penalty_stiffness=1e8"],
-    "Hertz 1.6e10 N/m^1.5": ["transient.penalty_exponent=1.5", "transient.penalty_stiffness=1.6e10"],
+    "softer contact 0.3 GN/m": ["rub.penalty_stiffness=3e8"],
+    "softer contact 0.1 GN/m": ["rub.penalty_stiffness=1e8"],
+    "Hertz 1.6e10 N/m^1.5": ["rub.penalty_exponent=1.5", "rub.penalty_stiffness=1.6e10"],
     "anisotropic squeeze film": ["bearing=squeeze_film"],
-    "spin reaction": ["transient.spin_reaction=true"],
-    "constant 3000 rpm": ["transient.speed_profile=constant"],
+    "spin reaction": ["speed.spin_reaction=true"],
+    "constant 3000 rpm": ["speed=constant"],
     "undamped bearings (paper)": ["bearing=rolling_element"],
     "converged (Legendre m=12, n=8)": ["+experiment=converged"],
 }
@@ -45,12 +45,11 @@ def job(args: tuple[str, float]) -> dict:
     with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
         cfg = compose(config_name="config",
                       overrides=["stage=transient", "rub=air_gap", f"clearance={clearance_cm}", *VARIANTS[label]])
-    res, rotor, disc, _ = simulate(cfg, progress=False)
-    ts, _ = timeseries_table(res, rotor)
-    s = summary_row(cfg, res, ts, rotor, disc)
+    sim = simulate(cfg, progress=False)
+    s = summary_row(sim.summary())
     return {"variant": label, "clearance": clearance_cm / 100, "status": s["status"],
             "peak_contact_load": s["peak_contact_load"], "peak_disk_radial": s["peak_disk_radial"],
-            "tip_radius": rotor.blades.tip_radius}
+            "tip_radius": sim.rotor.blades.tip_radius}
 
 
 def main(processes: int) -> pd.DataFrame:

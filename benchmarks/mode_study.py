@@ -13,7 +13,7 @@ from pathlib import Path
 
 from hydra import compose, initialize_config_dir
 
-from pipeline.stages.transient import simulate, summary_row, timeseries_table
+from pipeline.stages.transient import simulate, summary_row
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
 REFIT = ["bearing.b2.kxx=5.1630763e7", "bearing.b2.kyy=5.1630763e7", "bearing.b3.kxx=1.0431460e7",
@@ -23,9 +23,7 @@ REFIT = ["bearing.b2.kxx=5.1630763e7", "bearing.b2.kyy=5.1630763e7", "bearing.b3
 def peaks(overrides: list[str]) -> dict:
     with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
         cfg = compose(config_name="config", overrides=["stage=transient", *overrides])
-    res, rotor, disc, _ = simulate(cfg, progress=False)
-    ts, _ = timeseries_table(res, rotor)
-    return summary_row(cfg, res, ts, rotor, disc)
+    return summary_row(simulate(cfg, progress=False).summary())
 
 
 def row(label: str, overrides: list[str]) -> None:

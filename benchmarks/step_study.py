@@ -10,7 +10,7 @@ from pathlib import Path
 
 from hydra import compose, initialize_config_dir
 
-from pipeline.stages.transient import simulate, summary_row, timeseries_table
+from pipeline.stages.transient import simulate, summary_row
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
 
@@ -19,9 +19,9 @@ def peaks(overrides: list[str]) -> tuple[float, float, str]:
     with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
         cfg = compose(config_name="config", overrides=["stage=transient", "clearance=2", "transient.duration=0.3",
                                                         *overrides])
-    res, rotor, disc, _ = simulate(cfg, progress=False)
-    ts, _ = timeseries_table(res, rotor)
-    s = summary_row(cfg, res, ts, rotor, disc)
+    sim = simulate(cfg, progress=False)
+    res = sim.result
+    s = summary_row(sim.summary())
     return s["peak_contact_load"], s["peak_disk_radial"], res.status
 
 
@@ -37,6 +37,6 @@ def study(name: str, key: str, values: list[str], fixed: list[str]) -> None:
 
 
 if __name__ == "__main__":
-    study("time step (penalty 1e9 N/m)", "transient.step", ["4e-5", "2e-5", "1e-5", "5e-6"], [])
-    study("penalty stiffness (step 1e-5 s)", "transient.penalty_stiffness", ["3e8", "1e9", "3e9", "1e10"],
-          ["transient.step=1e-5"])
+    study("time step (penalty 1e9 N/m)", "integrator.step", ["4e-5", "2e-5", "1e-5", "5e-6"], [])
+    study("penalty stiffness (step 1e-5 s)", "rub.penalty_stiffness", ["3e8", "1e9", "3e9", "1e10"],
+          ["integrator.step=1e-5"])

@@ -2,7 +2,9 @@
 defaults:
   - rotor: sinha_fan
   - bearing: damped
-  - rub: air_gap
+  - rub: air_gap              # the case and its lining, contact and friction laws (conf/rub/)
+  - speed: torque_balance     # the spin-speed law of the transient (conf/speed/)
+  - integrator: rk4           # the transient's integrator and step (conf/integrator/)
   - _self_
 
 stage: [modal, transient]  # stage(s) to run: modal, stability, transient (a name or a list of names)
@@ -78,29 +80,12 @@ stability:
 
 transient:
   duration: 1.2               # simulated time after the blade loss [s]
-  step: 2.0e-5                # fixed time step [s] (step-size study: benchmarks/step_study.py)
-  method: rk4                 # rk4 | rk6 (Butcher's sixth order, the paper's choice)
   decimate: 10                # keep every k-th step in the outputs
   replay_frames: 600          # frames of the 3D replay in transient.rrd
   loss_time: 0.0              # blade-loss instant [s]
-  loss_angle_deg: 180.0       # fixed-frame angle of the lost blade's unbalance at the loss (Fig. 12: 9 o'clock)
+  loss_angle: 180.0           # fixed-frame angle of the lost blade's unbalance at the loss [deg] (Fig. 12: 9 o'clock)
   remove_blade: false         # true: remove the lost blade's mass and stiffness instead of adding m_r
   residual_unbalance: 0.1     # nominal unbalance before the loss [kg m] (steady state of Eq. 47 at the start)
-  speed_profile: torque_balance  # constant | constant_deceleration | exponential | table | torque_balance
-  deceleration_rpm_per_s: 1000.0 # constant_deceleration: rate [rpm/s] (negative: acceleration)
-  time_constant: 1.0          # exponential: Omega = Omega_0 exp(-t / tau) [s]
-  table_time: [0.0, 1.0]      # table: times [s]
-  table_rpm: [3000.0, 2000.0] # table: speeds [rpm]
-  gas_torque: 1.5e5           # torque_balance: fan load torque at rotor.speed_rpm [N m], scales as Omega^2 (Eq. 25); not in the paper
-  drive_torque: 0.0           # torque_balance: drive after the loss [N m] (0: the engine stalls)
-  min_rpm: 0.0                # the run-down stops decelerating at this speed [rpm]
-  spin_reaction: false        # torque_balance: add the unbalances' reaction on the spin, -m_r e_t . c'' (not in
-                              # the paper's Eq. 25; see docs/paper-notes.md, "Spin reaction")
-  penalty_stiffness: 1.0e9    # rigid-case contact penalty [N/m^e]: F = k delta^e
-  penalty_exponent: 1.0       # e: 1 linear penalty, 1.5 Hertzian contact (the paper's concluding remark)
-  penalty_damping: 0.0        # rigid-case contact damping [N s/m]
-  friction_velocity: 0.1      # Coulomb friction regularisation velocity [m/s]
-  stribeck_velocity: 1.0      # static-to-dynamic friction decay velocity [m/s]
   divergence_limit: 0.5       # disk-centre radius [m] beyond which the run stops as diverged
   bearing_failure: true       # a bearing whose load exceeds its capacity fails and is removed
 

@@ -16,7 +16,7 @@ from omegaconf import DictConfig
 from .context import Job
 from .io.atomic import write_text
 from .provenance import config_hash
-from .schema import ConfigError, validate
+from .schema import ConfigError, check_overrides, validate
 
 log = logging.getLogger("tiprub")
 
@@ -35,6 +35,16 @@ def stage_runner(name: str):
 
 def stages_of(cfg: DictConfig) -> list[str]:
     return [cfg.stage] if isinstance(cfg.stage, str) else list(cfg.stage)
+
+
+def refuse_old_keys(argv: list[str]) -> None:
+    """Exit 2 with a message naming the new key when the command line sets a key of an earlier version
+    (Hydra would fail first, on 'not in struct', without saying where the key went)."""
+    try:
+        check_overrides(a for a in argv if not a.startswith("-"))
+    except ConfigError as err:
+        print(f"tiprub: invalid config: {err}", file=sys.stderr)
+        sys.exit(2)
 
 
 class Terminated(RuntimeError):
@@ -118,4 +128,5 @@ def main(cfg: DictConfig) -> None:
 
 
 if __name__ == "__main__":
+    refuse_old_keys(sys.argv[1:])
     main()

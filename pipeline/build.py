@@ -1,19 +1,28 @@
-"""Config -> solver inputs: physical parameters in SI and the discretisation options."""
+"""Config -> solver inputs: physical parameters in SI, the discretisation, and the transient's inputs
+(each section built by the dataclass it mirrors, ``solvers.rules.from_mapping``, which checks its rules).
+
+The rotor section's rules are here (``ROTOR_RULES``, ``BEARING_RULES``) beside ``rotor_from`` that reads
+it: the rotor config is not yet a mirror of ``solvers.params`` (``stagger_deg``, ``phase_deg``,
+``speed_rpm``, the redundant ``tip_radius``, bearings as named stations)."""
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
-from omegaconf import DictConfig
+from omegaconf import DictConfig, OmegaConf
 
-from solvers.bases import BladeBasis, ShaftBasis
-from solvers.params import Bearing, Blades, Disk, Rotor, Shaft, Unbalance
+from solvers import transient
+from solvers.bases import BLADE_BASES, ROOT_SLOPES, SHAFT_BASES, BladeBasis, ShaftBasis
+from solvers.params import BLADE_ANGLE_TREATMENTS, Bearing, Blades, Disk, Rotor, Shaft, Unbalance
+from solvers.rk import Integrator
+from solvers.rules import RPM, Choice, Flag, InputError, Number, check, from_mapping, param
 from solvers.system import BladedRotor, LinearModel, assemble_bladed_rotor, assemble_shaft_disk
 
-from .schema import bearing_entries
+from .settings import TransientDisplay
 
-RPM = 2.0 * np.pi / 60.0  # rad/s per rpm
 CM = 0.01  # m per cm
 
 
@@ -25,17 +34,25 @@ def grid_rpm(speed):
 
 @dataclass(frozen=True)
 class Discretisation:
-    """Mode counts and basis choices of the Galerkin model."""
+    """Mode counts and basis choices of the Galerkin model (the ``model`` section): m shaft functions
+    W_1..W_m (Eqs. 26-27) of the ``paper`` (1 - cos) or ``legendre`` basis, with a clamped or free root
+    slope, with or without the shaft's rotary inertia; n blade functions Y_1..Y_n (Eq. 13) per blade of
+    the ``geometric`` or ``tip_load`` basis; the blades flexible or lumped rigidly into the disk; the
+    blade angles frozen (the paper's eigen-analysis) or exact in multi-blade coordinates (``coleman``);
+    the in-plane spin softening on or off."""
 
-    shaft_modes: int
-    blade_modes: int
-    shaft_basis: str
-    root_slope: str
-    shaft_rotary_inertia: bool
-    blades: str = "flexible"
-    blade_basis: str = "geometric"
-    blade_angles: str = "frozen"
-    spin_softening: bool = False
+    shaft_modes: int = param(rule=Number("-", ge=1, le=60, integer=True))
+    blade_modes: int = param(rule=Number("-", ge=1, le=20, integer=True))
+    shaft_basis: str = param(rule=Choice(SHAFT_BASES))
+    root_slope: str = param(rule=Choice(ROOT_SLOPES))
+    shaft_rotary_inertia: bool = param(rule=Flag())
+    blades: str = param("flexible", Choice(("flexible", "rigid")))
+    blade_basis: str = param("geometric", Choice(BLADE_BASES))
+    blade_angles: str = param("frozen", Choice(BLADE_ANGLE_TREATMENTS))
+    spin_softening: bool = param(False, Flag())
+
+    def __post_init__(self) -> None:
+        check(self)
 
     def shaft_basis_for(self, length: float, *, include_translation: bool = True,
                         kind: str | None = None, modes: int | None = None) -> ShaftBasis:
@@ -63,6 +80,89 @@ def bladed_rotor(rotor: Rotor, disc: Discretisation) -> BladedRotor:
     """The fixed-frame (time-periodic) bladed rotor."""
     return assemble_bladed_rotor(rotor, disc.shaft_basis_for(rotor.shaft.length), blade_basis_for(disc, rotor),
                                  spin_softening=disc.spin_softening, shaft_rotary_inertia=disc.shaft_rotary_inertia)
+
+
+POS_M = Number("m", gt=0)
+
+#: the rotor section's rules (not yet a mirror of solvers.params, see the module docstring)
+ROTOR_RULES: dict[str, Any] = {
+    "rotor.speed_rpm": Number("rpm", ge=0, le=1e6),
+    "rotor.shaft.length": POS_M,
+    "rotor.shaft.outer_radius": POS_M,
+    "rotor.shaft.inner_radius": Number("m", ge=0),
+    "rotor.shaft.density": Number("kg/m^3", gt=0),
+    "rotor.shaft.youngs_modulus": Number("Pa", gt=0),
+    "rotor.shaft.internal_damping_ratio": Number("-", ge=0, lt=1),
+    "rotor.shaft.axial_load": Number("N"),
+    "rotor.shaft.torque": Number("N m"),
+    "rotor.disk.mass": Number("kg", ge=0),
+    "rotor.disk.axial_length": Number("m", ge=0),
+    "rotor.disk.outer_radius": POS_M,
+    "rotor.disk.diametral_inertia": Number("kg m^2", ge=0),
+    "rotor.disk.polar_inertia": Number("kg m^2", ge=0),
+    "rotor.blades.count": Number("-", ge=1, le=400, integer=True),
+    "rotor.blades.mass": Number("kg", gt=0),
+    "rotor.blades.area": Number("m^2", gt=0),
+    "rotor.blades.second_moment": Number("m^4", gt=0),
+    "rotor.blades.youngs_modulus": Number("Pa", gt=0),
+    "rotor.blades.length": POS_M,
+    "rotor.blades.tip_radius": POS_M,
+    "rotor.blades.stagger_deg": Number("deg", ge=-90, le=90),
+    "rotor.blades.damping_ratio": Number("-", ge=0, lt=1),
+    "rotor.blades.chord": POS_M,
+    "rotor.unbalance.moment": Number("kg m", ge=0),
+    "rotor.unbalance.phase_deg": Number("deg"),
+    "rotor.unbalance.axial_offset": Number("m"),
+}
+
+#: the fields of a bearing station of the bearing section
+BEARING_RULES: dict[str, Number] = {
+    "position": Number("m", ge=0),
+    **{f"k{a}": Number("N/m") for a in ("xx", "xy", "yx", "yy")},
+    **{f"c{a}": Number("N s/m") for a in ("xx", "xy", "yx", "yy")},
+    "bxx": Number("N m/rad", ge=0),
+    "byy": Number("N m/rad", ge=0),
+    "capacity": Number("N", gt=0),
+}
+
+
+def bearing_entries(cfg: DictConfig) -> dict[str, Mapping[str, Any]]:
+    """Bearing stations of the ``bearing`` group: every mapping entry, keyed by name."""
+    out = {k: v for k, v in OmegaConf.to_container(cfg.bearing, resolve=True).items() if isinstance(v, dict)}
+    if not out:
+        raise InputError("bearing: no bearing stations (entries like b1: {position: ..., kxx: ...})", ["bearing"])
+    return out
+
+
+def section(cfg: DictConfig, name: str) -> dict[str, Any]:
+    """The config section ``name`` (dotted) as plain data."""
+    node = OmegaConf.select(cfg, name)
+    return OmegaConf.to_container(node, resolve=True) if node is not None else {}
+
+
+def rub_case_from(cfg: DictConfig) -> transient.RubCase:
+    """The rub case of the ``rub`` group, with the rigid case at ``clearance`` [cm] from the tips."""
+    return from_mapping(transient.RubCase, section(cfg, "rub"), "rub.", clearance=float(cfg.clearance) * CM)
+
+
+def speed_profile_from(cfg: DictConfig) -> transient.SpeedProfile:
+    return from_mapping(transient.SpeedProfile, section(cfg, "speed"), "speed.")
+
+
+def integrator_from(cfg: DictConfig) -> Integrator:
+    return from_mapping(Integrator, section(cfg, "integrator"), "integrator.")
+
+
+def run_options_from(cfg: DictConfig) -> transient.RunOptions:
+    return from_mapping(transient.RunOptions, section(cfg, "transient"), "transient.")
+
+
+def blade_loss_from(cfg: DictConfig) -> transient.BladeLoss:
+    return from_mapping(transient.BladeLoss, section(cfg, "transient"), "transient.")
+
+
+def transient_display_from(cfg: DictConfig) -> TransientDisplay:
+    return from_mapping(TransientDisplay, section(cfg, "transient"), "transient.")
 
 
 def bearings_from(cfg: DictConfig) -> tuple[Bearing, ...]:
@@ -101,9 +201,4 @@ def rotor_from(cfg: DictConfig) -> Rotor:
 
 
 def discretisation_from(cfg: DictConfig) -> Discretisation:
-    m = cfg.model
-    return Discretisation(shaft_modes=int(m.shaft_modes), blade_modes=int(m.blade_modes),
-                          shaft_basis=m.shaft_basis, root_slope=m.root_slope,
-                          shaft_rotary_inertia=bool(m.shaft_rotary_inertia), blades=m.blades,
-                          blade_basis=m.blade_basis, blade_angles=m.blade_angles,
-                          spin_softening=bool(m.spin_softening))
+    return from_mapping(Discretisation, section(cfg, "model"), "model.")

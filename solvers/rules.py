@@ -109,10 +109,24 @@ class Text:
 
 
 @dataclass(frozen=True)
+class Maybe:
+    """None (null in YAML) or a value that ``rule`` accepts."""
+
+    rule: Number | Choice | Flag | Text
+
+    def check(self, key: str, value: Any) -> None:
+        if value is not None:
+            self.rule.check(key, value)
+
+    def describe(self) -> str:
+        return f"null or {self.rule.describe()}"
+
+
+@dataclass(frozen=True)
 class ListOf:
     """A list of at least ``min_len`` items, each checked by ``item``."""
 
-    item: Number | Choice
+    item: Number | Choice | Text
     min_len: int = 1
 
     def check(self, key: str, value: Any) -> None:
@@ -125,7 +139,7 @@ class ListOf:
         return f"list of {self.item.describe()}"
 
 
-Rule = Number | Choice | Flag | Text | ListOf
+Rule = Number | Choice | Flag | Text | ListOf | Maybe
 
 
 def param(default: Any = MISSING, rule: Rule | None = None, *, scale: float = 1.0, config: bool = True) -> Any:
@@ -139,12 +153,19 @@ def config_fields(cls: type) -> list[dataclasses.Field]:
     return [f for f in dataclasses.fields(cls) if f.metadata.get("config", False)]
 
 
-def _scaled(value: Any, scale: float) -> Any:
+def _typed(value: Any, rule: Rule | None, scale: float) -> Any:
+    """A checked config value as the input stores it: lists as tuples, whole numbers of an integer rule
+    as int, other numbers as float times ``scale``."""
+    if isinstance(rule, Maybe):
+        rule = rule.rule
     if isinstance(value, (list, tuple)):
-        return tuple(_scaled(v, scale) for v in value)
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or scale == 1.0:
+        item = rule.item if isinstance(rule, ListOf) else None
+        return tuple(_typed(v, item, scale) for v in value)
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
         return value
-    return float(value) * scale
+    if isinstance(rule, Number) and rule.integer:
+        return int(value)
+    return float(value) * scale if scale != 1.0 else float(value)
 
 
 def _unscaled(value: Any, scale: float) -> Any:
@@ -187,7 +208,7 @@ def from_mapping(cls: type, mapping: Mapping[str, Any], prefix: str = "", **give
                 rule.check(f.name, mapping[f.name])
             except InputError as err:
                 raise err.under(prefix) from None
-        values[f.name] = _scaled(mapping[f.name], f.metadata["scale"])
+        values[f.name] = _typed(mapping[f.name], rule, f.metadata["scale"])
     try:
         return cls(**values, **given)
     except InputError as err:

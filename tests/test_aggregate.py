@@ -88,7 +88,7 @@ def test_standalone_stiffness_stage(sweep):
     assert (sweep / "fig14.parquet").exists()
 
 
-FAST = ["stage=transient", "transient.duration=0.04", "transient.step=4e-5", "transient.replay_frames=5",
+FAST = ["stage=transient", "transient.duration=0.04", "integrator.step=4e-5", "transient.replay_frames=5",
         "model.blade_modes=2"]
 
 

@@ -11,7 +11,7 @@ import pytest
 
 from tests.conftest import ROOT
 
-FAST = ["stage=transient", "transient.duration=0.04", "transient.step=4e-5", "transient.replay_frames=5",
+FAST = ["stage=transient", "transient.duration=0.04", "integrator.step=4e-5", "transient.replay_frames=5",
         "model.blade_modes=2"]
 
 

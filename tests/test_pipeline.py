@@ -113,7 +113,7 @@ def test_bearing_fit_reaches_the_papers_modes(tmp_path):
         assert fit.stiffness_after[name] == pytest.approx(shipped[name].kxx, rel=1e-4)
 
 
-TRANSIENT_FAST = ["stage=transient", "transient.duration=0.06", "transient.step=4e-5", "transient.replay_frames=20"]
+TRANSIENT_FAST = ["stage=transient", "transient.duration=0.06", "integrator.step=4e-5", "transient.replay_frames=20"]
 
 
 def test_transient_stage_writes_its_outputs(tmp_path):

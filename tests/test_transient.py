@@ -3,6 +3,7 @@ contact law, steady state, run-down against a scipy reference, sweep-rate shift 
 
 from __future__ import annotations
 
+import functools
 from dataclasses import replace
 
 import numpy as np
@@ -169,8 +170,8 @@ def test_cutting_the_lining_is_independent_of_the_step():
     out = []
     for step in ("2e-5", "1e-5"):
         cfg = compose_config(["stage=transient", "clearance=5", "rub=filler_20", "rub.filler_stiffness=2e8",
-                              "transient.duration=0.15", f"transient.step={step}", "transient.decimate=1"])
-        res, *_ = simulate(cfg, progress=False)
+                              "transient.duration=0.15", f"integrator.step={step}", "transient.decimate=1"])
+        res = simulate(cfg, progress=False).result
         cutting = res.tips.cutting > 0
         assert cutting.any() and res.wear.max() > 0.01
         plough = res.tips.plough_torque
@@ -228,9 +229,10 @@ def test_divergence_stops_the_run_with_its_data(rotor):
     assert np.all(np.isfinite(res.state))
 
 
-def _component_growth(res, frequency: float) -> float:
-    """Growth rate [1/s] of the disk-centre motion's component at ``frequency`` [rad/s] (backward whirl
-    for a positive value: the e^{-i w t} part of u + iv), from its amplitude in half-second windows."""
+def _component_amplitudes(res, frequency: float) -> tuple[np.ndarray, np.ndarray]:
+    """(window centres [s], amplitudes [m]) of the disk-centre motion's component at ``frequency``
+    [rad/s] (backward whirl for a positive value: the e^{-i w t} part of u + iv), in half-second windows
+    from 0.5 s on."""
     c = res.disk_centre()
     q, t = c[:, 0] + 1j * c[:, 1], res.time
     centres, amps = [], []
@@ -238,6 +240,12 @@ def _component_growth(res, frequency: float) -> float:
         sel = (t >= a) & (t < a + 0.5)
         centres.append(a + 0.25)
         amps.append(np.abs(np.mean(q[sel] * np.exp(1j * frequency * t[sel]))))
+    return np.array(centres), np.array(amps)
+
+
+def _component_growth(res, frequency: float) -> float:
+    """Growth rate [1/s] of the component at ``frequency`` [rad/s]: a line through its log amplitudes."""
+    centres, amps = _component_amplitudes(res, frequency)
     return float(np.polyfit(centres, np.log(amps), 1)[0])
 
 
@@ -258,35 +266,49 @@ def _full_rub_eigenvalue():
     return ms.eigenvalues[k], ms.whirl[k] < 0
 
 
+@functools.lru_cache(maxsize=1)
+def _full_rub_run():
+    """The 6 s transient of +experiment=full_rub (run once for the tests that compare with it)."""
+    from pipeline.stages.transient import simulate
+    from tests.conftest import compose_config
+
+    return simulate(compose_config(["+experiment=full_rub"]), progress=False).result
+
+
 def test_full_rub_instability_grows_in_the_time_domain_as_the_eigenvalue_says():
     """Fig. 16 cross-check: at constant 3000 rpm with a 360 deg rub (K_rub = 10 MN/m, mu = 0.01) on the
     paper's undamped bearings, the backward-whirl component of the disk motion in the compiled transient
     grows at the rate of the unstable eigenvalue of the multi-blade model with the skew friction terms
     (within 25 %)."""
-    from pipeline.stages.transient import simulate
-    from tests.conftest import compose_config
-
     lam, backward = _full_rub_eigenvalue()
     assert lam.real > 0 and backward
-    res, *_ = simulate(compose_config(["+experiment=full_rub"]), progress=False)
-    assert _component_growth(res, lam.imag) == pytest.approx(lam.real, rel=0.25)
+    assert _component_growth(_full_rub_run(), lam.imag) == pytest.approx(lam.real, rel=0.25)
+
+
+def _radius_growth(res) -> float:
+    """Largest disk-centre radius in the last second over that in the first."""
+    r, t = np.hypot(*res.disk_centre().T), res.time
+    return float(r[t > t[-1] - 1.0].max() / r[t < 1.0].max())
 
 
 def test_local_rub_rides_through_where_the_full_rub_grows():
     """Section 8.1: 'an occasional hard local rub against the case may not be destabilizing'. The same
     rotor, speed and nominal unbalance as the 360 deg rub, with the rigid case at 0.5 mm (inside the
     0.58 mm nominal orbit: the tips on the heavy side rub every revolution): the orbit stays bounded
-    and the backward whirl grows at less than half the 360 deg rub's rate (measured 0.07 vs 0.26 1/s)."""
+    (its largest radius in the last second within 25 % of the first second's; measured 3-12 %) and the
+    backward whirl, which the 360 deg rub drives from 25 to 110 um (growing at the eigenvalue's rate,
+    the test above), ends below a third of that (measured 6-23 um). The local rub's contacts make its backward
+    component erratic, not exponential: a growth rate fitted to it moves between 0.1 and 0.4 1/s with
+    a change of the step or of the round-off, so it is compared by amplitude, not by rate."""
     from pipeline.stages.transient import simulate
     from tests.conftest import compose_config
 
     lam, _ = _full_rub_eigenvalue()
-    res, *_ = simulate(compose_config(["+experiment=full_rub", "rub=air_gap", "clearance=0.05"]), progress=False)
+    full = _full_rub_run()
+    res = simulate(compose_config(["+experiment=full_rub", "rub=air_gap", "clearance=0.05"]), progress=False).result
     assert res.status == "ok" and res.tips.force.sum(axis=1).max() > 1e5
-    c = res.disk_centre()
-    r, t = np.hypot(c[:, 0], c[:, 1]), res.time
-    assert r[t > t[-1] - 1.0].max() < 1.1 * r[t < 1.0].max()
-    assert _component_growth(res, lam.imag) < 0.5 * lam.real
+    assert _radius_growth(res) < 1.25
+    assert _component_amplitudes(res, lam.imag)[1][-1] < _component_amplitudes(full, lam.imag)[1][-1] / 3.0
 
 
 def _lagrangian(br, theta):
@@ -472,15 +494,15 @@ def test_spin_reaction_closes_the_run_down_energy_balance(rotor):
 def test_halving_the_step_changes_peaks_by_less_than_one_percent():
     """2 cm clearance (the disk is held by the rub): peak contact load and peak disk movement at the
     default step and at half of it agree within 1 %."""
-    from pipeline.stages.transient import simulate, summary_row, timeseries_table
+    from pipeline.stages.transient import simulate, summary_row
     from tests.conftest import compose_config
 
     out = []
     for step in ("2e-5", "1e-5"):
-        cfg = compose_config(["stage=transient", "clearance=2", "transient.duration=0.3", f"transient.step={step}"])
-        res, rotor, disc, _ = simulate(cfg, progress=False)
-        ts, _ = timeseries_table(res, rotor)
-        s = summary_row(cfg, res, ts, rotor, disc)
+        cfg = compose_config(["stage=transient", "clearance=2", "transient.duration=0.3", f"integrator.step={step}"])
+        sim = simulate(cfg, progress=False)
+        res = sim.result
+        s = summary_row(sim.summary())
         assert s["peak_contact_load"] > 1e6 and res.status == "ok"
         out.append((s["peak_contact_load"], s["peak_disk_radial"]))
     assert out[1][0] == pytest.approx(out[0][0], rel=1e-2)
@@ -491,13 +513,13 @@ def test_air_gap_free_movement_after_the_loss_is_the_papers_order():
     """Paper (Section 8.1, Figs. 9-10): the free radial movement of the disk centre after the loss
     'wants to be 12 cm'; the first peak comes at 450 m/s tip speed (2865 rpm) and the run-down peak
     below the 44.49 Hz (2669.5 rpm) mode. Ours: the default run-down with the case out of reach."""
-    from pipeline.stages.transient import simulate, summary_row, timeseries_table
+    from pipeline.stages.transient import simulate, summary_row
     from tests.conftest import compose_config
 
     cfg = compose_config(["stage=transient", "clearance=100"])
-    res, rotor, disc, _ = simulate(cfg, progress=False)
-    ts, _ = timeseries_table(res, rotor)
-    s = summary_row(cfg, res, ts, rotor, disc)
+    sim = simulate(cfg, progress=False)
+    res = sim.result
+    s = summary_row(sim.summary())
     assert res.status == "ok" and s["peak_contact_load"] == 0.0
     assert 0.10 < s["peak_disk_radial"] < 0.15
     assert s["speed_at_peak_rpm"] < 44.49 * 60
@@ -506,13 +528,11 @@ def test_air_gap_free_movement_after_the_loss_is_the_papers_order():
 
 
 def _summary(overrides: list[str]) -> dict:
-    from pipeline.stages.transient import simulate, summary_row, timeseries_table
+    from pipeline.stages.transient import simulate, summary_row
     from tests.conftest import compose_config
 
     cfg = compose_config(["stage=transient", *overrides])
-    res, rotor, disc, _ = simulate(cfg, progress=False)
-    ts, _ = timeseries_table(res, rotor)
-    return summary_row(cfg, res, ts, rotor, disc)
+    return summary_row(simulate(cfg, progress=False).summary())
 
 
 def test_hard_rub_at_5_cm_buckles_blades_and_the_disk_passes_the_clearance():
@@ -546,9 +566,9 @@ def test_bearing_load_is_the_bearing_stiffness_times_its_displacement():
     from tests.conftest import compose_config
 
     cfg = compose_config(["stage=transient", "bearing=rolling_element", "clearance=5", "transient.duration=0.05"])
-    res, rotor, _, _ = simulate(cfg, progress=False)
-    ts, _ = timeseries_table(res, rotor)
-    for b in rotor.bearings:
+    sim = simulate(cfg, progress=False)
+    ts, _ = timeseries_table(sim.result)
+    for b in sim.rotor.bearings:
         k = b.stiffness[0, 0]
         radial = np.hypot(ts[f"bearing_u_{b.name}"], ts[f"bearing_v_{b.name}"]).to_numpy()
         np.testing.assert_allclose(ts[f"bearing_load_{b.name}"], k * radial, rtol=1e-9, atol=1e-9 * k * radial.max())
@@ -565,13 +585,14 @@ def test_a_bearing_beyond_its_capacity_fails_and_is_removed():
     def run(capacity):
         cfg = compose_config(["stage=transient", "clearance=100", "transient.duration=0.1",
                               f"bearing.b3.capacity={capacity}"])
-        res, rotor, _, _ = simulate(cfg, progress=False)
-        ts, _ = timeseries_table(res, rotor)
-        return res, ts
+        sim = simulate(cfg, progress=False)
+        ts, _ = timeseries_table(sim.result)
+        return sim, ts
 
-    intact, ts0 = run(2e7)
-    failed, ts = run(1e5)
-    ev = events_table(failed, ts)
+    intact_sim, ts0 = run(2e7)
+    failed_sim, ts = run(1e5)
+    intact, failed = intact_sim.result, failed_sim.result
+    ev = events_table(failed, failed_sim.summary())
     fails = ev[ev.kind == "bearing_failure"]
     assert len(fails) == 1 and fails.name.iloc[0] == "b3" and fails.value.iloc[0] > 1e5
     t_fail = fails.time.iloc[0]

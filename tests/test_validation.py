@@ -34,12 +34,12 @@ BAD = [
     ("modal.unbalance_station=b7", "modal.unbalance_station", "allowed: b1, b2, b3"),
     ("modal.campbell_points=1", "modal.campbell_points", ">= 2"),
     ("fit_bearings=maybe", "fit_bearings", "true or false"),
-    ("transient.step=0", "transient.step", "> 0"),
+    ("integrator.step=0", "integrator.step", "> 0"),
     ("transient.duration=-1", "transient.duration", "> 0"),
-    ("transient.method=euler", "transient.method", "allowed: rk4, rk6"),
-    ("transient.speed_profile=magic", "transient.speed_profile", "allowed"),
-    ("transient.table_rpm=[3000,2000,1000]", "transient.table_rpm", "as many values"),
-    ("transient.table_time=[0,0]", "transient.table_time", "increase strictly"),
+    ("integrator.method=euler", "integrator.method", "allowed: rk4, rk6"),
+    ("speed.kind=magic", "speed.kind", "allowed"),
+    ("speed.table_speed=[3000,2000,1000]", "speed.table_speed", "as many values as speed.table_time"),
+    ("speed.table_time=[0,0]", "speed.table_time", "increase strictly"),
     ("stability.parameter=colour", "stability.parameter", "allowed"),
     ("stability.speed_points=1", "stability.speed_points", ">= 2"),
     ("stability.speed_rpm_max=-5", "stability.speed_rpm_max", "> 0"),
@@ -53,9 +53,18 @@ BAD = [
     ("debug.fault=meteor", "debug.fault", "allowed"),
     ("rotor.blades.count=2.5", "rotor.blades.count", "integer"),
     ("transient.decimate=0", "transient.decimate", ">= 1"),
-    ("transient.penalty_exponent=0.5", "transient.penalty_exponent", ">= 1"),
-    ("transient.spin_reaction=sometimes", "transient.spin_reaction", "true or false"),
-    ("+transient.stepp=1e-5", "transient.stepp", "did you mean transient.step?"),
+    ("rub.penalty_exponent=0.5", "rub.penalty_exponent", ">= 1"),
+    ("speed.spin_reaction=sometimes", "speed.spin_reaction", "true or false"),
+    ("speed.min_speed=-5", "speed.min_speed", ">= 0 [rpm]"),
+    ("rub.wear_bins=0", "rub.wear_bins", ">= 1"),
+    ("stage=[transient,transient]", "stage", "at most once"),
+    ("rotor.blades.count=2", "rotor.blades.count", ">= 3 blades"),
+    ("modal.unbalance_points=100000000", "modal.unbalance_points", "<= 100000"),
+    ("rotor.speed_rpm=1e308", "rotor.speed_rpm", "<= 1e+06"),
+    ("transient.loss_time=-1", "transient.loss_time", ">= 0"),
+    ("+integrator.stepp=1e-5", "integrator.stepp", "did you mean integrator.step?"),
+    ("+transient.step=1e-5", "transient.step", "renamed integrator.step"),
+    ("+rub.full_circumference=true", "rub.full_circumference", "removed"),
     ("+bearing.b2.kzz=1e6", "bearing.b2.kzz", "unknown key"),
     ("+colour=red", "colour", "unknown key"),
 ]
@@ -116,7 +125,7 @@ def test_cli_exits_nonzero_fast_and_writes_nothing(tmp_path, override, key):
 
 def _group_options():
     conf = ROOT / "conf"
-    for group in ("rotor", "bearing", "rub"):
+    for group in ("rotor", "bearing", "rub", "speed", "integrator"):
         for path in sorted((conf / group).glob("*.yaml")):
             yield f"{group}={path.stem}"
     for path in sorted((conf / "experiment").glob("*.yaml")):
@@ -128,3 +137,62 @@ def test_every_shipped_config_composes_and_validates(override):
     """Every option of every config group and every named experiment composes with the main config
     and passes validation (a shipped config with a bad value would stop a user's first run)."""
     validate(compose_config([override]))
+
+
+# -- keys of earlier versions: refused with a message naming the new key ------------------------------
+
+from pipeline.schema import RENAMED, check_overrides, known_keys  # noqa: E402
+
+
+@pytest.mark.parametrize("old", sorted(RENAMED))
+def test_an_old_key_names_its_new_home(old):
+    """Each key that moved (issue 12: the rub case, the speed law and the integrator became config groups)
+    is refused on the command line and when a config adds it, naming where it went; its new key exists."""
+    new = RENAMED[old]
+    for check in (lambda: check_overrides([f"{old}=1"]), lambda: validate(compose_config([f"+{old}=1"]))):
+        with pytest.raises(ConfigError) as err:
+            check()
+        msg = str(err.value)
+        assert msg.startswith(old), msg
+        assert new.key in msg, msg
+    keys, _ = known_keys()
+    groups = {p.name for p in (ROOT / "conf").iterdir() if p.is_dir()}
+    assert new.key in keys or new.key in groups, new.key
+
+
+def test_an_old_key_on_the_command_line_exits_2_with_the_new_key(tmp_path):
+    out = subprocess.run([sys.executable, "-m", "pipeline", "stage=transient", "transient.step=1e-5",
+                          f"hydra.run.dir={tmp_path / 'run'}"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert out.returncode == 2
+    assert "transient.step: renamed integrator.step" in out.stderr
+    assert not (tmp_path / "run").exists()
+
+
+def test_the_new_keys_work(tmp_path):
+    """The renamed keys and the new groups compose and reach the inputs."""
+    from pipeline.build import integrator_from, rub_case_from, speed_profile_from
+
+    cfg = compose_config(["integrator=rk6", "integrator.step=1e-5", "speed=table", "speed.table_speed=[3000,1500]",
+                          "rub=filler_10", "rub.penalty_exponent=1.5", "clearance=7"])
+    validate(cfg)
+    assert integrator_from(cfg).method == "rk6" and integrator_from(cfg).step == 1e-5
+    speed = speed_profile_from(cfg)
+    assert speed.kind == "table" and speed.table_speed[1] == pytest.approx(1500 * 2 * 3.141592653589793 / 60)
+    case = rub_case_from(cfg)
+    assert case.name == "filler_10" and case.filler_stiffness == 1e7 and case.penalty_exponent == 1.5
+    assert case.clearance == pytest.approx(0.07)
+
+
+def test_the_base_options_are_the_inputs_defaults():
+    """conf/rub/air_gap.yaml, conf/speed/torque_balance.yaml, conf/integrator/rk4.yaml and the transient
+    section give the solver inputs' own defaults: a default has one value, wherever it is read."""
+    from pipeline.build import blade_loss_from, integrator_from, rub_case_from, run_options_from, speed_profile_from
+    from solvers import transient
+    from solvers.rk import Integrator
+
+    cfg = compose_config([])
+    assert rub_case_from(cfg) == transient.RubCase(clearance=0.05)
+    assert speed_profile_from(cfg) == transient.SpeedProfile()
+    assert integrator_from(cfg) == Integrator()
+    assert run_options_from(cfg) == transient.RunOptions()
+    assert blade_loss_from(cfg) == transient.BladeLoss()

@@ -8,6 +8,7 @@
 defaults:
   - override /bearing: rolling_element
   - override /rub: full_360
+  - override /speed: constant
 
 stage: transient
 clearance: 20.0
@@ -15,7 +16,7 @@ rotor:
   unbalance:
     moment: 0.0     # no blade loss: only the nominal (residual) unbalance of transient.residual_unbalance
 transient:
-  speed_profile: constant
   duration: 6.0
-  step: 4.0e-5
   decimate: 5
+integrator:
+  step: 4.0e-5

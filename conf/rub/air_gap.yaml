@@ -1,9 +1,16 @@
-# Air gap between the blade tips and the rigid case: no filler lining (K_rub = 0, Fig. 3).
+# The rub case (solvers.transient.RubCase; keys = its fields, SI units), and the base that every other
+# rub option extends. Air gap: no lining (K_rub = 0, Fig. 3); the rigid case sits `clearance` [cm]
+# (top-level key) from the tips.
 name: air_gap
-filler_stiffness: 0.0       # K_rub [N/m] of the lining on the rotor (each of the N tips sees 2 K_rub / N: K_rub for a full circle, Eq. 20); 0 = air gap
-full_circumference: false   # true = 360 deg rub (all blades in contact, the mu K_rub skew terms)
-friction_static: 0.1        # mu_static [-] (Table 1)
-friction_dynamic: 0.01      # mu_dyn [-] (Table 1)
-filler_gap: 0.0             # radial gap from the blade tips to the filler surface [m] (negative: interference)
-shear_strength: 5.0e6       # tau [Pa] of the filler: skating if k_f < 2 tau c, cutting otherwise (Section 4); not in the paper
-filler_density: 500.0       # rho_c [kg/m^3] of the filler (ploughing torque, Eq. 23); not in the paper
+filler_stiffness: 0.0         # K_rub [N/m] of the lining (each of the N tips sees 2 K_rub / N: K_rub for a full circle, Eq. 20); 0 = air gap
+filler_gap: 0.0               # radial gap from the blade tips to the lining's surface [m] (negative: interference, the 360 deg rub)
+shear_strength: 5.0e6         # tau [Pa] of the lining: a tip skates if 2 K_rub / N < 2 tau c, cuts it otherwise (Section 4); not in the paper
+filler_density: 500.0         # rho_c [kg/m^3] of the lining (ploughing torque, Eq. 23); not in the paper
+friction_static: 0.1          # mu_static [-] (Table 1)
+friction_dynamic: 0.01        # mu_dyn [-] (Table 1), <= friction_static
+friction_velocity: 0.1        # tanh regularisation velocity of the Coulomb friction [m/s]
+stribeck_velocity: 1.0        # static-to-dynamic friction decay velocity [m/s]
+penalty_stiffness: 1.0e9      # rigid case: k [N/m^e] of the contact penalty F = k delta^e + c delta'
+penalty_exponent: 1.0         # e: 1 linear, 1.5 Hertzian contact (the paper's concluding remark)
+penalty_damping: 0.0          # c [N s/m] of the contact with the rigid case
+wear_bins: 360                # circumferential cells of the lining's wear record

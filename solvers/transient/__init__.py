@@ -26,10 +26,11 @@ from .events import EVENT_KINDS
 from .inputs import SPEED_PROFILES, BladeLoss, RubCase, RunOptions, SpeedProfile, Unbalances, lost_blade, unbalances_of
 from .run import TransientFailed, TransientResult, bearing_loads, rhs, run, steady_unbalance_state
 from .structures import TipDiagnostics
+from .summary import LINEAR_BLADE_LIMIT, Peak, RunSummary, summarise
 
 __all__ = [
-    "BladeLoss", "EVENT_KINDS", "Integrator", "RK4", "RK6", "RubCase", "RunOptions", "SPEED_PROFILES", "SpeedProfile",
-    "TABLEAUX", "Tableau", "TipDiagnostics", "TransientFailed", "TransientModel", "TransientResult", "Unbalances",
-    "bearing_loads", "build", "lost_blade", "rhs", "rotor_polar_inertia", "run", "steady_unbalance_state",
-    "unbalances_of",
+    "BladeLoss", "EVENT_KINDS", "Integrator", "LINEAR_BLADE_LIMIT", "Peak", "RK4", "RK6", "RubCase", "RunOptions",
+    "RunSummary", "SPEED_PROFILES", "SpeedProfile", "TABLEAUX", "Tableau", "TipDiagnostics", "TransientFailed",
+    "TransientModel", "TransientResult", "Unbalances", "bearing_loads", "build", "lost_blade", "rhs",
+    "rotor_polar_inertia", "run", "steady_unbalance_state", "summarise", "unbalances_of",
 ]

@@ -1,0 +1,6 @@
+# Spin-speed law: table (see torque_balance.yaml for the keys).
+defaults:
+  - torque_balance
+  - _self_
+
+kind: table
