@@ -21,7 +21,7 @@ from solvers.rk import Integrator
 from solvers.rules import RPM, Choice, Flag, InputError, Number, check, from_mapping, param
 from solvers.system import BladedRotor, LinearModel, assemble_bladed_rotor, assemble_shaft_disk
 
-from .settings import TransientDisplay
+from .settings import ModalSettings, ParametricSettings, StabilitySettings, TransientDisplay
 
 CM = 0.01  # m per cm
 
@@ -163,6 +163,16 @@ def blade_loss_from(cfg: DictConfig) -> transient.BladeLoss:
 
 def transient_display_from(cfg: DictConfig) -> TransientDisplay:
     return from_mapping(TransientDisplay, section(cfg, "transient"), "transient.")
+
+
+def modal_settings_from(cfg: DictConfig) -> ModalSettings:
+    return from_mapping(ModalSettings, section(cfg, "modal"), "modal.")
+
+
+def stability_settings_from(cfg: DictConfig) -> StabilitySettings:
+    """The stability section with its parametric subsection."""
+    parametric = from_mapping(ParametricSettings, section(cfg, "stability.parametric"), "stability.parametric.")
+    return from_mapping(StabilitySettings, section(cfg, "stability"), "stability.", parametric=parametric)
 
 
 def bearings_from(cfg: DictConfig) -> tuple[Bearing, ...]:

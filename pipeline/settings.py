@@ -10,10 +10,8 @@ from dataclasses import dataclass
 
 from solvers.params import BLADE_ANGLE_TREATMENTS
 from solvers.rules import Choice, ListOf, Maybe, Number, Text, check, param
+from solvers.stability import PARAMETERS as STABILITY_PARAMETERS
 
-#: what the stability map varies (StabilitySettings.parameter) and its unit
-STABILITY_PARAMETERS = {"internal_damping_ratio": "-", "bearing_damping": "N s/m", "torque": "N m", "axial_load": "N",
-                        "friction": "-", "rub_stiffness": "N/m"}
 PARAMETRIC_KINDS = ("axial_load", "torque", "case_load")
 FAULTS = ("none", "sigterm", "sigkill", "raise")
 

@@ -52,6 +52,36 @@ def centrifugal_tension_per_speed2(blades: Blades, s: np.ndarray) -> np.ndarray:
     return blades.mass_per_length * (r * (ell - s) + 0.5 * (ell**2 - s**2))
 
 
+def frequency_scale(blades: Blades) -> float:
+    """omega per unit frequency parameter xi = omega L^2 sqrt(rhoA / EI): sqrt(EI / rhoA)_b / L^2 [rad/s]."""
+    return np.sqrt(blades.bending_stiffness / blades.mass_per_length) / blades.length**2
+
+
+def euler_tip_loads(blades: Blades, count: int) -> np.ndarray:
+    """Compressive tip loads [N] at which a clamped-free column of the blade's EI buckles, at rest:
+    (2k - 1)^2 pi^2 EI / (4 L^2), k = 1..count."""
+    return np.array([((2 * k - 1) * np.pi / (2 * blades.length)) ** 2 * blades.bending_stiffness
+                     for k in range(1, count + 1)])
+
+
+def southwell_coefficient(rest: float, spinning: float, speed: float) -> float:
+    """phi of Southwell's omega^2 = omega_0^2 + phi Omega^2 [-] from a frequency at rest and one at the spin
+    Omega = ``speed`` (all [rad/s])."""
+    return (spinning**2 - rest**2) / speed**2
+
+
+def implied_bending_ratio(xi: float, frequency_hz: float, length: float) -> float:
+    """(EI / rhoA) [m^4/s^2] that a frequency parameter xi and a frequency [Hz] of a beam of ``length`` [m]
+    imply: omega = xi sqrt(EI / rhoA) / L^2."""
+    return (2 * np.pi * frequency_hz / xi * length**2) ** 2
+
+
+def implied_bending_stiffness(first_load: float, length: float) -> float:
+    """EI [N m^2] that a first Euler load [N] of a clamped-free column of ``length`` [m] implies:
+    P_1 = pi^2 EI / (4 L^2)."""
+    return first_load * (2 * length / np.pi) ** 2
+
+
 def critical_damping(blades: Blades) -> float:
     """C_c = L^2/pi^2 sqrt(EI rho A)_b [kg m^3/s] (Eq. 2)."""
     return blades.length**2 / np.pi**2 * np.sqrt(blades.bending_stiffness * blades.mass_per_length)

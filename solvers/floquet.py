@@ -24,13 +24,3 @@ def monodromy(system: Callable[[float], np.ndarray], period: float, size: int, r
 def multipliers(system: Callable[[float], np.ndarray], period: float, size: int, **kw) -> np.ndarray:
     """Floquet multipliers (eigenvalues of the monodromy matrix); |mu| > 1 means unstable."""
     return np.linalg.eigvals(monodromy(system, period, size, **kw))
-
-
-def state_matrix_of(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray) -> np.ndarray:
-    """A = [[0, I], [-M^-1 K, -M^-1 C]]."""
-    n = mass.shape[0]
-    a = np.zeros((2 * n, 2 * n))
-    a[:n, n:] = np.eye(n)
-    a[n:, :n] = -np.linalg.solve(mass, stiffness)
-    a[n:, n:] = -np.linalg.solve(mass, damping)
-    return a

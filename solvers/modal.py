@@ -7,8 +7,10 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg as sla
-from scipy.optimize import brentq, linear_sum_assignment
+from scipy.optimize import brentq
 
+from . import tracking
+from .state_space import state_matrix
 from .system import LinearModel
 
 TWO_PI = 2.0 * np.pi
@@ -18,17 +20,6 @@ def undamped_frequencies(mass: np.ndarray, stiffness: np.ndarray) -> tuple[np.nd
     """omega [rad/s] ascending and mass-normalised modes of K phi = omega^2 M phi (symmetric)."""
     w2, phi = sla.eigh(0.5 * (stiffness + stiffness.T), 0.5 * (mass + mass.T))
     return np.sqrt(np.clip(w2, 0.0, None)), phi
-
-
-def state_matrix(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray) -> np.ndarray:
-    """First-order form x' = A x, x = (f, f'): A = [[0, I], [-M^-1 K, -M^-1 C]] (Eq. 43)."""
-    n = mass.shape[0]
-    lu = sla.lu_factor(mass)
-    a = np.zeros((2 * n, 2 * n))
-    a[:n, n:] = np.eye(n)
-    a[n:, :n] = -sla.lu_solve(lu, stiffness)
-    a[n:, n:] = -sla.lu_solve(lu, damping)
-    return a
 
 
 def coupled_blocks(*mats: np.ndarray, tol: float = 1e-12) -> list[np.ndarray]:
@@ -190,38 +181,6 @@ def mode_sets(model: LinearModel, speeds: np.ndarray, min_shaft_share: float = 0
     return [modes(model, float(w), min_shaft_share=min_shaft_share) for w in np.asarray(speeds, dtype=float)]
 
 
-def signed_frequency(ms: ModeSet) -> np.ndarray:
-    """Whirl frequency [Hz] signed by the whirl direction (+ forward, - backward). It is the same for an
-    eigenvalue and its conjugate and continuous when a backward branch passes through zero frequency
-    and turns forward (the eigenvalue kept, Im > 0, then switches to the other of the pair)."""
-    return np.where(ms.whirl >= 0.0, ms.frequency, -ms.frequency)
-
-
-def _shaft_magnitudes(model: LinearModel, shapes: np.ndarray) -> np.ndarray:
-    """|phi| of the shaft coordinates, unit columns: blind to the conjugation and the whirl direction."""
-    a = np.abs(shapes[: 2 * model.basis.size])
-    return a / np.maximum(np.linalg.norm(a, axis=0), 1e-300)
-
-
-#: |whirl| from which a mode's whirl direction counts as decided (straight-line modes of anisotropic
-#: bearings at rest have whirl 0: forward or backward is decided only once they spin)
-DECISIVE_WHIRL = 0.5
-
-
-def _branch_cost(model: LinearModel, ms: ModeSet, predicted: np.ndarray, decided: np.ndarray,
-                 shapes: np.ndarray) -> np.ndarray:
-    """Cost [branches, modes] of continuing branches with predicted signed frequencies [Hz] and shaft
-    magnitudes ``shapes`` by the modes of ``ms``: relative frequency miss (floor 1 Hz) + 1 - MAC. The
-    miss compares signed frequencies where both the branch (``decided``) and the mode whirl decidedly,
-    magnitudes otherwise."""
-    s = signed_frequency(ms)
-    p = predicted[:, None]
-    sure = decided[:, None] & (np.abs(ms.whirl)[None, :] >= DECISIVE_WHIRL)
-    miss = np.where(sure, np.abs(s[None, :] - p), np.abs(np.abs(s)[None, :] - np.abs(p)))
-    mac = (shapes.T @ _shaft_magnitudes(model, ms.shapes)) ** 2
-    return miss / np.maximum(np.abs(p), 1.0) + (1.0 - mac)
-
-
 @dataclass(frozen=True)
 class Branches:
     """Mode branches of a speed sweep: the lowest shaft-dominated modes at the first speed, each
@@ -245,29 +204,15 @@ class Branches:
 
 def track_branches(model: LinearModel, sets: list[ModeSet], count: int) -> Branches:
     """Follow the lowest shaft-dominated modes of ``sets[0]`` through the sweep ``sets`` (one ModeSet
-    per speed, ascending) by a joint assignment (Hungarian) at each speed on the cost of
-    ``_branch_cost``, and keep the first ``count`` branches of each whirl family."""
+    per speed, ascending) by signed whirl frequency and shaft shape (``tracking.FrequencyAndShape``), and
+    keep the first ``count`` branches of each whirl family."""
     first = np.flatnonzero(sets[0].shaft_share >= sets[0].min_shaft_share)[: 2 * count + 2]
     nb = first.size
-    index = np.zeros((len(sets), nb), dtype=int)
-    index[0] = first
-    history = [signed_frequency(sets[0])[first]]
-    decided = [np.abs(sets[0].whirl[first]) >= DECISIVE_WHIRL]
-    shapes = _shaft_magnitudes(model, sets[0].shapes[:, first])
-    for i in range(1, len(sets)):
-        ms = sets[i]
-        steady = decided[-1] & (decided[-2] if len(decided) > 1 else False)
-        predicted = np.where(steady, 2.0 * history[-1] - history[-2] if len(history) > 1 else history[-1],
-                             history[-1])
-        rows, cols = linear_sum_assignment(_branch_cost(model, ms, predicted, decided[-1], shapes))
-        index[i, rows] = cols
-        history.append(signed_frequency(ms)[index[i]])
-        decided.append(np.abs(ms.whirl[index[i]]) >= DECISIVE_WHIRL)
-        shapes = _shaft_magnitudes(model, ms.shapes[:, index[i]])
+    index = tracking.follow(sets, first, tracking.FrequencyAndShape(2 * model.basis.size))
     whirl = np.array([ms.whirl[index[i]] for i, ms in enumerate(sets)])  # (speeds, branches)
     names = []
     for b in range(nb):
-        sure = np.flatnonzero(np.abs(whirl[:, b]) >= DECISIVE_WHIRL)
+        sure = np.flatnonzero(np.abs(whirl[:, b]) >= tracking.DECISIVE_WHIRL)
         w = whirl[sure[0], b] if sure.size else whirl[:, b].mean()
         names.append("forward" if w >= 0.0 else "backward")
     family, mode, keep = [], [], []
@@ -326,15 +271,16 @@ def critical_speeds(model: LinearModel, max_speed: float, family: str = "forward
         for i in np.flatnonzero(vals[:-1] * vals[1:] < 0):
             lo, hi = speeds[i], speeds[i + 1]
             ends = [(sets[j], idx[j]) for j in (i, i + 1)]
-            f_ends = [abs(signed_frequency(m)[k]) for m, k in ends]
-            shapes = [_shaft_magnitudes(model, m.shapes[:, [k]]) for m, k in ends]
+            f_ends = [abs(tracking.signed_frequency(m)[k]) for m, k in ends]
+            shapes = [tracking.shaft_magnitudes(m.shapes[:, [k]], 2 * model.basis.size) for m, k in ends]
 
             def g(w: float, lo=lo, hi=hi, f_ends=f_ends, shapes=shapes) -> float:
                 """The branch at w: nearest (magnitude, shape) to its values interpolated between the ends."""
                 t = (w - lo) / (hi - lo)
                 ms = modes(model, w, min_shaft_share=min_shaft_share)
                 predicted = np.array([(1.0 - t) * f_ends[0] + t * f_ends[1]])
-                cost = _branch_cost(model, ms, predicted, np.array([False]), shapes[0 if t < 0.5 else 1])
+                cost = tracking.branch_cost(ms, predicted, np.array([False]), shapes[0 if t < 0.5 else 1],
+                                            2 * model.basis.size)
                 return TWO_PI * ms.frequency[int(np.argmin(cost[0]))] - order * w
 
             ga, gb = g(lo), g(hi)

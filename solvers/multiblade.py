@@ -23,14 +23,6 @@ def harmonic_labels(count: int) -> list[str]:
     return out
 
 
-def nodal_diameter(label: str, count: int) -> int:
-    if label == "0":
-        return 0
-    if label == "d":
-        return count // 2
-    return int(label[:-1])
-
-
 def coleman_matrix(count: int, theta: float, derivative: int = 0) -> np.ndarray:
     """(N, N) matrix B(theta) (or its 1st/2nd theta-derivative) of the transform X = B p."""
     th = blade_angles(count, theta)

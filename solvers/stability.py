@@ -6,13 +6,17 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
+from typing import NamedTuple
 
 import numpy as np
 import scipy.linalg as sla
-from scipy.optimize import brentq, linear_sum_assignment
+from scipy.optimize import brentq
 
-from . import modal, xy
-from .floquet import multipliers, state_matrix_of
+from . import modal, tracking, xy
+from .blades import BladeForms, clamped_blade_stiffness
+from .floquet import multipliers
+from .params import Rotor
+from .state_space import state_matrix
 from .system import LinearModel
 
 # --------------------------------------------------------------------------------------------
@@ -31,6 +35,53 @@ def with_full_rub(model: LinearModel, stiffness: float, friction: float, tip_pre
     if tip_preload and model.tip_geometric is not None:
         add -= tip_preload * model.tip_geometric
     return replace(model, stiffness=model.stiffness + add)
+
+
+#: what a stability map can vary, with its unit
+PARAMETERS = {"internal_damping_ratio": "-", "bearing_damping": "N s/m", "torque": "N m", "axial_load": "N",
+              "friction": "-", "rub_stiffness": "N/m"}
+
+
+def rotor_with(rotor: Rotor, name: str, value: float) -> Rotor:
+    """The rotor with one physical parameter of ``PARAMETERS`` set: the shaft's internal damping ratio
+    [-], torque [N m] or axial load [N], or the bearing damping [N s/m] (c_xx = c_yy of every bearing but
+    the first, the location bearing). The rub's parameters leave the rotor as it is."""
+    if name == "internal_damping_ratio":
+        return replace(rotor, shaft=replace(rotor.shaft, internal_damping_ratio=value))
+    if name == "torque":
+        return replace(rotor, shaft=replace(rotor.shaft, torque=value))
+    if name == "axial_load":
+        return replace(rotor, shaft=replace(rotor.shaft, axial_load=value))
+    if name == "bearing_damping":
+        brs = tuple(b if i == 0 else replace(b, damping=np.diag([value, value])) for i, b in enumerate(rotor.bearings))
+        return rotor.with_bearings(brs)
+    return rotor
+
+
+@dataclass(frozen=True)
+class MapModels:
+    """The models of a stability map over one parameter: the rotor and how it is assembled (a rotor ->
+    LinearModel), the parameter's name (``PARAMETERS``), and the 360 deg rub's K_rub [N/m] and mu that
+    hold when the other of the two is varied."""
+
+    rotor: Rotor
+    assemble: Callable[[Rotor], LinearModel]
+    parameter: str
+    rub_stiffness: float = 0.0
+    rub_friction: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.parameter not in PARAMETERS:
+            raise ValueError(f"parameter {self.parameter!r} unknown; allowed: {', '.join(PARAMETERS)}")
+
+    def at(self, value: float) -> LinearModel:
+        """The model with the parameter at ``value`` [its unit]."""
+        model = self.assemble(rotor_with(self.rotor, self.parameter, value))
+        if self.parameter == "friction":
+            return with_full_rub(model, self.rub_stiffness, value)
+        if self.parameter == "rub_stiffness":
+            return with_full_rub(model, value, self.rub_friction)
+        return model
 
 
 # --------------------------------------------------------------------------------------------
@@ -56,44 +107,25 @@ class TrackedModes:
     neutral: np.ndarray
 
 
-def _shaft_shapes(model: LinearModel, ms: modal.ModeSet, idx: np.ndarray) -> np.ndarray:
-    v = ms.shapes[:, idx]
-    return v / np.maximum(np.linalg.norm(v, axis=0), 1e-300)
-
-
 def track(model_at: Callable[[float], LinearModel], speeds: Sequence[float], count: int,
           min_shaft_share: float = 0.5) -> TrackedModes:
-    """Follow the ``count`` lowest modes along ``speeds`` [rad/s] by matching eigenvectors between
-    neighbouring speeds (Hungarian assignment on 1 - MAC, MAC = |phi_a^H phi_b|^2 with unit vectors),
-    so that crossing branches keep their identity; ``min_all`` is the least log decrement of all modes."""
+    """Follow the ``count`` lowest modes of the model ``model_at(speed)`` along ``speeds`` [rad/s] by their
+    whole eigenvectors among the 3 ``count`` lowest (``tracking.Eigenvector``), so that crossing branches
+    keep their identity; per speed also the least log decrement of all modes (``min_all``) and of the
+    damped ones (``least_damped``)."""
     speeds = np.asarray(speeds, dtype=float)
-    out = {k: np.zeros((speeds.size, count), dtype=complex if k == "lam" else float)
-           for k in ("lam", "delta", "freq", "whirl", "share")}
-    min_all, min_damped, neutral = np.zeros(speeds.size), np.zeros(speeds.size), np.zeros(speeds.size, dtype=int)
-    prev = None
-    for i, w in enumerate(speeds):
-        model = model_at(w)
-        ms = modal.modes(model, w, min_shaft_share=min_shaft_share)
-        pool = np.arange(min(len(ms.frequency), 3 * count))
-        vec = _shaft_shapes(model, ms, pool)
-        if prev is None:
-            pick = pool[:count]
-        else:
-            mac = np.abs(prev.conj().T @ vec) ** 2
-            rows, cols = linear_sum_assignment(1.0 - mac)
-            pick = np.empty(count, dtype=int)
-            pick[rows] = pool[cols]
-        prev = _shaft_shapes(model, ms, pick)
-        out["lam"][i] = ms.eigenvalues[pick]
-        out["delta"][i] = ms.log_decrement[pick]
-        out["freq"][i] = ms.frequency[pick]
-        out["whirl"][i] = ms.whirl[pick]
-        out["share"][i] = ms.shaft_share[pick]
-        min_all[i] = ms.log_decrement.min()
-        min_damped[i], neutral[i] = least_damped(ms.log_decrement)
-    return TrackedModes(speeds=speeds, eigenvalues=out["lam"], log_decrement=out["delta"], frequency=out["freq"],
-                        whirl=out["whirl"], shaft_share=out["share"], min_all=min_all, min_damped=min_damped,
-                        neutral=neutral)
+    sets = [modal.modes(model_at(w), w, min_shaft_share=min_shaft_share) for w in speeds]
+    first = np.arange(min(sets[0].frequency.size, 3 * count))[:count]
+    index = tracking.follow(sets, first, tracking.Eigenvector(3 * count))
+    damped = [least_damped(ms.log_decrement) for ms in sets]
+
+    def picked(name: str) -> np.ndarray:
+        return np.array([getattr(ms, name)[index[i]] for i, ms in enumerate(sets)])
+
+    return TrackedModes(speeds=speeds, eigenvalues=picked("eigenvalues"), log_decrement=picked("log_decrement"),
+                        frequency=picked("frequency"), whirl=picked("whirl"), shaft_share=picked("shaft_share"),
+                        min_all=np.array([ms.log_decrement.min() for ms in sets]),
+                        min_damped=np.array([d[0] for d in damped]), neutral=np.array([d[1] for d in damped]))
 
 
 #: |log decrement| below which a mode counts as neutral: an undamped mode (e.g. a blade mode that no
@@ -164,12 +196,7 @@ def hill_exponents(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray,
         for b in (a - 2, a + 2):
             if 0 <= b < nk:
                 big_k[blk, b * n:(b + 1) * n] -= 0.5 * pump
-    size = nk * n
-    a_mat = np.zeros((2 * size, 2 * size), dtype=complex)
-    a_mat[:size, size:] = np.eye(size)
-    a_mat[size:, :size] = -np.linalg.solve(big_m, big_k)
-    a_mat[size:, size:] = -np.linalg.solve(big_m, big_c)
-    lam = sla.eigvals(a_mat)
+    lam = sla.eigvals(state_matrix(big_m, big_c, big_k))
     return lam[np.abs(lam.imag) <= nu / 2.0 + 1e-9 * max(nu, 1.0)]
 
 
@@ -189,6 +216,60 @@ def project(basis: np.ndarray, *mats: np.ndarray) -> list[np.ndarray]:
     return [basis.T @ m @ basis for m in mats]
 
 
+class HillProblem(NamedTuple):
+    """M x'' + C x' + (K - B cos(nu t)) x = 0 (Eqs. 39-41): mass, damping, stiffness, pump B, and the
+    excitation frequency nu [rad/s]."""
+
+    mass: np.ndarray
+    damping: np.ndarray
+    stiffness: np.ndarray
+    pump: np.ndarray
+    frequency: float
+
+
+@dataclass(frozen=True)
+class Parametric:
+    """The principal parametric excitations of Section 6: psi(t) = cos(q Omega t) of an axial load [N] or a
+    torque [N m] on the shaft (``model`` with rigid blades, reduced to the undamped modes ``basis``), or a
+    case load F_case = F_max cos(N_c Omega t) [N] on one clamped blade (``forms``); the harmonic balance
+    takes at least ``harmonics`` and at most ``max_harmonics`` half-harmonics."""
+
+    kind: str
+    model: LinearModel
+    basis: np.ndarray
+    forms: BladeForms
+    order: float = 2.0
+    case_modes: float = 4.0
+    harmonics: int = 4
+    max_harmonics: int = 30
+    spin_softening: bool = False
+
+    def problem(self, speed: float, amplitude: float) -> HillProblem:
+        """The Hill problem at the spin ``speed`` [rad/s] and excitation ``amplitude``."""
+        if self.kind == "case_load":
+            f = self.forms
+            k = clamped_blade_stiffness(f, speed, 0.0, self.spin_softening)
+            return HillProblem(f.mass, f.damping, k, amplitude * f.geometric, self.case_modes * speed)
+        m, c, k = self.model.matrices(speed)
+        pump = -amplitude * (self.model.axial_stiffness if self.kind == "axial_load" else self.model.torque_stiffness)
+        return HillProblem(*project(self.basis, m, c, k, pump), self.order * speed)
+
+    def excitation_order(self) -> float:
+        """The excitation frequency per unit spin."""
+        return self.case_modes if self.kind == "case_load" else self.order
+
+    def growth_rate(self, speed: float, amplitude: float) -> float:
+        """Largest real part [1/s] of the characteristic exponents by harmonic balance, with enough
+        half-harmonics to cover the highest retained mode (within the bounds)."""
+        p = self.problem(speed, amplitude)
+        h = min(max(harmonics_needed(p.mass, p.stiffness, p.frequency), self.harmonics), self.max_harmonics)
+        return hill_growth_rate(*p, harmonics=h)
+
+    def floquet_rate(self, speed: float, amplitude: float) -> float:
+        """The same rate from the Floquet multipliers of one excitation period."""
+        return floquet_growth_rate(*self.problem(speed, amplitude))
+
+
 def hill_growth_rate(mass, damping, stiffness, pump, nu, harmonics: int = 8) -> float:
     """Largest real part [1/s] of the Hill exponents: > 0 inside an instability region."""
     return float(hill_exponents(mass, damping, stiffness, pump, nu, harmonics).real.max())
@@ -197,9 +278,9 @@ def hill_growth_rate(mass, damping, stiffness, pump, nu, harmonics: int = 8) -> 
 def floquet_growth_rate(mass, damping, stiffness, pump, nu) -> float:
     """The same rate from Floquet theory: ln(max |mu|) / T of the monodromy over T = 2 pi / nu."""
     period = 2.0 * np.pi / nu
-    a0 = state_matrix_of(mass, damping, stiffness)
-    a1 = state_matrix_of(mass, np.zeros_like(damping), -pump) - state_matrix_of(mass, np.zeros_like(damping),
-                                                                                 np.zeros_like(pump))
+    a0 = state_matrix(mass, damping, stiffness)
+    a1 = state_matrix(mass, np.zeros_like(damping), -pump) - state_matrix(mass, np.zeros_like(damping),
+                                                                           np.zeros_like(pump))
 
     def a_of_t(t: float) -> np.ndarray:
         return a0 + np.cos(nu * t) * a1

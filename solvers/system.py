@@ -21,9 +21,9 @@ from . import disk, shaft, xy
 from .bases import BladeBasis, ShaftBasis
 from .blades import BladeForms, blade_forms
 from .coupling import BladeIndex, DiskOperators, periodic_blade_terms
-from .floquet import state_matrix_of
 from .multiblade import harmonic_labels, transform
 from .params import BLADE_ANGLE_TREATMENTS, Rotor
+from .state_space import state_matrix
 
 
 @dataclass(frozen=True)
@@ -322,27 +322,36 @@ def periodic_state_matrix(rotor: BladedRotor, speed: float, theta0: float = 0.0)
         p = rotor.parts(theta0 + speed * t)
         c = p.damping + speed * (p.gyroscopic + p.mass_rate)
         k = p.stiffness + speed**2 * (p.spin_stiffness + p.gyro_rate) + speed * p.circulatory
-        return state_matrix_of(p.mass, c, k)
+        return state_matrix(p.mass, c, k)
 
     return a_of_t
 
 
-def equation_38(model: LinearModel, speed: float) -> dict[str, np.ndarray]:
-    """The named parts of Eq. (38) at spin speed Omega [rad/s]:
+@dataclass(frozen=True)
+class Equation38:
+    """The named matrices of Eq. (38) at one spin speed, in the paper's symbols: M (symmetric); C_D the
+    bearing, internal and blade damping; C_G = Omega x gyroscopic (skew); K_S = stiffness + Omega^2 spin
+    stiffness (symmetric for symmetric bearings); K_I = Omega x internal-damping circulatory + T_0 x skew
+    part of the torque operator (skew); B_1 the axial-load pattern per N (symmetric); B_2 the torque
+    pattern per N m (the paper calls it skew, see docs/paper-notes.md); F the generalized force of a
+    unit rotating force at the disk as (F_x, F_y) columns (n, 2)."""
 
-    M (symmetric), C_D (bearing/internal/blade damping), C_G = Omega x gyroscopic (skew),
-    K_S = stiffness + Omega^2 spin stiffness (symmetric for symmetric bearings), K_I = Omega x internal
-    damping circulatory + T_0 x skew part of the torque operator (skew), B_1 = axial-load pattern
-    (per N, symmetric), B_2 = torque pattern (per N m; the paper calls it skew, see docs), and
-    F = the generalized force of a unit rotating force at the disk as (F_x, F_y) columns (n, 2)."""
+    M: np.ndarray
+    C_D: np.ndarray
+    C_G: np.ndarray
+    K_S: np.ndarray
+    K_I: np.ndarray
+    B_1: np.ndarray
+    B_2: np.ndarray
+    F: np.ndarray
+
+
+def equation_38(model: LinearModel, speed: float) -> Equation38:
+    """The matrices of Eq. (38) of ``model`` at spin speed Omega = ``speed`` [rad/s] (``Equation38``)."""
     torque = model.torque_stiffness
-    return {
-        "M": model.mass,
-        "C_D": model.damping,
-        "C_G": speed * model.gyroscopic,
-        "K_S": model.stiffness + speed**2 * model.spin_stiffness,
-        "K_I": speed * model.circulatory + model.torque * 0.5 * (torque - torque.T),
-        "B_1": model.axial_stiffness,
-        "B_2": torque,
-        "F": model.disk_load().T,
-    }
+    return Equation38(
+        M=model.mass, C_D=model.damping, C_G=speed * model.gyroscopic,
+        K_S=model.stiffness + speed**2 * model.spin_stiffness,
+        K_I=speed * model.circulatory + model.torque * 0.5 * (torque - torque.T),
+        B_1=model.axial_stiffness, B_2=torque, F=model.disk_load().T,
+    )

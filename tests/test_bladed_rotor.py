@@ -8,6 +8,7 @@ import pytest
 from solvers import modal
 from solvers.bases import BladeBasis, ShaftBasis
 from solvers.floquet import multipliers
+from solvers.state_space import state_matrix
 from solvers.system import assemble_bladed_rotor, assemble_shaft_disk, periodic_state_matrix
 
 SPEED = 100 * np.pi
@@ -75,9 +76,8 @@ def test_multiblade_eigenvalues_match_floquet_multipliers(rotor):
     mu = multipliers(periodic_state_matrix(br, SPEED), period, 2 * br.index.size)
     lm = br.linear_model("coleman")
     m, c, k = lm.matrices(SPEED)
-    from solvers.floquet import state_matrix_of
 
-    lam = np.linalg.eigvals(state_matrix_of(m, c, k))
+    lam = np.linalg.eigvals(state_matrix(m, c, k))
     expected = np.exp(lam * period)
     for x in mu:
         assert np.min(np.abs(expected - x)) < 1e-6 * max(abs(x), 1.0)
@@ -110,7 +110,7 @@ def test_blockwise_eigenproblem_is_the_whole_one(rotor, angles, blocks):
     transformed = [lm.decoupling.T @ a @ lm.decoupling for a in (m, c, k)] if lm.decoupling is not None else [m, c, k]
     assert len(modal.coupled_blocks(*transformed)) == blocks
     lam, vec = modal.eigen_blockwise(m, c, k, lm.decoupling)
-    whole = np.linalg.eigvals(modal.state_matrix(m, c, k))
+    whole = np.linalg.eigvals(state_matrix(m, c, k))
     key = lambda x: (np.round(x.imag, 6), np.round(x.real, 6))  # noqa: E731
     np.testing.assert_allclose(sorted(lam, key=key), sorted(whole, key=key), rtol=1e-8, atol=1e-8)
     for i in range(0, lam.size, 7):

@@ -112,7 +112,7 @@ def test_blade_damping_ratio_follows_eq2(blade):
     modal damping ratio of mode k is zeta_b xi_k / pi^2."""
     from dataclasses import replace
 
-    from solvers.modal import state_matrix
+    from solvers.state_space import state_matrix
 
     damped = replace(blade, damping_ratio=0.02)
     forms = blade_forms(damped, BladeBasis("geometric", blade.length, 6))

@@ -83,7 +83,7 @@ def test_full_rub_with_friction_destabilises_backward_whirl(undamped_rotor):
 def _claims_model(rotor, zeta=0.0, bearing_c=0.0, torque=0.0):
     from dataclasses import replace as rep
 
-    from pipeline.stages.stability import rotor_with
+    from solvers.stability import rotor_with
 
     r = rotor_with(rotor_with(rotor_with(rotor, "internal_damping_ratio", zeta), "bearing_damping", bearing_c),
                    "torque", torque)
@@ -131,9 +131,9 @@ def test_equation_38_parts_have_the_papers_symmetries(rotor):
     def skew(a):
         return np.abs(a + a.T).max() <= 1e-9 * max(np.abs(a).max(), 1e-300)
 
-    assert sym(p["M"]) and sym(p["K_S"]) and sym(p["B_1"]) and sym(p["C_D"])
-    assert skew(p["C_G"]) and skew(p["K_I"])
-    b2 = p["B_2"]
+    assert sym(p.M) and sym(p.K_S) and sym(p.B_1) and sym(p.C_D)
+    assert skew(p.C_G) and skew(p.K_I)
+    b2 = p.B_2
     assert not skew(b2)
     basis = model.basis
     w1 = basis.evaluate(basis.length, 1)[:, 0]
@@ -141,4 +141,4 @@ def test_equation_38_parts_have_the_papers_symmetries(rotor):
     # symmetric part of the u-row / v-column block over the flexible functions (W(0) = W'(0) = 0)
     sym_uv = 0.5 * (b2[0:ns:2, 1:ns:2] + b2[0:ns:2, 1:ns:2].T)[1:, 1:]
     np.testing.assert_allclose(sym_uv, -1.5 * np.outer(w1, w1)[1:, 1:], rtol=1e-9, atol=1e-12)
-    assert p["F"].shape == (model.size, 2)
+    assert p.F.shape == (model.size, 2)

@@ -10,158 +10,156 @@ from dataclasses import replace
 
 import numpy as np
 import pandas as pd
-import rerun as rr
-import rerun.blueprint as rrb
 
 from solvers import stability
-from solvers.blades import blade_forms, clamped_blade_stiffness
+from solvers.blades import blade_forms
 from solvers.params import Rotor
-from solvers.system import LinearModel
 
-from ..build import RPM, Discretisation, blade_basis_for, discretisation_from, grid_rpm, linear_model, rotor_from
+from ..build import (
+    RPM,
+    Discretisation,
+    blade_basis_for,
+    discretisation_from,
+    grid_rpm,
+    linear_model,
+    modal_settings_from,
+    rotor_from,
+    stability_settings_from,
+)
 from ..context import Job
-from ..io.recording import recording, send_series
+from ..settings import ParametricSettings, StabilitySettings
+from ..views.stability import record
 
 log = logging.getLogger(__name__)
 
-PARAMETERS = ("internal_damping_ratio", "bearing_damping", "torque", "axial_load", "friction", "rub_stiffness")
-PARAMETRIC_KINDS = ("axial_load", "torque", "case_load")
-UNITS = {"internal_damping_ratio": "-", "bearing_damping": "N s/m", "torque": "N m", "axial_load": "N",
-         "friction": "-", "rub_stiffness": "N/m"}
+
+def map_models(rotor: Rotor, disc: Discretisation, s: StabilitySettings) -> stability.MapModels:
+    """The models of the map: the configured rotor model with the varied parameter."""
+    return stability.MapModels(rotor=rotor, assemble=lambda r: linear_model(r, disc), parameter=s.parameter,
+                               rub_stiffness=s.rub_stiffness, rub_friction=s.rub_friction)
 
 
-def rotor_with(rotor: Rotor, name: str, value: float) -> Rotor:
-    """The rotor with one physical parameter set (bearing damping: cxx = cyy of every bearing but b1)."""
-    if name == "internal_damping_ratio":
-        return replace(rotor, shaft=replace(rotor.shaft, internal_damping_ratio=value))
-    if name == "torque":
-        return replace(rotor, shaft=replace(rotor.shaft, torque=value))
-    if name == "axial_load":
-        return replace(rotor, shaft=replace(rotor.shaft, axial_load=value))
-    if name == "bearing_damping":
-        brs = tuple(b if i == 0 else replace(b, damping=np.diag([value, value])) for i, b in enumerate(rotor.bearings))
-        return rotor.with_bearings(brs)
-    return rotor
+def track_rows(name: str, value: float, speeds: np.ndarray, tr: stability.TrackedModes) -> list[dict]:
+    """One row per speed and tracked mode of the map at one parameter value."""
+    rows = []
+    for i, w in enumerate(speeds):
+        for k in range(tr.frequency.shape[1]):
+            rows.append({"parameter": name, "value": value, "speed_rpm": float(grid_rpm(w)), "mode": k + 1,
+                         "frequency_hz": tr.frequency[i, k], "real_part": tr.eigenvalues[i, k].real,
+                         "log_decrement": tr.log_decrement[i, k], "whirl": tr.whirl[i, k],
+                         "family": "forward" if tr.whirl[i, k] >= 0 else "backward",
+                         "shaft_share": tr.shaft_share[i, k], "min_log_decrement": tr.min_all[i],
+                         "min_log_decrement_damped": tr.min_damped[i], "neutral_modes": int(tr.neutral[i])})
+    return rows
 
 
-def model_for(rotor: Rotor, disc: Discretisation, cfg, name: str, value: float) -> LinearModel:
-    model = linear_model(rotor_with(rotor, name, value), disc)
-    s = cfg.stability
-    if name == "friction":
-        return stability.with_full_rub(model, float(s.rub_stiffness), value)
-    if name == "rub_stiffness":
-        return stability.with_full_rub(model, value, float(s.rub_friction))
-    return model
+def speed_boundaries(name: str, value: float, model, speeds: np.ndarray, dmin: np.ndarray) -> list[dict]:
+    """Where the damped modes' least log decrement crosses 0 along speed, at one parameter value."""
+    def f(w: float) -> float:
+        return stability.min_log_decrement(model, w, damped_only=True)
+
+    return [{"parameter": name, "value": value, "axis": "speed", "speed_rpm": root / RPM, "parameter_value": value,
+             "kind": kind} for root, kind in stability.boundaries(f, speeds, dmin)]
 
 
-def stability_map(job: Job, rotor: Rotor, disc: Discretisation) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
-    cfg = job.cfg
-    s = cfg.stability
-    name = s.parameter
-    speeds = np.linspace(float(s.speed_rpm_min), float(s.speed_rpm_max), int(s.speed_points)) * RPM
-    values = [float(v) for v in s.parameter_values]
+def parameter_boundaries(models: stability.MapModels, values: list[float], speeds: np.ndarray,
+                         dmin: np.ndarray) -> list[dict]:
+    """Where the damped modes' least log decrement crosses 0 along the parameter, at each speed."""
+    rows = []
+    for i, w in enumerate(speeds):
+        def g(v: float, w=w) -> float:
+            return stability.min_log_decrement(models.at(v), w, damped_only=True)
+
+        for root, kind in stability.boundaries(g, values, dmin[:, i], xtol=1e-8):
+            rows.append({"parameter": models.parameter, "value": root, "axis": "parameter",
+                         "speed_rpm": float(grid_rpm(w)), "parameter_value": root, "kind": kind})
+    return rows
+
+
+def stability_map(job: Job, s: StabilitySettings, models: stability.MapModels, min_shaft_share: float) -> dict:
+    """The map over speed and the parameter (tracked modes, least log decrements) and its boundaries;
+    returns what the recording shows."""
+    speeds = np.linspace(s.speed_rpm_min, s.speed_rpm_max, s.speed_points) * RPM
+    values = list(s.parameter_values)
     rows, brows, tracks = [], [], {}
     dmin = np.zeros((len(values), speeds.size))  # least log decrement of the damped modes (boundaries, rrd)
     for iv, value in enumerate(values):
-        model = model_for(rotor, disc, cfg, name, value)
-        tr = stability.track(lambda w, model=model: model, speeds, int(s.modes), float(cfg.modal.min_shaft_share))
+        model = models.at(value)
+        tr = stability.track(lambda w, model=model: model, speeds, s.modes, min_shaft_share)
         tracks[value] = tr
         dmin[iv] = tr.min_damped
-        for i, w in enumerate(speeds):
-            for k in range(tr.frequency.shape[1]):
-                rows.append({"parameter": name, "value": value, "speed_rpm": float(grid_rpm(w)), "mode": k + 1,
-                             "frequency_hz": tr.frequency[i, k], "real_part": tr.eigenvalues[i, k].real,
-                             "log_decrement": tr.log_decrement[i, k], "whirl": tr.whirl[i, k],
-                             "family": "forward" if tr.whirl[i, k] >= 0 else "backward",
-                             "shaft_share": tr.shaft_share[i, k], "min_log_decrement": tr.min_all[i],
-                             "min_log_decrement_damped": dmin[iv, i], "neutral_modes": int(tr.neutral[i])})
-
-        def f(w: float, model=model) -> float:
-            return stability.min_log_decrement(model, w, damped_only=True)
-
-        for root, kind in stability.boundaries(f, speeds, dmin[iv]):
-            brows.append({"parameter": name, "value": value, "axis": "speed", "speed_rpm": root / RPM,
-                          "parameter_value": value, "kind": kind})
-    # boundaries across the parameter at each speed
+        rows += track_rows(s.parameter, value, speeds, tr)
+        brows += speed_boundaries(s.parameter, value, model, speeds, dmin[iv])
     if len(values) > 1:
-        for i, w in enumerate(speeds):
-            def g(v: float, w=w) -> float:
-                return stability.min_log_decrement(model_for(rotor, disc, cfg, name, v), w, damped_only=True)
+        brows += parameter_boundaries(models, values, speeds, dmin)
+    write_map(job, s, pd.DataFrame(rows),
+              pd.DataFrame(brows, columns=["parameter", "value", "axis", "speed_rpm", "parameter_value", "kind"]))
+    return {"speeds": speeds, "values": values, "dmin": dmin, "tracks": tracks, "boundaries": len(brows)}
 
-            for root, kind in stability.boundaries(g, values, dmin[:, i], xtol=1e-8):
-                brows.append({"parameter": name, "value": root, "axis": "parameter", "speed_rpm": float(grid_rpm(w)),
-                              "parameter_value": root, "kind": kind})
-    df = pd.DataFrame(rows)
-    bdf = pd.DataFrame(brows, columns=["parameter", "value", "axis", "speed_rpm", "parameter_value", "kind"])
-    unit = UNITS[name]
+
+def write_map(job: Job, s: StabilitySettings, df: pd.DataFrame, bdf: pd.DataFrame) -> None:
+    unit = stability.PARAMETERS[s.parameter]
     job.table("stability_map", df, units={"parameter": "-", "value": unit, "speed_rpm": "rpm", "mode": "-",
                                           "frequency_hz": "Hz", "real_part": "1/s", "log_decrement": "-",
                                           "whirl": "-", "family": "-", "shaft_share": "-",
                                           "min_log_decrement": "-", "min_log_decrement_damped": "-",
                                           "neutral_modes": "-"},
-              description=f"Log decrement (Eq. 44) of the {int(s.modes)} lowest modes, tracked along speed by "
-                          f"eigenvector matching, for each value of {name}; one row per grid point and mode; "
+              description=f"Log decrement (Eq. 44) of the {s.modes} lowest modes, tracked along speed by "
+                          f"eigenvector matching, for each value of {s.parameter}; one row per grid point and mode; "
                           "min_log_decrement is the least over all modes; min_log_decrement_damped the least over "
                           "the modes that are not neutral (|delta| > 1e-8; 0 if all are), which the boundaries and "
                           "the recording's map use; neutral_modes counts the undamped ones (e.g. blade modes no "
                           "damping reaches).",
-              extra={"parameter": name})
+              extra={"parameter": s.parameter})
     job.table("boundaries", bdf, units={"parameter": "-", "value": unit, "axis": "-", "speed_rpm": "rpm",
                                         "parameter_value": unit, "kind": "-"},
               description="Stability boundaries (least log decrement of the damped modes = 0) located by Brent's "
                           "method between grid points, along speed for each parameter value and along the "
                           "parameter at each speed.")
-    return df, bdf, {"speeds": speeds, "values": values, "dmin": dmin, "tracks": tracks}
 
 
-def parametric(job: Job, rotor: Rotor, disc: Discretisation) -> pd.DataFrame:
+def parametric_problem(rotor: Rotor, disc: Discretisation, p: ParametricSettings) -> stability.Parametric:
+    """The parametric excitation of the settings: the shaft model with rigid blades reduced to its
+    lowest undamped modes, or one blade."""
+    model = linear_model(rotor, replace(disc, blades="rigid"))
+    return stability.Parametric(
+        kind=p.kind, model=model, basis=stability.modal_reduction(model.mass, model.stiffness, p.reduced_modes),
+        forms=blade_forms(rotor.blades, blade_basis_for(disc, rotor)), order=p.order, case_modes=p.case_modes,
+        harmonics=p.harmonics, max_harmonics=p.max_harmonics, spin_softening=disc.spin_softening)
+
+
+def parametric_rows(problem: stability.Parametric, p: ParametricSettings, amp: float,
+                    speeds: np.ndarray) -> list[dict]:
+    """The growth rates at one amplitude (Floquet checks at some speeds) and the region boundaries."""
+    growth = np.array([problem.growth_rate(w, amp) if w > 0 else np.nan for w in speeds])
+    check = set(np.linspace(1, speeds.size - 1, p.floquet_checks).astype(int)) if p.floquet_checks else set()
+    rows = []
+    for i, w in enumerate(speeds):
+        fl = problem.floquet_rate(w, amp) if i in check and w > 0 else np.nan
+        rows.append({"kind": p.kind, "amplitude": amp, "speed_rpm": float(grid_rpm(w)),
+                     "excitation_hz": problem.excitation_order() * w / (2 * np.pi), "growth_rate_hb": growth[i],
+                     "growth_rate_floquet": fl,
+                     "unstable": bool(growth[i] > 1e-9) if np.isfinite(growth[i]) else False})
+    for a, b, ga, gb in zip(speeds[:-1], speeds[1:], growth[:-1], growth[1:]):
+        if np.isfinite(ga) and np.isfinite(gb) and (ga > 1e-9) != (gb > 1e-9):
+            def h(w: float) -> float:
+                return problem.growth_rate(w, amp) - 1e-9
+
+            root = stability.boundaries(h, [a, b])
+            if root:
+                rows.append({"kind": p.kind, "amplitude": amp, "speed_rpm": root[0][0] / RPM, "excitation_hz": np.nan,
+                             "growth_rate_hb": 0.0, "growth_rate_floquet": np.nan, "unstable": False})
+    return rows
+
+
+def parametric(job: Job, rotor: Rotor, disc: Discretisation, p: ParametricSettings) -> pd.DataFrame:
     """Principal regions of parametric instability for psi(t) = cos(q Omega t) (axial load, torque: the
     shaft model with rigid blades) or F_case = F_max cos(N_c Omega t) (one rotating blade)."""
-    p = job.cfg.stability.parametric
-    kind = p.kind
-    speeds = np.linspace(float(p.speed_rpm_min), float(p.speed_rpm_max), int(p.speed_points)) * RPM
-    rows = []
-    rigid = replace(disc, blades="rigid")
-    model = linear_model(rotor, rigid)
-    basis = stability.modal_reduction(model.mass, model.stiffness, int(p.reduced_modes))
-    forms = blade_forms(rotor.blades, blade_basis_for(disc, rotor))
-
-    def system(w: float, amp: float):
-        """(M, C, K, B, nu) of the parametric problem at speed w [rad/s]."""
-        if kind == "case_load":
-            k = clamped_blade_stiffness(forms, w, 0.0, disc.spin_softening)
-            return forms.mass, forms.damping, k, amp * forms.geometric, float(p.case_modes) * w
-        m, c, k = model.matrices(w)
-        pump = -amp * (model.axial_stiffness if kind == "axial_load" else model.torque_stiffness)
-        return (*stability.project(basis, m, c, k, pump), float(p.order) * w)
-
-    def rate(w: float, amp: float) -> float:
-        m, c, k, b, nu = system(w, amp)
-        h = min(max(stability.harmonics_needed(m, k, nu), int(p.harmonics)), int(p.max_harmonics))
-        return stability.hill_growth_rate(m, c, k, b, nu, harmonics=h)
-
-    for amp in [float(a) for a in p.amplitudes]:
-        growth = np.array([rate(w, amp) if w > 0 else np.nan for w in speeds])
-        growth = np.array(growth)
-        check = set(np.linspace(1, speeds.size - 1, int(p.floquet_checks)).astype(int)) if p.floquet_checks else set()
-        for i, w in enumerate(speeds):
-            fl = stability.floquet_growth_rate(*system(w, amp)) if i in check and w > 0 else np.nan
-            rows.append({"kind": kind, "amplitude": amp, "speed_rpm": float(grid_rpm(w)),
-                         "excitation_hz": (float(p.case_modes) if kind == "case_load" else float(p.order)) * w
-                         / (2 * np.pi), "growth_rate_hb": growth[i], "growth_rate_floquet": fl,
-                         "unstable": bool(growth[i] > 1e-9) if np.isfinite(growth[i]) else False})
-        for a, b, ga, gb in zip(speeds[:-1], speeds[1:], growth[:-1], growth[1:]):
-            if np.isfinite(ga) and np.isfinite(gb) and (ga > 1e-9) != (gb > 1e-9):
-                def h(w: float, amp=amp) -> float:
-                    return rate(w, amp) - 1e-9
-
-                root = stability.boundaries(h, [a, b])
-                if root:
-                    rows.append({"kind": kind, "amplitude": amp, "speed_rpm": root[0][0] / RPM,
-                                 "excitation_hz": np.nan, "growth_rate_hb": 0.0, "growth_rate_floquet": np.nan,
-                                 "unstable": False})
+    speeds = np.linspace(p.speed_rpm_min, p.speed_rpm_max, p.speed_points) * RPM
+    problem = parametric_problem(rotor, disc, p)
+    rows = [row for amp in p.amplitudes for row in parametric_rows(problem, p, amp, speeds)]
     df = pd.DataFrame(rows).sort_values(["amplitude", "speed_rpm"]).reset_index(drop=True)
-    amp_unit = {"axial_load": "N", "torque": "N m", "case_load": "N"}[kind]
+    amp_unit = {"axial_load": "N", "torque": "N m", "case_load": "N"}[p.kind]
     job.table("parametric", df, units={"kind": "-", "amplitude": amp_unit, "speed_rpm": "rpm", "excitation_hz": "Hz",
                                        "growth_rate_hb": "1/s", "growth_rate_floquet": "1/s", "unstable": "-"},
               description="Parametric instability (Eqs. 39-41, 45): largest real part of the characteristic "
@@ -170,35 +168,16 @@ def parametric(job: Job, rotor: Rotor, disc: Discretisation) -> pd.DataFrame:
                           "parametric.reduced_modes undamped modes, or one blade (case_load), with Floquet checks "
                           "(monodromy over one excitation period) at some speeds; rows with growth 0 and no "
                           "excitation frequency are region boundaries found by Brent's method.",
-              extra={"order": float(p.order), "harmonics": int(p.harmonics)})
+              extra={"order": p.order, "harmonics": p.harmonics})
     return df
 
 
-def record(job: Job, data: dict, par: pd.DataFrame) -> None:
-    bp = rrb.Blueprint(rrb.Horizontal(
-        rrb.Vertical(rrb.TensorView(origin="/map", name="Minimum log decrement (parameter x speed)"),
-                     rrb.TimeSeriesView(origin="/parametric", name="Parametric growth rate [1/s]")),
-        rrb.Vertical(rrb.TimeSeriesView(origin="/locus/frequency", name="Root locus: frequency [Hz]"),
-                     rrb.TimeSeriesView(origin="/locus/log_decrement", name="Root locus: log decrement"))),
-        collapse_panels=True)
-    path = job.out_dir / "stability.rrd"
-    with recording(path, "tiprub", job.recording_id, bp, job.meta) as rec:
-        rec.log("map/min_log_decrement", rr.Tensor(data["dmin"], dim_names=["parameter", "speed"]), static=True)
-        rpm = np.round(data["speeds"] / RPM).astype(int)
-        for value, tr in data["tracks"].items():
-            tag = f"{value:g}".replace(".", "p").replace("-", "m")
-            send_series(rec, f"locus/frequency/value_{tag}", "speed_rpm", rpm, tr.frequency, sequence=True)
-            send_series(rec, f"locus/log_decrement/value_{tag}", "speed_rpm", rpm, tr.log_decrement, sequence=True)
-        for amp, g in par[par.excitation_hz.notna()].groupby("amplitude"):
-            send_series(rec, f"parametric/amplitude_{amp:g}".replace(".", "p").replace("+", ""), "speed_rpm",
-                        np.round(g.speed_rpm).astype(int), np.nan_to_num(g.growth_rate_hb.to_numpy()), sequence=True)
-    job.written.append(path)
-
-
 def run(job: Job) -> None:
+    """The stability stage: the map with its boundaries, the parametric regions, stability.rrd."""
+    s = stability_settings_from(job.cfg)
     rotor = rotor_from(job.cfg)
-    disc = replace(discretisation_from(job.cfg), blade_angles=job.cfg.stability.blade_angles)
-    _, bdf, data = stability_map(job, rotor, disc)
-    par = parametric(job, rotor, disc)
+    disc = replace(discretisation_from(job.cfg), blade_angles=s.blade_angles)
+    data = stability_map(job, s, map_models(rotor, disc, s), modal_settings_from(job.cfg).min_shaft_share)
+    par = parametric(job, rotor, disc, s.parametric)
     record(job, data, par)
-    log.info("stability: %d boundaries, %d unstable parametric points", len(bdf), int(par.unstable.sum()))
+    log.info("stability: %d boundaries, %d unstable parametric points", data["boundaries"], int(par.unstable.sum()))
