@@ -39,6 +39,13 @@ def friction_coefficient(velocity: float, mu_static: float, mu_dynamic: float, v
 
 
 @njit(cache=True)
+def lining_stiffness_per_tip(filler_stiffness: float, count: int) -> float:
+    """2 K_rub / N [N/m]: the stiffness of a lining of total stiffness K_rub [N/m] under one of N tips
+    (so that all N tips together give K_rub for a full circle, Eq. 20)."""
+    return 2.0 * filler_stiffness / count
+
+
+@njit(cache=True)
 def filler_force(penetration: float, stiffness: float, shear_strength: float, chord: float) -> tuple[float, bool]:
     """Force [N] of the filler lining and whether the tip cuts it: skating if k_f < 2 tau c (elastic),
     cutting otherwise (force limited to 2 tau eps c, Section 4)."""

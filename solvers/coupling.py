@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .blade_kinematics import blade_angle
 from .blades import BladeForms
 
 #: complex-step size for exact theta-derivatives of the trigonometric coefficients
@@ -134,8 +135,9 @@ class PeriodicBlades:
 
 
 def blade_angles(count: int, theta: float) -> np.ndarray:
-    """theta_j = theta + 2 pi j / N for j = 1..N (the paper's numbering; blade N sits at theta)."""
-    return theta + 2.0 * np.pi * np.arange(1, count + 1) / count
+    """theta_j = theta + 2 pi j / N for j = 1..N (the paper's numbering; blade N sits at theta), as
+    ``blade_kinematics.blade_angle`` of every blade."""
+    return blade_angle(theta, np.arange(count), count)
 
 
 def periodic_blade_terms(ops: DiskOperators, forms: BladeForms, index: BladeIndex, theta: float,

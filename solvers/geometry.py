@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from .bases import BladeBasis, ShaftBasis
+from .blade_kinematics import blade_angle, blade_points
 from .params import Rotor
 
 
@@ -38,19 +39,11 @@ def disk_rim(rotor: Rotor, centre: np.ndarray, slope: np.ndarray, points: int = 
 
 def blade_lines(rotor: Rotor, basis: BladeBasis, centre: np.ndarray, slope: np.ndarray, blade_coords: np.ndarray,
                 theta: float, points: int = 12, scale: float = 1.0) -> np.ndarray:
-    """(N, points, 3) lines of every blade j at angle theta_j = theta + 2 pi j / N [rad]:
-    P = c + rho e_r - rho s_r e_z + eta n_j, n_j = cos(beta) e_t - sin(beta) e_z."""
+    """(N, points, 3) lines [m] of every blade j at angle theta_j (``blade_kinematics.blade_angle``) for the
+    rotor angle theta [rad], the disk centre [m] and slopes [rad], and the blade coordinates (N, n):
+    P = c + rho e_r - rho s_r e_z + eta n_j (``blade_kinematics.blade_points``)."""
     b = rotor.blades
     s = np.linspace(0.0, b.length, points)
-    y = basis.evaluate(s, 0)  # (n, points)
-    eta = blade_coords @ y  # (N, points)
-    th = theta + 2.0 * np.pi * np.arange(1, b.count + 1) / b.count
-    er = np.stack([np.cos(th), np.sin(th)], axis=1)  # (N, 2)
-    et = np.stack([-np.sin(th), np.cos(th)], axis=1)
-    rho = b.root_radius + s
-    s_r = er @ slope  # (N,)
-    cb, sb = np.cos(b.stagger), np.sin(b.stagger)
-    xy = scale * centre[None, None, :] + rho[None, :, None] * er[:, None, :] \
-        + scale * cb * eta[:, :, None] * et[:, None, :]
-    zz = rotor.shaft.length - scale * rho[None, :] * s_r[:, None] - scale * sb * eta
-    return np.concatenate([xy, zz[:, :, None]], axis=2)
+    eta = blade_coords @ basis.evaluate(s, 0)  # (N, points)
+    theta_j = blade_angle(theta, np.arange(b.count), b.count)
+    return blade_points(centre, slope, b.root_radius + s, eta, theta_j, b.stagger, rotor.shaft.length, scale)

@@ -87,14 +87,13 @@ def blade_arrays(br: BladedRotor, rotor: Rotor) -> BladeArrays:
 
 
 def contact_law(case: RubCase, rotor: Rotor) -> ContactLaw:
-    return ContactLaw(
-        clearance=float(case.clearance), penalty_stiffness=float(case.penalty_stiffness),
-        penalty_damping=float(case.penalty_damping), penalty_exponent=float(case.penalty_exponent),
-        filler_stiffness=float(case.filler_stiffness_per_tip(rotor.blades.count)), filler_gap=float(case.filler_gap),
-        shear_strength=float(case.shear_strength), filler_density=float(case.filler_density),
-        chord=float(rotor.blades.chord), mu_static=float(case.friction_static),
-        mu_dynamic=float(case.friction_dynamic), friction_velocity=float(case.friction_velocity),
-        stribeck_velocity=float(case.stribeck_velocity), wear_bins=int(case.wear_bins))
+    """The rub case's numbers for the kernel (whole numbers stay int, e.g. the wear cells), with the
+    blade chord."""
+    def typed(value):
+        return value if isinstance(value, int) and not isinstance(value, bool) else float(value)
+
+    values = {name: typed(getattr(case, name)) for name in ContactLaw._fields if name != "chord"}
+    return ContactLaw(**values, chord=float(rotor.blades.chord))
 
 
 def rotor_polar_inertia(br: BladedRotor, rotor: Rotor) -> float:

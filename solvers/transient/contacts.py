@@ -14,7 +14,7 @@ import numpy as np
 from numba import njit
 
 from ..blade_kinematics import blade_angle, lining_cell, tip_reach, tip_reach_rate, tip_sliding_velocity
-from ..contact import filler_force, friction_coefficient, penalty_force, plough_torque
+from ..contact import filler_force, friction_coefficient, lining_stiffness_per_tip, penalty_force, plough_torque
 
 
 class DiskMotion(NamedTuple):
@@ -91,6 +91,7 @@ def tip_forces(speed, kernel, state):
     force, filler, cutting = tips.force, tips.filler, tips.cutting
     friction, plough = tips.friction_torque, tips.plough_torque
     present, wear, reach, rate, slide, angle = state.present, state.wear, s.reach, s.reach_rate, s.slide, s.blade_angle
+    lining = lining_stiffness_per_tip(law.filler_stiffness, blades.count)
     torque = 0.0
     for j in range(blades.count):
         force[j] = filler[j] = cutting[j] = friction[j] = plough[j] = 0.0
@@ -99,12 +100,11 @@ def tip_forces(speed, kernel, state):
         f_case = penalty_force(reach[j] - law.clearance, rate[j], law.penalty_stiffness, law.penalty_damping,
                                law.penalty_exponent)
         cell = lining_cell(angle[j], law.wear_bins)
-        f_fill, cuts = filler_force(reach[j] - law.filler_gap - wear[cell], law.filler_stiffness, law.shear_strength,
-                                    law.chord)
+        f_fill, cuts = filler_force(reach[j] - law.filler_gap - wear[cell], lining, law.shear_strength, law.chord)
         force[j] = f_case + f_fill
         filler[j] = f_fill
         cutting[j] = 1.0 if cuts else 0.0
-        mu = friction_coefficient(slide[j], law.mu_static, law.mu_dynamic, law.friction_velocity,
+        mu = friction_coefficient(slide[j], law.friction_static, law.friction_dynamic, law.friction_velocity,
                                   law.stribeck_velocity)
         friction[j] = mu * force[j] * R
         if cuts:

@@ -31,7 +31,7 @@ class RubCase:
     ``clearance`` [cm]); contact with the case by a penalty F = k delta^e + c delta' (e = 1 linear,
     1.5 Hertz, the paper's concluding remark); a filler lining of total stiffness K_rub on the case
     whose surface lies ``filler_gap`` from the tips (negative: interference, every tip in contact, the
-    360 deg rub), each tip seeing 2 K_rub / N (``filler_stiffness_per_tip``: K_rub for a full circle,
+    360 deg rub), each tip seeing 2 K_rub / N (``contact.lining_stiffness_per_tip``: K_rub for a full circle,
     Eq. 20); the tip skates on it while 2 K_rub / N < 2 tau c and cuts it (force 2 tau c delta, wear,
     ploughing torque Eq. 23) otherwise, c the blade chord (``params.Blades.chord``); Coulomb friction
     mu(v) from mu_static to mu_dynamic over the Stribeck velocity, regularised by tanh(v / v_eps);
@@ -60,10 +60,6 @@ class RubCase:
         return [(self.friction_dynamic <= self.friction_static,
                  f"friction_dynamic = {self.friction_dynamic!r}: must be <= friction_static = "
                  f"{self.friction_static!r} [-]", ("friction_dynamic", "friction_static"))]
-
-    def filler_stiffness_per_tip(self, count: int) -> float:
-        """2 K_rub / N [N/m]: the lining's stiffness under one of N tips (K_rub for a full circle)."""
-        return 2.0 * self.filler_stiffness / count
 
 
 @dataclass(frozen=True)

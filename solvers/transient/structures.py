@@ -4,9 +4,13 @@ the run's inputs; ``run`` makes the state and the recorder."""
 
 from __future__ import annotations
 
+from collections import namedtuple
+from dataclasses import fields
 from typing import NamedTuple
 
 import numpy as np
+
+from .inputs import RubCase
 
 
 class ShaftArrays(NamedTuple):
@@ -68,26 +72,9 @@ class BladeArrays(NamedTuple):
     schur: np.ndarray
 
 
-class ContactLaw(NamedTuple):
-    """The tip-case contact of ``RubCase`` in the kernel's terms: clearance [m]; the case's penalty
-    stiffness [N/m^e], damping [N s/m] and exponent e; the lining's stiffness per tip 2 K_rub / N [N/m],
-    gap [m], shear strength tau [Pa] and density [kg/m^3]; the blade chord c [m]; friction mu_static,
-    mu_dynamic, regularisation and Stribeck velocities [m/s]; wear_bins cells of the lining."""
-
-    clearance: float
-    penalty_stiffness: float
-    penalty_damping: float
-    penalty_exponent: float
-    filler_stiffness: float
-    filler_gap: float
-    shear_strength: float
-    filler_density: float
-    chord: float
-    mu_static: float
-    mu_dynamic: float
-    friction_velocity: float
-    stribeck_velocity: float
-    wear_bins: int
+#: the rub case as the kernel reads it: every number of ``RubCase`` under its own name (a field added to the
+#: rub case reaches the kernel as it is), and the blade chord c [m] of the cutting and ploughing laws
+ContactLaw = namedtuple("ContactLaw", [f.name for f in fields(RubCase) if f.name != "name"] + ["chord"])
 
 
 class SpeedLaw(NamedTuple):
