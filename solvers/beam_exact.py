@@ -50,8 +50,18 @@ def _roots(det, count: int, start: float, step: float, growth: float = np.inf) -
 
 def cantilever_tip_body_xi(mass_ratio: float, inertia_ratio: float = 0.0, count: int = 6,
                            step: float = 2e-3) -> np.ndarray:
-    """First ``count`` exact xi of the clamped-free beam with tip mass ratio a = M/(rho A l)
-    and tip inertia ratio b = J/(rho A l^3), by bracketing sign changes and Brent's method."""
+    """Exact frequency parameters xi = omega l^2 sqrt(rho A / EI) of the clamped-free Euler-Bernoulli
+    beam with a tip body (the reference of Tables 2-3), by bracketing sign changes of the frequency
+    determinant and Brent's method.
+
+    Args:
+        mass_ratio: a = M / (rho A l) [-].
+        inertia_ratio: b = J / (rho A l^3) [-].
+        count: how many.
+        step: the bracketing step in lambda = sqrt(xi).
+
+    Returns:
+        (count,) xi, ascending."""
     return _roots(lambda lam: tip_body_determinant(lam, mass_ratio, inertia_ratio), count, 1e-3, step) ** 2
 
 
@@ -63,8 +73,19 @@ def spinning_tip_disk_xi(mass_ratio: float, inertia_ratio: float, polar_ratio: f
     An isotropic shaft whirls in circles: in complex coordinates u + iv = y(x) e^{i omega t}, with
     omega > 0 forward and < 0 backward. The disk's moment is then -(J_D omega^2 - J_p Omega omega) y',
     i.e. the tip condition of ``tip_body_determinant`` with the effective inertia ratio
-    b_eff = b - b_p s / (+-xi), s = Omega l^2 sqrt(rho A / EI) the non-dimensional spin ``speed``,
-    b_p = J_p / (rho A l^3) ``polar_ratio``, + for ``whirl='forward'``, - for 'backward'."""
+    b_eff = b - b_p s / (+-xi).
+
+    Args:
+        mass_ratio: a = M_D / (rho A l) [-].
+        inertia_ratio: b = J_D / (rho A l^3) [-].
+        polar_ratio: b_p = J_p / (rho A l^3) [-].
+        speed: the non-dimensional spin s = Omega l^2 sqrt(rho A / EI).
+        whirl: 'forward' or 'backward'.
+        count: how many.
+        step: the bracketing step in lambda.
+
+    Returns:
+        (count,) xi of that whirl direction, ascending."""
     sign = {"forward": 1.0, "backward": -1.0}[whirl]
 
     def det(lam: float) -> float:

@@ -9,8 +9,25 @@ kappa = cos^2(beta) adds spin softening (in-plane bending), kappa = 0 is flapwis
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 import scipy.linalg as sla
+
+
+class RotatingBeam(NamedTuple):
+    """A uniform blade clamped at the root radius of a spinning disk: length L [m], root_radius r [m],
+    ei EI [N m^2], rho_a rho A [kg/m]."""
+
+    length: float
+    root_radius: float
+    ei: float
+    rho_a: float
+
+    @classmethod
+    def of(cls, blades) -> RotatingBeam:
+        """The beam of a ``params.Blades``."""
+        return cls(blades.length, blades.root_radius, blades.bending_stiffness, blades.mass_per_length)
 
 
 def chebyshev(n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -25,7 +42,9 @@ def chebyshev(n: int) -> tuple[np.ndarray, np.ndarray]:
     return x, d
 
 
-def _operators(length, root_radius, ei, rho_a, speed, kappa, n):
+def _operators(beam: RotatingBeam, speed: float, kappa: float, n: int):
+    """(A0, A1, B) of the collocated beam-column: (A0 + P A1) eta = omega^2 B eta for a compressive tip load P."""
+    length, root_radius, ei, rho_a = beam
     x, d = chebyshev(n)
     s = 0.5 * length * (1.0 - x)  # x = 1 -> s = 0 (root), x = -1 -> s = L (tip)
     d1 = -(2.0 / length) * d
@@ -50,11 +69,21 @@ def _operators(length, root_radius, ei, rho_a, speed, kappa, n):
     return a0, a1, b
 
 
-def rotating_cantilever_frequencies(length: float, root_radius: float, ei: float, rho_a: float, speed: float,
-                                    tip_compression: float = 0.0, kappa: float = 0.0, n: int = 32,
-                                    count: int = 6) -> np.ndarray:
-    """First ``count`` natural frequencies [rad/s] of the rotating beam-column."""
-    a0, a1, b = _operators(length, root_radius, ei, rho_a, speed, kappa, n)
+def rotating_cantilever_frequencies(beam: RotatingBeam, speed: float, tip_compression: float = 0.0,
+                                    kappa: float = 0.0, n: int = 32, count: int = 6) -> np.ndarray:
+    """The lowest natural frequencies of the rotating beam-column (the module's equation).
+
+    Args:
+        beam: the blade (``RotatingBeam``).
+        speed: the spin Omega [rad/s].
+        tip_compression: a compressive tip load P [N].
+        kappa: the spin-softening factor (cos^2 beta for in-plane bending, 0 flapwise) [-].
+        n: the Chebyshev collocation order.
+        count: how many frequencies.
+
+    Returns:
+        (count,) frequencies omega [rad/s], ascending."""
+    a0, a1, b = _operators(beam, speed, kappa, n)
     lam = sla.eig(a0 + tip_compression * a1, b, right=False)
     lam = lam[np.isfinite(lam)]
     lam = np.sort(lam[(np.abs(lam.imag) < 1e-6 * np.abs(lam)) & (lam.real > 0)].real)
@@ -67,14 +96,25 @@ def _signed_eigenvalues(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.sort(lam[np.abs(lam.imag) <= 1e-6 * np.abs(lam)].real)
 
 
-def critical_compressive_loads(length: float, root_radius: float, ei: float, rho_a: float, speed: float,
-                               kappa: float = 0.0, n: int = 32, count: int = 6) -> np.ndarray:
-    """First ``count`` compressive tip loads P [N] of static buckling: the k-th load is where the
-    k-th eigenvalue omega^2(P) of the collocated operator crosses zero (Brent's method), a
-    better-conditioned route than the pencil (A0, A1)."""
+def critical_compressive_loads(beam: RotatingBeam, speed: float, kappa: float = 0.0, n: int = 32,
+                               count: int = 6) -> np.ndarray:
+    """Compressive tip loads of static buckling of the rotating blade: the k-th load is where the k-th
+    eigenvalue omega^2(P) of the collocated operator crosses zero (Brent's method), a
+    better-conditioned route than the pencil (A0, A1).
+
+    Args:
+        beam: the blade (``RotatingBeam``).
+        speed: the spin Omega [rad/s].
+        kappa: the spin-softening factor [-] (0 flapwise).
+        n: the Chebyshev collocation order.
+        count: how many loads.
+
+    Returns:
+        (count,) loads P [N], ascending."""
     from scipy.optimize import brentq
 
-    a0, a1, b = _operators(length, root_radius, ei, rho_a, speed, kappa, n)
+    ei, length = beam.ei, beam.length
+    a0, a1, b = _operators(beam, speed, kappa, n)
 
     def lam_k(p: float, k: int) -> float:
         return _signed_eigenvalues(a0 + p * a1, b)[k]

@@ -88,7 +88,15 @@ def critical_damping(blades: Blades) -> float:
 
 
 def blade_forms(blades: Blades, basis: BladeBasis) -> BladeForms:
-    """All integrals of one blade by Gauss quadrature on [0, L]."""
+    """All integrals of one blade over its basis by Gauss quadrature on [0, L] (Section 2, Eqs. 1-2, 13).
+
+    Args:
+        blades: the blades (SI).
+        basis: the blade basis Y_1..Y_n.
+
+    Returns:
+        The ``BladeForms`` (mass, strain, centrifugal and geometric stiffness, damping, the coupling
+        moments)."""
     q = basis.quadrature()
     s = q.nodes
     y, y1, y2 = (basis.evaluate(s, d) for d in range(3))
@@ -123,14 +131,31 @@ def clamped_blade_stiffness(forms: BladeForms, speed: float, tip_force: float = 
 
 def clamped_blade_frequencies(forms: BladeForms, speed: float, tip_force: float = 0.0,
                               spin_softening: bool = False) -> np.ndarray:
-    """Natural frequencies [rad/s] of a blade clamped at a root that only spins."""
+    """Natural frequencies of one blade clamped at a root that only spins (Table 4).
+
+    Args:
+        forms: the blade's forms (``blade_forms``).
+        speed: the spin Omega [rad/s].
+        tip_force: an axial tip force F_a [N], tension positive.
+        spin_softening: keep the in-plane spin softening.
+
+    Returns:
+        (n,) frequencies [rad/s], ascending."""
     w2 = sla.eigh(clamped_blade_stiffness(forms, speed, tip_force, spin_softening), forms.mass, eigvals_only=True)
     return np.sqrt(np.clip(w2, 0.0, None))
 
 
 def critical_tip_loads(forms: BladeForms, speed: float, spin_softening: bool = False) -> np.ndarray:
-    """Compressive tip loads P [N] (F_a = -P) at which the stiffness becomes singular, ascending:
-    (EI int Y''Y'' + Omega^2 int tau Y'Y') x = P int Y'Y' x."""
+    """Compressive tip loads at which the blade's stiffness becomes singular (buckling, Table 4):
+    (EI int Y''Y'' + Omega^2 int tau Y'Y') x = P int Y'Y' x.
+
+    Args:
+        forms: the blade's forms.
+        speed: the spin Omega [rad/s].
+        spin_softening: keep the in-plane spin softening.
+
+    Returns:
+        (n,) loads P [N], ascending."""
     k0 = clamped_blade_stiffness(forms, speed, 0.0, spin_softening)
     return np.sort(sla.eigh(k0, forms.geometric, eigvals_only=True))
 

@@ -39,10 +39,19 @@ def rest_frequencies(model: LinearModel, count: int, min_shaft_share: float = 0.
 
 def fit_bearing_stiffness(rotor: Rotor, assemble: Callable[[Rotor], LinearModel], free: Sequence[str],
                           targets_hz: Sequence[float], min_shaft_share: float = 0.5) -> BearingFit:
-    """Scale the isotropic stiffness (kxx = kyy, cross terms kept) of the ``free`` bearings
-    so that the first natural frequencies at rest match ``targets_hz``, least squares in
-    log10(k) on the relative frequency error, starting from the current values. Only
-    shaft-dominated modes count (see ``rest_frequencies``)."""
+    """Scale the isotropic stiffness (kxx = kyy, cross terms kept) of the ``free`` bearings so that the
+    first shaft-dominated natural frequencies at rest match ``targets_hz``: least squares in log10(k) on
+    the relative frequency error, from the current values.
+
+    Args:
+        rotor: the rotor (its bearings are the starting values).
+        assemble: builds the linear model of a rotor (the configured discretisation).
+        free: names of the bearings whose stiffness may change.
+        targets_hz: the target frequencies [Hz] (the paper's 14.86 and 44.49 Hz).
+        min_shaft_share: the shaft share of kinetic energy of a shaft-dominated mode [-].
+
+    Returns:
+        The ``BearingFit``: fitted bearings, achieved and target frequencies [Hz], the optimiser's status."""
     targets = np.asarray(targets_hz, dtype=float)
     names = [b.name for b in rotor.bearings]
     idx = [names.index(n) for n in free]

@@ -10,7 +10,16 @@ from scipy.integrate import solve_ivp
 
 def monodromy(system: Callable[[float], np.ndarray], period: float, size: int, rtol: float = 1e-11,
               atol: float = 1e-13) -> np.ndarray:
-    """Phi(T) of Phi' = A(t) Phi, Phi(0) = I, by DOP853 on the flattened matrix ODE."""
+    """The monodromy matrix Phi(T) of Phi' = A(t) Phi, Phi(0) = I, by DOP853 on the flattened matrix ODE.
+
+    Args:
+        system: A(t), the state matrix of the periodic system at time t [s].
+        period: the period T [s].
+        size: the order of A.
+        rtol, atol: the integrator's tolerances.
+
+    Returns:
+        (size, size) Phi(T)."""
 
     def rhs(t: float, y: np.ndarray) -> np.ndarray:
         return (system(t) @ y.reshape(size, size)).ravel()
@@ -22,5 +31,15 @@ def monodromy(system: Callable[[float], np.ndarray], period: float, size: int, r
 
 
 def multipliers(system: Callable[[float], np.ndarray], period: float, size: int, **kw) -> np.ndarray:
-    """Floquet multipliers (eigenvalues of the monodromy matrix); |mu| > 1 means unstable."""
+    """The Floquet multipliers of x' = A(t) x (eigenvalues of the monodromy matrix); |mu| > 1 means
+    unstable.
+
+    Args:
+        system: A(t) [1/s] at time t [s].
+        period: the period T [s].
+        size: the order of A.
+        kw: the tolerances of ``monodromy``.
+
+    Returns:
+        (size,) complex multipliers."""
     return np.linalg.eigvals(monodromy(system, period, size, **kw))

@@ -17,7 +17,14 @@ TWO_PI = 2.0 * np.pi
 
 
 def undamped_frequencies(mass: np.ndarray, stiffness: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """omega [rad/s] ascending and mass-normalised modes of K phi = omega^2 M phi (symmetric)."""
+    """The undamped natural frequencies and modes of K phi = omega^2 M phi (symmetric parts).
+
+    Args:
+        mass: M [kg].
+        stiffness: K [N/m].
+
+    Returns:
+        (omega [rad/s] ascending, mass-normalised modes)."""
     w2, phi = sla.eigh(0.5 * (stiffness + stiffness.T), 0.5 * (mass + mass.T))
     return np.sqrt(np.clip(w2, 0.0, None)), phi
 
@@ -101,8 +108,15 @@ def shaft_share(model: LinearModel, shapes: np.ndarray) -> np.ndarray:
 
 
 def nodal_diameter(model: LinearModel, shapes: np.ndarray) -> np.ndarray:
-    """Dominant nodal diameter of each mode's blade motion (DFT of the blade amplitudes over the
-    blade index, energy of harmonics k and N-k pooled); -1 where the model has no flexible blades."""
+    """The dominant nodal diameter of each mode's blade motion (a DFT of the blade amplitudes over the blade
+    index, the energy of harmonics k and N - k pooled).
+
+    Args:
+        model: the linear model (its blade count and multi-blade transform).
+        shapes: (n, modes) mode shapes in the model's coordinates.
+
+    Returns:
+        (modes,) nodal diameters; -1 where the model has no flexible blades."""
     if model.blade_count == 0:
         return np.full(shapes.shape[1], -1)
     x = model.physical_blades(shapes)  # (N, n, modes)
@@ -143,8 +157,20 @@ def _circularise(model: LinearModel, lam: np.ndarray, vec: np.ndarray, tol: floa
 
 def modes(model: LinearModel, speed: float, torque: float | None = None,
           axial_load: float = 0.0, min_shaft_share: float = 0.5) -> ModeSet:
-    """Complex modes at spin speed Omega [rad/s] (Eqs. 42-44); a mode counts as shaft-dominated
-    (and gets a whirl family) when its shaft share is at least ``min_shaft_share``."""
+    """The complex modes at one operating point (Eqs. 42-44), solved block by block where the model
+    decouples; doublets at rest split into their forward and backward combinations.
+
+    Args:
+        model: the linear rotor model.
+        speed: the spin Omega [rad/s].
+        torque: the shaft torque T [N m] (None: the model's steady T_0).
+        axial_load: an axial load [N] on top of the steady P_0.
+        min_shaft_share: the share of kinetic energy in the shaft from which a mode is shaft-dominated
+            (and has a whirl family) [-].
+
+    Returns:
+        The ``ModeSet``: eigenvalues [1/s], frequencies [Hz], log decrements, damping ratios, whirl,
+        shapes and shaft shares of the oscillatory modes, ascending in frequency."""
     m, c, k = model.matrices(speed, torque, axial_load)
     lam, vec = eigen_blockwise(m, c, k, model.decoupling)
     keep = lam.imag > 1e-9 * np.maximum(np.abs(lam), 1.0)
@@ -177,7 +203,15 @@ def whirl_family(ms: ModeSet, family: str) -> np.ndarray:
 
 
 def mode_sets(model: LinearModel, speeds: np.ndarray, min_shaft_share: float = 0.5) -> list[ModeSet]:
-    """Complex modes at every speed [rad/s] of a sweep."""
+    """The complex modes at every speed of a sweep.
+
+    Args:
+        model: the linear rotor model.
+        speeds: the speeds [rad/s].
+        min_shaft_share: the shaft share of kinetic energy of a shaft-dominated mode [-].
+
+    Returns:
+        One ``ModeSet`` per speed."""
     return [modes(model, float(w), min_shaft_share=min_shaft_share) for w in np.asarray(speeds, dtype=float)]
 
 
@@ -203,9 +237,18 @@ class Branches:
 
 
 def track_branches(model: LinearModel, sets: list[ModeSet], count: int) -> Branches:
-    """Follow the lowest shaft-dominated modes of ``sets[0]`` through the sweep ``sets`` (one ModeSet
-    per speed, ascending) by signed whirl frequency and shaft shape (``tracking.FrequencyAndShape``), and
-    keep the first ``count`` branches of each whirl family."""
+    """Follow the lowest shaft-dominated modes of ``sets[0]`` through a speed sweep by signed whirl
+    frequency and shaft shape (``tracking.FrequencyAndShape``); a branch is named forward or backward by
+    its whirl at the first speed where that is decided, and numbered within its family by its frequency
+    at the first speed.
+
+    Args:
+        model: the linear rotor model (its shaft size).
+        sets: one ModeSet per speed, ascending.
+        count: branches kept per whirl family.
+
+    Returns:
+        The ``Branches`` (family, number, and each branch's mode index per speed)."""
     first = np.flatnonzero(sets[0].shaft_share >= sets[0].min_shaft_share)[: 2 * count + 2]
     nb = first.size
     index = tracking.follow(sets, first, tracking.FrequencyAndShape(2 * model.basis.size))
@@ -227,11 +270,19 @@ def track_branches(model: LinearModel, sets: list[ModeSet], count: int) -> Branc
 
 def campbell(model: LinearModel, speeds: np.ndarray, count: int = 2, min_shaft_share: float = 0.5,
              sets: list[ModeSet] | None = None) -> dict[str, np.ndarray]:
-    """Whirl frequencies [Hz] of the first ``count`` shaft-dominated forward and backward modes at each
-    speed [rad/s], followed as branches (``track_branches``: a branch keeps the family and number it
-    has at the first speed; ``whirl`` says how it whirls at each speed). Returns arrays keyed 'speed',
-    'family', 'mode', 'frequency', 'log_decrement', 'whirl'. ``sets`` (from ``mode_sets``) avoids
-    solving the eigenproblems again."""
+    """The Campbell diagram (Fig. 7): whirl frequencies of the first ``count`` shaft-dominated forward and
+    backward modes at each speed, followed as branches (``track_branches``: a branch keeps the family and
+    number it has at the first speed; ``whirl`` says how it whirls at each speed).
+
+    Args:
+        model: the linear rotor model.
+        speeds: the speeds [rad/s], ascending from rest.
+        count: branches per whirl family.
+        min_shaft_share: the shaft share of kinetic energy of a shaft-dominated mode [-].
+        sets: the ModeSets of ``speeds`` (``mode_sets``), if already solved.
+
+    Returns:
+        Arrays keyed 'speed' [rad/s], 'family', 'mode', 'frequency' [Hz], 'log_decrement', 'whirl'."""
     speeds = np.asarray(speeds, dtype=float)
     sets = sets if sets is not None else mode_sets(model, speeds, min_shaft_share)
     br = track_branches(model, sets, count)
@@ -248,16 +299,26 @@ def campbell(model: LinearModel, speeds: np.ndarray, count: int = 2, min_shaft_s
     return {k: np.array(v) for k, v in rows.items()}
 
 
-def critical_speeds(model: LinearModel, max_speed: float, family: str = "forward", count: int = 2,
-                    order: float = 1.0, grid: int = 61, min_shaft_share: float = 0.5,
-                    speeds: np.ndarray | None = None, sets: list[ModeSet] | None = None) -> list[tuple[int, float]]:
-    """Speeds [rad/s] where branch ``mode`` of a whirl family (``track_branches``) crosses the
-    ``order`` x spin line, bracketed on a speed grid (or the given ``speeds`` with their ``sets``)
-    and located by Brent's method, the branch followed inside a bracket by interpolating its frequency
-    between the bracket's ends; list of (mode, speed)."""
-    if speeds is None:
-        speeds = np.linspace(0.0, max_speed, grid)
-        sets = None
+def critical_speeds(model: LinearModel, speeds: np.ndarray | float, family: str = "forward", count: int = 2,
+                    order: float = 1.0, min_shaft_share: float = 0.5,
+                    sets: list[ModeSet] | None = None) -> list[tuple[int, float]]:
+    """Speeds where branch ``mode`` of a whirl family (``track_branches``) crosses the ``order`` x spin
+    line, bracketed on a speed grid and located by Brent's method, the branch followed inside a bracket
+    by interpolating its frequency between the bracket's ends.
+
+    Args:
+        model: the linear rotor model.
+        speeds: the speed grid [rad/s] that brackets the crossings, or its top [rad/s] (61 speeds from rest).
+        family: 'forward' or 'backward'.
+        count: the branches of the family to search (modes 1..count).
+        order: the excitation order (1 for the unbalance's 1X line).
+        min_shaft_share: the shaft share of kinetic energy of a shaft-dominated mode [-].
+        sets: the ModeSets of ``speeds`` (``mode_sets``), if already solved.
+
+    Returns:
+        (mode, critical speed [rad/s]) of every crossing found."""
+    if np.ndim(speeds) == 0:
+        speeds, sets = np.linspace(0.0, float(speeds), 61), None
     speeds = np.asarray(speeds, dtype=float)
     sets = sets if sets is not None else mode_sets(model, speeds, min_shaft_share)
     br = track_branches(model, sets, count)
@@ -295,12 +356,19 @@ def critical_speeds(model: LinearModel, max_speed: float, family: str = "forward
 
 def unbalance_response(model: LinearModel, speeds: np.ndarray, moment: float, phase: float = 0.0,
                        axial_offset: float = 0.0) -> np.ndarray:
-    """Steady response to a rotating unbalance m_r Omega^2 at the disk (Eq. 47).
+    """The steady response to a rotating unbalance m_r Omega^2 at the disk (Eq. 47): the force
+    F_x = m_r Omega^2 cos(Omega t + phi), F_y = m_r Omega^2 sin(Omega t + phi), i.e. complex amplitude
+    m_r Omega^2 e^{i phi} (e_x - i e_y), solved from (K - Omega^2 M + i Omega C) f = F.
 
-    Force F_x = m_r Omega^2 cos(Omega t + phi), F_y = m_r Omega^2 sin(Omega t + phi), i.e.
-    complex amplitude m_r Omega^2 e^{i phi} (e_x - i e_y); solves
-    (K - Omega^2 M + i Omega C) f = F. Returns complex f (len(speeds), n) [m]:
-    each coordinate is Re(f e^{i Omega t})."""
+    Args:
+        model: the linear rotor model.
+        speeds: the spins Omega [rad/s].
+        moment: m_r [kg m].
+        phase: phi [rad].
+        axial_offset: where the unbalance acts, from the disk centre [m] (the D_L/2 term of Eq. 33).
+
+    Returns:
+        (len(speeds), n) complex amplitudes f [m]: each coordinate is Re(f e^{i Omega t})."""
     load = model.disk_load(axial_offset)
     out = []
     for w in np.asarray(speeds, dtype=float):

@@ -194,8 +194,17 @@ def check(obj: Any, prefix: str = "") -> None:
 
 def from_mapping(cls: type, mapping: Mapping[str, Any], prefix: str = "", **given: Any) -> Any:
     """The input ``cls`` from the config section ``mapping`` (values in config units, converted by each
-    field's ``scale``); ``given`` sets fields that do not come from this section. Keys of ``mapping``
-    that are not fields are left to the caller (a section may feed several inputs)."""
+    field's ``scale``). Keys of ``mapping`` that are not fields are left to the caller (a section may feed
+    several inputs).
+
+    Args:
+        cls: the input dataclass (fields declared with ``param``).
+        mapping: the config section.
+        prefix: the section's dotted name + '.', for the messages (e.g. 'rub.').
+        given: fields that do not come from this section (e.g. the rub case's clearance).
+
+    Returns:
+        The input; InputError naming ``prefix`` + key, the value and the rule on the first broken rule."""
     values: dict[str, Any] = {}
     for f in config_fields(cls):
         if f.name in given:

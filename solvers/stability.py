@@ -45,7 +45,15 @@ PARAMETERS = {"internal_damping_ratio": "-", "bearing_damping": "N s/m", "torque
 def rotor_with(rotor: Rotor, name: str, value: float) -> Rotor:
     """The rotor with one physical parameter of ``PARAMETERS`` set: the shaft's internal damping ratio
     [-], torque [N m] or axial load [N], or the bearing damping [N s/m] (c_xx = c_yy of every bearing but
-    the first, the location bearing). The rub's parameters leave the rotor as it is."""
+    the first, the location bearing). The rub's parameters leave the rotor as it is.
+
+    Args:
+        rotor: the rotor.
+        name: the parameter (``PARAMETERS``).
+        value: its value [its unit].
+
+    Returns:
+        The changed copy."""
     if name == "internal_damping_ratio":
         return replace(rotor, shaft=replace(rotor.shaft, internal_damping_ratio=value))
     if name == "torque":
@@ -109,10 +117,18 @@ class TrackedModes:
 
 def track(model_at: Callable[[float], LinearModel], speeds: Sequence[float], count: int,
           min_shaft_share: float = 0.5) -> TrackedModes:
-    """Follow the ``count`` lowest modes of the model ``model_at(speed)`` along ``speeds`` [rad/s] by their
-    whole eigenvectors among the 3 ``count`` lowest (``tracking.Eigenvector``), so that crossing branches
-    keep their identity; per speed also the least log decrement of all modes (``min_all``) and of the
-    damped ones (``least_damped``)."""
+    """Follow the lowest modes along a speed sweep by their whole eigenvectors among the 3 ``count``
+    lowest (``tracking.Eigenvector``), so that crossing branches keep their identity.
+
+    Args:
+        model_at: the linear model at a speed [rad/s].
+        speeds: the speeds [rad/s].
+        count: the modes tracked.
+        min_shaft_share: the shaft share of kinetic energy of a shaft-dominated mode [-].
+
+    Returns:
+        The ``TrackedModes`` (per speed and branch: eigenvalue, log decrement, frequency, whirl, shaft
+        share; per speed the least log decrement of all modes and of the damped ones, the neutral count)."""
     speeds = np.asarray(speeds, dtype=float)
     sets = [modal.modes(model_at(w), w, min_shaft_share=min_shaft_share) for w in speeds]
     first = np.arange(min(sets[0].frequency.size, 3 * count))[:count]
@@ -134,17 +150,32 @@ NEUTRAL_LOG_DECREMENT = 1e-8
 
 
 def least_damped(log_decrement: np.ndarray) -> tuple[float, int]:
-    """(least log decrement over the modes that are not neutral, number of neutral modes); 0 when
-    every mode is neutral. Neutral modes are neither stable nor unstable, and left in the least
-    decrement they would hide the damped modes' margin (and give boundaries at rounding noise)."""
+    """The least log decrement over the modes that are not neutral, and the number of neutral modes.
+    Neutral modes (|delta| <= NEUTRAL_LOG_DECREMENT, e.g. undamped blade modes) are neither stable nor
+    unstable, and left in the least decrement they would hide the damped modes' margin (and give
+    boundaries at rounding noise).
+
+    Args:
+        log_decrement: the modes' log decrements delta (Eq. 44) [-].
+
+    Returns:
+        (least delta of the damped modes, 0 when every mode is neutral; number of neutral modes)."""
     d = np.asarray(log_decrement)
     damped = np.abs(d) > NEUTRAL_LOG_DECREMENT
     return (float(d[damped].min()) if damped.any() else 0.0), int((~damped).sum())
 
 
 def min_log_decrement(model: LinearModel, speed: float, count: int | None = None, damped_only: bool = False) -> float:
-    """Smallest log decrement delta = -2 pi Re/|Im| over the (lowest ``count``) oscillatory modes (Eq. 44);
-    ``damped_only``: over the modes that are not neutral (``least_damped``)."""
+    """The smallest log decrement delta = -2 pi Re/|Im| of the oscillatory modes (Eq. 44).
+
+    Args:
+        model: the linear rotor model.
+        speed: the spin [rad/s].
+        count: only the lowest ``count`` modes (None: all).
+        damped_only: over the modes that are not neutral (``least_damped``).
+
+    Returns:
+        The least delta [-]."""
     ms = modal.modes(model, speed)
     d = ms.log_decrement if count is None else ms.log_decrement[:count]
     return least_damped(d)[0] if damped_only else float(d.min())
@@ -152,10 +183,19 @@ def min_log_decrement(model: LinearModel, speed: float, count: int | None = None
 
 def boundaries(fun: Callable[[float], float], grid: Sequence[float], values: Sequence[float] | None = None,
                xtol: float = 1e-10, zero: float = 1e-9) -> list[tuple[float, str]]:
-    """Where ``fun`` (e.g. the minimum log decrement) goes from stable or neutral (>= -``zero``) to
-    unstable (< -``zero``) or back between grid points, located by Brent's method on fun + zero;
-    each with 'destabilising' or 'stabilising' as the variable grows. The small ``zero`` keeps the
-    round-off of neutral (undamped) modes from counting as instability."""
+    """Where ``fun`` (e.g. the least log decrement) goes from stable or neutral (>= -``zero``) to unstable
+    (< -``zero``) or back between grid points, located by Brent's method on fun + zero. The small ``zero``
+    keeps the round-off of neutral (undamped) modes from counting as instability.
+
+    Args:
+        fun: the stability measure of the swept variable (speed [rad/s] or a parameter).
+        grid: the grid that brackets the boundaries.
+        values: ``fun`` on the grid, if already computed (else evaluated).
+        xtol: the root's tolerance relative to the bracket's scale.
+        zero: the margin below which a value counts as unstable.
+
+    Returns:
+        (variable at the boundary, 'destabilising' or 'stabilising' as the variable grows) each."""
     grid = np.asarray(grid, dtype=float)
     vals = np.array([fun(x) for x in grid]) if values is None else np.asarray(values, dtype=float)
     out = []
@@ -271,12 +311,31 @@ class Parametric:
 
 
 def hill_growth_rate(mass, damping, stiffness, pump, nu, harmonics: int = 8) -> float:
-    """Largest real part [1/s] of the Hill exponents: > 0 inside an instability region."""
+    """The largest real part of the characteristic exponents of M x'' + C x' + (K - B cos(nu t)) x = 0 by
+    harmonic balance (``hill_exponents``, Eqs. 39-41): > 0 inside an instability region.
+
+    Args:
+        mass, damping, stiffness: M, C, K.
+        pump: B.
+        nu: the excitation frequency [rad/s].
+        harmonics: half-harmonics -H..H of the balance.
+
+    Returns:
+        The growth rate [1/s]."""
     return float(hill_exponents(mass, damping, stiffness, pump, nu, harmonics).real.max())
 
 
 def floquet_growth_rate(mass, damping, stiffness, pump, nu) -> float:
-    """The same rate from Floquet theory: ln(max |mu|) / T of the monodromy over T = 2 pi / nu."""
+    """The growth rate of M x'' + C x' + (K - B cos(nu t)) x = 0 from Floquet theory: ln(max |mu|) / T of
+    the monodromy over one period T = 2 pi / nu (the check of the harmonic balance).
+
+    Args:
+        mass, damping, stiffness: M, C, K.
+        pump: B.
+        nu: the excitation frequency [rad/s].
+
+    Returns:
+        The largest growth rate [1/s] (> 0: unstable)."""
     period = 2.0 * np.pi / nu
     a0 = state_matrix(mass, damping, stiffness)
     a1 = state_matrix(mass, np.zeros_like(damping), -pump) - state_matrix(mass, np.zeros_like(damping),

@@ -120,11 +120,20 @@ def shaft_coordinate_names(basis: ShaftBasis) -> list[str]:
 
 def assemble_shaft_disk(rotor: Rotor, basis: ShaftBasis, *, rigid_blades: bool = True,
                         with_bearings: bool = True, shaft_rotary_inertia: bool = True) -> LinearModel:
-    """The shaft-disk-bearing model with the blades lumped into the disk as a rigid body.
+    """The shaft-disk-bearing model, built from energy by quadrature over ``basis`` (Eqs. 20-21, 29-36
+    re-derived).
 
-    Built from energy by quadrature over ``basis`` (Eqs. 20-21, 29-36 re-derived).
-    ``shaft_rotary_inertia=False`` drops the I_d and I_p terms of the shaft itself
-    (Euler-Bernoulli rather than Rayleigh beam), as the exact references of Tables 2-3 assume."""
+    Args:
+        rotor: the physical rotor (SI).
+        basis: the shaft basis.
+        rigid_blades: lump the blades into the disk as a rigid body (else the disk alone: the bladed
+            model adds the blades).
+        with_bearings: include the bearings (Eqs. 16-18).
+        shaft_rotary_inertia: keep the shaft's I_d and I_p terms (Rayleigh beam); False gives the
+            Euler-Bernoulli shaft the exact references of Tables 2-3 assume.
+
+    Returns:
+        The ``LinearModel`` of Eq. (38) over the shaft coordinates, with its ``parts``."""
     s = rotor.shaft
     q = basis.quadrature()
     body = disk.lumped_disk(rotor.disk, rotor.blades if rigid_blades else None)
@@ -306,7 +315,19 @@ class BladedRotor:
 
 def assemble_bladed_rotor(rotor: Rotor, basis: ShaftBasis, blade_basis: BladeBasis, *, spin_softening: bool = False,
                           shaft_rotary_inertia: bool = True) -> BladedRotor:
-    """The full linear bladed rotor: shaft and disk (blades not lumped) plus N flexible blades."""
+    """The linear bladed rotor: the shaft and disk (blades not lumped) and N flexible blades in the
+    fixed frame (time-periodic; Sections 2 and 5, Eqs. 4-12, 33-36 re-derived from the energies).
+
+    Args:
+        rotor: the physical rotor (SI).
+        basis: the shaft basis W_1..W_m (Eqs. 26-27) with the translation W_0.
+        blade_basis: the blade basis Y_1..Y_n (Eq. 13).
+        spin_softening: keep the in-plane -Omega^2 cos^2(beta) rhoA eta^2 term (the paper leaves it out).
+        shaft_rotary_inertia: keep the shaft's I_d, I_p terms (Rayleigh beam).
+
+    Returns:
+        The ``BladedRotor``: its ``parts(theta)`` at any rotor angle, its ``linear_model`` frozen or in
+        multi-blade coordinates."""
     base = assemble_shaft_disk(rotor, basis, rigid_blades=False, shaft_rotary_inertia=shaft_rotary_inertia)
     ell = rotor.shaft.length
     ops = DiskOperators(centre=brg.station_operator(basis, ell),
@@ -317,7 +338,16 @@ def assemble_bladed_rotor(rotor: Rotor, basis: ShaftBasis, blade_basis: BladeBas
 
 
 def periodic_state_matrix(rotor: BladedRotor, speed: float, theta0: float = 0.0):
-    """A(t) of the exact fixed-frame equations at constant speed Omega [rad/s], theta = theta0 + Omega t."""
+    """A(t) of the exact fixed-frame equations at constant speed, theta = theta0 + Omega t (for Floquet
+    analysis of the bladed rotor).
+
+    Args:
+        rotor: the bladed rotor.
+        speed: the spin Omega [rad/s].
+        theta0: the rotor angle [rad] at t = 0.
+
+    Returns:
+        A function t [s] -> the state matrix (2n, 2n) [1/s]."""
     def a_of_t(t: float) -> np.ndarray:
         p = rotor.parts(theta0 + speed * t)
         c = p.damping + speed * (p.gyroscopic + p.mass_rate)

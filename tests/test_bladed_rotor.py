@@ -134,7 +134,7 @@ def test_campbell_branches_keep_their_names_through_zero_frequency(rotor):
     assert signed[0] == pytest.approx(-14.86, rel=5e-3) and signed[-1] > 0, "backward at rest, forward at speed"
     assert np.abs(np.diff(signed)).max() < 1.5, "continuous in signed frequency"
     assert c["frequency"][fw1].min() == pytest.approx(14.86, rel=5e-3) and c["frequency"][fw1][-1] > 34.0
-    crossings = modal.critical_speeds(model, speeds[-1], "backward", 2, speeds=speeds, sets=sets)
+    crossings = modal.critical_speeds(model, speeds, "backward", 2, sets=sets)
     assert [k for k, _ in crossings] == [1, 2] and crossings[1][1] * 30 / np.pi == pytest.approx(2826, rel=2e-3)
 
 
@@ -153,7 +153,7 @@ def test_campbell_of_straight_line_modes_on_anisotropic_bearings(rotor):
     spinning = c["speed"] > 0.3 * top
     assert (np.sign(c["whirl"][spinning]) == np.where(c["family"][spinning] == "forward", 1, -1)).all()
     for fam in ("forward", "backward"):
-        ref = modal.critical_speeds(model, top, fam, 2, speeds=fine, sets=sets)
-        coarse = modal.critical_speeds(model, top, fam, 2, grid=4)
+        ref = modal.critical_speeds(model, fine, fam, 2, sets=sets)
+        coarse = modal.critical_speeds(model, np.linspace(0.0, top, 4), fam, 2)
         assert ref, fam
         np.testing.assert_allclose([w for _, w in coarse], [w for _, w in ref], rtol=1e-6)

@@ -49,18 +49,18 @@ def test_stationary_buckling_loads_geometric_basis_converge(blade):
 
 
 def test_chebyshev_reference_against_closed_forms(blade):
-    args = (blade.length, blade.root_radius, blade.bending_stiffness, blade.mass_per_length)
-    w = ref.rotating_cantilever_frequencies(*args, 0.0, count=4) / _scale(blade)
+    beam = ref.RotatingBeam.of(blade)
+    w = ref.rotating_cantilever_frequencies(beam, 0.0, count=4) / _scale(blade)
     np.testing.assert_allclose(w, cantilever_tip_body_xi(0, 0, 4), rtol=1e-6)
-    p = ref.critical_compressive_loads(*args, 0.0, count=3)
+    p = ref.critical_compressive_loads(beam, 0.0, count=3)
     exact = np.array([((2 * k - 1) * np.pi / 2) ** 2 for k in (1, 2, 3)]) * blade.bending_stiffness / blade.length**2
     np.testing.assert_allclose(p, exact, rtol=1e-6)
 
 
 def test_chebyshev_reference_is_converged(blade):
-    args = (blade.length, blade.root_radius, blade.bending_stiffness, blade.mass_per_length, SPEED)
-    np.testing.assert_allclose(ref.rotating_cantilever_frequencies(*args, n=28, count=4),
-                               ref.rotating_cantilever_frequencies(*args, n=40, count=4), rtol=1e-6)
+    beam = ref.RotatingBeam.of(blade)
+    np.testing.assert_allclose(ref.rotating_cantilever_frequencies(beam, SPEED, n=28, count=4),
+                               ref.rotating_cantilever_frequencies(beam, SPEED, n=40, count=4), rtol=1e-6)
 
 
 @pytest.mark.parametrize("softening", [False, True])
@@ -68,41 +68,40 @@ def test_rotating_blade_within_one_percent_of_reference(blade, disc, softening):
     forms = blade_forms(blade, BladeBasis("geometric", blade.length, disc.blade_modes))
     ours = clamped_blade_frequencies(forms, SPEED, spin_softening=softening)[:3]
     kappa = np.cos(blade.stagger) ** 2 if softening else 0.0
-    theirs = ref.rotating_cantilever_frequencies(blade.length, blade.root_radius, blade.bending_stiffness,
-                                                 blade.mass_per_length, SPEED, kappa=kappa, count=3)
+    theirs = ref.rotating_cantilever_frequencies(ref.RotatingBeam.of(blade), SPEED, kappa=kappa, count=3)
     np.testing.assert_array_less(np.abs(ours / theirs - 1), 1e-2)
 
 
 def test_rotating_buckling_within_one_percent(blade):
     forms = blade_forms(blade, BladeBasis("geometric", blade.length, 6))
     ours = critical_tip_loads(forms, SPEED)[:2]
-    theirs = ref.critical_compressive_loads(blade.length, blade.root_radius, blade.bending_stiffness,
-                                            blade.mass_per_length, SPEED, count=2)
+    theirs = ref.critical_compressive_loads(ref.RotatingBeam.of(blade), SPEED, count=2)
     np.testing.assert_array_less(np.abs(ours / theirs - 1), 1e-2)
 
 
 def test_southwell_form_for_the_first_mode(blade):
     """omega^2 = omega_0^2 + phi Omega^2 with phi from the 3000 rpm point reproduces omega within
     0.5 % from rest to 3000 rpm; phi ~ 1.95 (handbook: 1.17 + 1.56 r/L for r/L = 0.5)."""
-    args = (blade.length, blade.root_radius, blade.bending_stiffness, blade.mass_per_length)
-    w0 = ref.rotating_cantilever_frequencies(*args, 0.0, count=1)[0]
-    phi = (ref.rotating_cantilever_frequencies(*args, SPEED, count=1)[0] ** 2 - w0**2) / SPEED**2
+    beam = ref.RotatingBeam.of(blade)
+    w0 = ref.rotating_cantilever_frequencies(beam, 0.0, count=1)[0]
+    phi = (ref.rotating_cantilever_frequencies(beam, SPEED, count=1)[0] ** 2 - w0**2) / SPEED**2
     assert 1.93 < phi < 1.98
     forms = blade_forms(blade, BladeBasis("geometric", blade.length, 4))
     ours0 = clamped_blade_frequencies(forms, 0.0)[0]
     ours_phi = (clamped_blade_frequencies(forms, SPEED)[0] ** 2 - ours0**2) / SPEED**2
     assert ours_phi == pytest.approx(phi, rel=2e-3)
     for speed in (50.0, 150.0, 250.0):
-        w = ref.rotating_cantilever_frequencies(*args, speed, count=1)[0]
+        w = ref.rotating_cantilever_frequencies(beam, speed, count=1)[0]
         assert np.sqrt(w0**2 + phi * speed**2) == pytest.approx(w, rel=5e-3)
 
 
 def test_paper_table4_rotating_values_are_flapwise(blade):
     """The paper's 3000 rpm xi_1 = 6.7116 is within 0.3 % of the tension-only model and 5 % above
     the model with spin softening."""
-    args = (blade.length, blade.root_radius, blade.bending_stiffness, blade.mass_per_length, SPEED)
-    flap = ref.rotating_cantilever_frequencies(*args, count=1)[0] / _scale(blade)
-    inplane = ref.rotating_cantilever_frequencies(*args, kappa=np.cos(blade.stagger) ** 2, count=1)[0] / _scale(blade)
+    beam = ref.RotatingBeam.of(blade)
+    flap = ref.rotating_cantilever_frequencies(beam, SPEED, count=1)[0] / _scale(blade)
+    inplane = ref.rotating_cantilever_frequencies(beam, SPEED, kappa=np.cos(blade.stagger) ** 2, count=1)[0] \
+        / _scale(blade)
     assert 6.7116 == pytest.approx(flap, rel=3e-3)
     assert 6.7116 / inplane - 1 > 0.04
 

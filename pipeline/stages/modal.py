@@ -120,8 +120,8 @@ def critical_speeds(job: Job, settings: ModalSettings, model: LinearModel, speed
     """The 1X crossings of the Campbell branches, root-found between the grid points ``speeds`` [rad/s]."""
     crit = []
     for fam in ("forward", "backward"):
-        for mode, w in modal.critical_speeds(model, speeds[-1], fam, settings.campbell_modes,
-                                             min_shaft_share=settings.min_shaft_share, speeds=speeds, sets=sets):
+        for mode, w in modal.critical_speeds(model, speeds, fam, settings.campbell_modes,
+                                             min_shaft_share=settings.min_shaft_share, sets=sets):
             crit.append({"family": fam, "mode": mode, "speed_rpm": w / RPM, "frequency_hz": w / (2 * np.pi)})
     cdf = pd.DataFrame(crit, columns=["family", "mode", "speed_rpm", "frequency_hz"])
     job.table("critical_speeds", cdf, units={"family": "-", "mode": "-", "speed_rpm": "rpm", "frequency_hz": "Hz"},

@@ -151,13 +151,13 @@ def blade_reference(b, speed: float, points: int) -> dict[str, np.ndarray]:
     """The Chebyshev reference of one clamped blade (``beam_reference``): frequencies [rad/s] at rest, at
     the spin ``speed`` [rad/s] flapwise (tension only) and in-plane (with the spin softening cos^2 beta),
     and the critical compressive tip loads [N] at the spin."""
-    args = (b.length, b.root_radius, b.bending_stiffness, b.mass_per_length)
+    beam = beam_reference.RotatingBeam.of(b)
     kappa = np.cos(b.stagger) ** 2
     return {
-        "w0": beam_reference.rotating_cantilever_frequencies(*args, 0.0, n=points, count=MODES),
-        "w_flap": beam_reference.rotating_cantilever_frequencies(*args, speed, n=points, count=MODES),
-        "w_inplane": beam_reference.rotating_cantilever_frequencies(*args, speed, kappa=kappa, n=points, count=MODES),
-        "p_rot": beam_reference.critical_compressive_loads(*args, speed, n=points, count=MODES),
+        "w0": beam_reference.rotating_cantilever_frequencies(beam, 0.0, n=points, count=MODES),
+        "w_flap": beam_reference.rotating_cantilever_frequencies(beam, speed, n=points, count=MODES),
+        "w_inplane": beam_reference.rotating_cantilever_frequencies(beam, speed, kappa=kappa, n=points, count=MODES),
+        "p_rot": beam_reference.critical_compressive_loads(beam, speed, n=points, count=MODES),
     }
 
 

@@ -97,7 +97,14 @@ def contact_law(case: RubCase, rotor: Rotor) -> ContactLaw:
 
 
 def rotor_polar_inertia(br: BladedRotor, rotor: Rotor) -> float:
-    """J [kg m^2] of the spin: the blades' N int rhoA (r+s)^2, the disk's J_pD and the shaft's."""
+    """The polar inertia of the spin: the blades' N int rhoA (r+s)^2, the disk's J_pD and the shaft's.
+
+    Args:
+        br: the bladed rotor (its blade forms).
+        rotor: the rotor (disk and shaft).
+
+    Returns:
+        J [kg m^2]."""
     return br.index.count * br.forms.radius_second + (rotor.disk.polar_inertia + rotor.shaft.polar_inertia)
 
 

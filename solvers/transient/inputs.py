@@ -156,8 +156,15 @@ class Unbalances:
 
 
 def lost_blade(loss: BladeLoss, count: int) -> int:
-    """The blade (0-based) nearest the loss angle at the loss, with the rotor angle 0 at t = 0 and
-    blade j at 2 pi (j + 1) / N (coupling.blade_angles)."""
+    """The blade nearest the loss angle at the loss, with the rotor angle 0 at t = 0 and blade j at
+    2 pi (j + 1) / N (``blade_kinematics.blade_angle``).
+
+    Args:
+        loss: the blade loss (its fixed-frame angle [rad]).
+        count: the number of blades N.
+
+    Returns:
+        The blade's index j (0-based)."""
     return (int(round(loss.loss_angle / (2 * math.pi) * count)) - 1) % count
 
 

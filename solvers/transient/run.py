@@ -74,7 +74,14 @@ class TransientResult:
 
 
 def bearing_loads(model: TransientModel, y: np.ndarray) -> np.ndarray:
-    """|S_i (u, v) + D_i (u', v')| [N] of every bearing at state y (all bearings intact)."""
+    """Each bearing's load |S_i (u, v) + D_i (u', v')| at a state, every bearing intact.
+
+    Args:
+        model: the transient model.
+        y: the state (f, X, f', X', theta, Omega).
+
+    Returns:
+        (bearings,) loads [N]."""
     brg = model.kernel.bearings
     n = model.size
     uv = brg.station @ y[: model.ns]
@@ -102,9 +109,18 @@ def fresh(model: TransientModel) -> Kernel:
 
 def rhs(model: TransientModel, t: float, y: np.ndarray, present: np.ndarray | None = None,
         alive: np.ndarray | None = None, wear: np.ndarray | None = None) -> tuple[np.ndarray, TipDiagnostics]:
-    """dy/dt at (t [s], y) and the tips' diagnostics there (for tests and baselines), with every blade
-    present and every bearing intact unless ``present`` / ``alive`` say otherwise, and no wear unless
-    ``wear`` [m] per cell is given."""
+    """dy/dt at a state and the tips' diagnostics there (for tests and baselines).
+
+    Args:
+        model: the transient model.
+        t: time [s].
+        y: the state (f, X, f', X', theta [rad], Omega [rad/s]).
+        present: which blades are present (None: all).
+        alive: which bearings are intact (None: all).
+        wear: the lining's wear per cell [m] (None: none).
+
+    Returns:
+        (dy/dt, the ``TipDiagnostics`` per blade)."""
     kernel = fresh(model)
     state = new_state(kernel, present, alive, wear)
     out = np.zeros_like(y, dtype=float)
@@ -188,9 +204,18 @@ def run(model: TransientModel, y0: np.ndarray, options: RunOptions, integrator: 
 def steady_unbalance_state(br: BladedRotor, speed: float, moment: float, phase: float = 0.0,
                            axial_offset: float = 0.0) -> np.ndarray:
     """The initial state y0 = (f, X, f', X', theta = 0, Omega): the exact steady response to a rotating
-    unbalance m_r = ``moment`` [kg m] at ``phase`` [rad], ``axial_offset`` [m] from the disk centre, at the
-    constant spin ``speed`` [rad/s] (Eq. 47), solved in multi-blade coordinates where the bladed rotor is
-    time-invariant (N >= 3 identical blades, isotropic rotor), then mapped to the blades."""
+    unbalance at constant speed (Eq. 47), solved in multi-blade coordinates where the bladed rotor is
+    time-invariant (N >= 3 identical blades, isotropic rotor), then mapped to the blades.
+
+    Args:
+        br: the bladed rotor.
+        speed: the spin Omega [rad/s].
+        moment: the unbalance m_r [kg m].
+        phase: its angle at t = 0 [rad].
+        axial_offset: where it acts, from the disk centre [m].
+
+    Returns:
+        The state y0."""
     from ..modal import unbalance_response
     from ..multiblade import transform
 
