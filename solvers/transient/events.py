@@ -75,13 +75,15 @@ def update_wear(y, kernel, state):
 
 
 @njit(cache=True)
-def bearing_checks(t, y, n, kernel, state, guards, record, rec, row, events, count):
-    """Each bearing's load |S (u, v) + D (u', v')| [N] (0 once failed), recorded at ``row`` if ``record``;
-    a bearing beyond its capacity fails (with ``guards.bearing_failure``): an event. The new count."""
+def bearing_checks(t, y, kernel, state, guards, rec, row, count):
+    """Each bearing's load |S (u, v) + D (u', v')| [N] (0 once failed), recorded at ``row`` (none if
+    ``row`` < 0); a bearing beyond its capacity fails (with ``guards.bearing_failure``): an event, of
+    ``count`` so far. The new count."""
     st, k, c, capacity = kernel.bearings.station, kernel.bearings.stiffness, kernel.bearings.damping, \
         kernel.bearings.capacity
     alive, loads = state.alive, rec.bearing_load
     ns = kernel.shaft.centre.shape[1]
+    n = ns + kernel.blades.count * kernel.blades.modes
     qs = y[:ns]
     qsd = y[n:n + ns]
     for i in range(st.shape[0]):
@@ -89,11 +91,11 @@ def bearing_checks(t, y, n, kernel, state, guards, record, rec, row, events, cou
         uvd = st[i] @ qsd
         fb = k[i] @ uv + c[i] @ uvd
         load = np.sqrt(fb[0] ** 2 + fb[1] ** 2) if alive[i] else 0.0
-        if record and row < loads.shape[0]:
+        if 0 <= row < loads.shape[0]:
             loads[row, i] = load
         if alive[i] and guards.bearing_failure and load > capacity[i]:
             alive[i] = False
-            count = add_event(events, count, t, BEARING_FAILURE, i, load)
+            count = add_event(rec.events, count, t, BEARING_FAILURE, i, load)
     return count
 
 

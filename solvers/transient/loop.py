@@ -27,11 +27,11 @@ def rk_step(t, y, h, tableau, kernel, state, stages, tmp):
 
 
 @njit(cache=True)
-def integrate(y, start, nsteps, h, tableau, kernel, state, rec, guards):
-    """Advance ``nsteps`` steps of h [s] from the state y at ``start`` (Counters: time, and the rows and
-    events recorded so far), recording every ``guards.decimate`` steps into ``rec``; stops early when the
-    run diverges. Returns the Counters where it ended."""
-    n = kernel.shaft.centre.shape[1] + kernel.blades.count * kernel.blades.modes
+def integrate(y, start, nsteps, tableau, kernel, state, rec, guards):
+    """Advance ``nsteps`` steps of ``guards.step`` [s] with ``tableau`` from the state y at ``start``
+    (Counters: time, and the rows and events recorded so far), recording every ``guards.decimate`` steps
+    into ``rec``; stops early when the run diverges. Returns the Counters where it ended."""
+    h = guards.step
     stages = np.zeros((tableau.b.shape[0], y.shape[0]))
     tmp = np.zeros(y.shape[0])
     t, row, count = start.time, start.rows, start.events
@@ -46,7 +46,7 @@ def integrate(y, start, nsteps, h, tableau, kernel, state, rec, guards):
         count = contact_events(t, state, rec.events, count)
         update_wear(y, kernel, state)
         record = (step + 1) % guards.decimate == 0
-        count = bearing_checks(t, y, n, kernel, state, guards, record, rec, row, rec.events, count)
+        count = bearing_checks(t, y, kernel, state, guards, rec, row if record else -1, count)
         if record:
             row = record_row(t, y, state.tips, rec, row)
         gone, radius = diverged(y, kernel, guards)

@@ -171,7 +171,8 @@ def run(model: TransientModel, y0: np.ndarray, options: RunOptions, integrator: 
         ``Unbalances.removed_blade`` is removed by the kernel at the loss time."""
     integrator = integrator or Integrator()
     kernel = fresh(model)
-    guards = Guards(decimate=int(options.decimate), divergence_limit=float(options.divergence_limit),
+    guards = Guards(step=float(integrator.step), decimate=int(options.decimate),
+                    divergence_limit=float(options.divergence_limit),
                     bearing_failure=bool(options.bearing_failure))
     nsteps = int(round(options.duration / integrator.step))
     rec = recorder(model, nsteps // options.decimate + 1)
@@ -188,8 +189,7 @@ def run(model: TransientModel, y0: np.ndarray, options: RunOptions, integrator: 
     tableau = integrator.tableau.arrays()
     try:
         while at.steps < nsteps and at.status == 0:
-            c = integrate(y, at, min(per_chunk, nsteps - at.steps), integrator.step, tableau, kernel, state, rec,
-                          guards)
+            c = integrate(y, at, min(per_chunk, nsteps - at.steps), tableau, kernel, state, rec, guards)
             at = Counters(time=c.time, steps=at.steps + c.steps, rows=c.rows, events=c.events, status=c.status)
             if progress is not None:
                 progress(at.time, options.duration)

@@ -186,9 +186,10 @@ class Recorder(NamedTuple):
 
 
 class Guards(NamedTuple):
-    """The loop's settings besides the step: record every ``decimate`` steps; stop as diverged beyond
-    ``divergence_limit`` [m]; let bearings fail (``bearing_failure``)."""
+    """The loop's settings: the fixed ``step`` [s]; record every ``decimate`` steps; stop as diverged
+    beyond ``divergence_limit`` [m]; let bearings fail (``bearing_failure``)."""
 
+    step: float
     decimate: int
     divergence_limit: float
     bearing_failure: bool
