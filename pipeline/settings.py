@@ -16,6 +16,12 @@ PARAMETRIC_KINDS = ("axial_load", "torque", "case_load")
 FAULTS = ("none", "sigterm", "sigkill", "raise")
 
 
+def speed_axis(s) -> list:
+    """The relation of a speed axis' ends (speed_rpm_min, speed_rpm_max [rpm])."""
+    return [(s.speed_rpm_max > s.speed_rpm_min, f"speed_rpm_max = {s.speed_rpm_max!r}: must be > "
+             f"speed_rpm_min = {s.speed_rpm_min!r} [rpm]", ("speed_rpm_max", "speed_rpm_min"))]
+
+
 def _ratios() -> ListOf:
     return ListOf(Number("-", ge=0))
 
@@ -83,8 +89,7 @@ class ParametricSettings:
         check(self)
 
     def relations(self):
-        return [(self.speed_rpm_max > self.speed_rpm_min, f"speed_rpm_max = {self.speed_rpm_max!r}: must be > "
-                 f"speed_rpm_min = {self.speed_rpm_min!r} [rpm]", ("speed_rpm_max", "speed_rpm_min"))]
+        return speed_axis(self)
 
 
 @dataclass(frozen=True)
@@ -108,8 +113,7 @@ class StabilitySettings:
         check(self)
 
     def relations(self):
-        return [(self.speed_rpm_max > self.speed_rpm_min, f"speed_rpm_max = {self.speed_rpm_max!r}: must be > "
-                 f"speed_rpm_min = {self.speed_rpm_min!r} [rpm]", ("speed_rpm_max", "speed_rpm_min"))]
+        return speed_axis(self)
 
 
 @dataclass(frozen=True)

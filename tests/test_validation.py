@@ -103,11 +103,20 @@ def test_unknown_options_and_keys_are_rejected_by_hydra(override):
 MALFORMED = [("clearance=[1,2", "[1,2"), ("rotor=nonexistent", "rotor"), ("rotor.shaft.colour=red", "colour")]
 
 
-@pytest.mark.parametrize("override,key", [(b[0], b[1]) for b in BAD] + MALFORMED,
-                         ids=[b[0] for b in BAD] + [m[0] for m in MALFORMED])
+#: a bad value of each kind through the command line (the in-process test above checks every rule; the
+#: command line runs the same validation, so one of a kind shows the exit and the message get through)
+CLI_BAD = ["rotor.shaft.length=-1.0", "rotor.shaft.density=nan", "rotor.shaft.length=abc",
+           "model.shaft_basis=chebyshev", "rotor.blades.tip_radius=1.6", "bearing.b2.position=4.0",
+           "rub.friction_dynamic=0.2", "integrator.step=0",
+           "speed.table_speed=[3000,2000,1000]", "stage=[modal,stiffness]", "+integrator.stepp=1e-5",
+           "rotor.blades.count=2", "modal.unbalance_station=b7"]
+
+
+@pytest.mark.parametrize("override,key", [(b[0], b[1]) for b in BAD if b[0] in CLI_BAD] + MALFORMED,
+                         ids=[b[0] for b in BAD if b[0] in CLI_BAD] + [m[0] for m in MALFORMED])
 def test_cli_exits_nonzero_fast_and_writes_nothing(tmp_path, override, key):
-    """Every bad input through the real command line: non-zero exit in under 5 s, the key in the
-    message, nothing under the job dir but Hydra's own files and log."""
+    """Bad input through the real command line: non-zero exit in under 5 s, the key in the message,
+    nothing under the job dir but Hydra's own files and log."""
     import time
 
     run_dir = tmp_path / "run"
