@@ -245,6 +245,11 @@ def check_relations(cfg: DictConfig, stages: list[str], bearings: dict[str, Any]
     ListOf(Choice(tuple(bearings)), min_len=0).check("modal.fit_free", _get(cfg, "modal.fit_free"))
     _check(cfg.transient.duration / cfg.integrator.step <= 5e7,
            f"integrator.step = {cfg.integrator.step!r}: transient.duration / integrator.step must be <= 5e7 steps")
+    steps = round(cfg.transient.duration / cfg.integrator.step)
+    _check(steps >= 1, f"transient.duration = {cfg.transient.duration!r}: shorter than half a step (integrator.step = "
+           f"{cfg.integrator.step!r} s): a run of no step")
+    _check(cfg.transient.decimate <= steps, f"transient.decimate = {cfg.transient.decimate!r}: must be <= the run's "
+           f"{steps} steps (transient.duration / integrator.step)")
     count = cfg.rotor.blades.count
     _check(not (cfg.model.blade_angles == "coleman" and cfg.model.blades == "flexible" and count < 3),
            f"model.blade_angles = 'coleman': needs rotor.blades.count >= 3, got {count!r}")

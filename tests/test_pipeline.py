@@ -124,7 +124,8 @@ def test_transient_stage_writes_its_outputs(tmp_path):
     assert {"time", "speed_rpm", "disk_radial", "tip_load_1", "tip_deflection_28", "bearing_load_b3",
             "bearing_v_b3", "contact_count"} <= set(ts.columns)
     summary = pd.read_parquet(tmp_path / "summary.parquet").iloc[0]
-    assert summary.peak_bearing_displacement_b3 == pytest.approx(np.hypot(ts.bearing_u_b3, ts.bearing_v_b3).max())
+    sampled = np.hypot(ts.bearing_u_b3, ts.bearing_v_b3).max()  # every transient.decimate steps
+    assert sampled <= summary.peak_bearing_displacement_b3 <= 1.01 * sampled, "the peak is over every step"
     assert summary.clearance == pytest.approx(0.05)
     assert summary.peak_contact_load > 0, "5 cm clearance: the tips reach the case"
     import json

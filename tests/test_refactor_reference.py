@@ -12,7 +12,13 @@ lining from the start, all samples: at 1e-9, 1e-7 and, for the lining that the t
 same code with one BLAS thread and with two differs there by 1e-5) and their status: once a tip
 grazes the case the run amplifies round-off (the same code with one BLAS thread and with two moves
 single tip loads by 100 % and the time of the peak contact by a revolution in some of them), so a
-contact transient is compared where it is well conditioned."""
+contact transient is compared where it is well conditioned.
+
+Issue 13 then took every peak of a run from every step instead of the stored samples (the default job's
+peak contact load 5.57 -> 5.93 MN, +6.4 %; the 3-job sweep's peaks by up to 5.7 %; a lining touched from
+t = 0 has its first contact at 0, not after the first step), by design: the samples are still compared,
+the summaries' and the sweep tables' columns derived from extremes (``EXTREMES``) and the events' peak
+rows no more."""
 
 from __future__ import annotations
 
@@ -39,6 +45,9 @@ TOLERANCES = [("path_filler_friction", "timeseries", 1e-7), ("path_cutting", "ti
 LINED = {"path_filler_friction", "path_full_rub", "path_cutting"}
 #: columns whose values hold provenance or paths, not results
 SKIP_COLUMNS = {"job"}
+#: the columns made of a run's extremes, taken from every step since issue 13 (from the stored samples before)
+EXTREMES = ("peak_", "time_at_", "speed_at_", "first_peak", "max_tip", "first_contact", "blades_beyond", "load_ratio",
+            "movement_ratio", "effective_stiffness", "overshoot", "stiffness_")
 
 
 def new_override(item: str) -> str:
@@ -70,6 +79,16 @@ def compare(ref: dict, df: pd.DataFrame, rtol: float, where: str) -> None:
                                        equal_nan=True, err_msg=f"{where}.{col}")
         else:
             assert [str(v) for v in new] == [str(v) for v in old], f"{where}.{col}"
+
+
+def without_extremes(table: str, ref: dict) -> dict:
+    """The reference without the columns (and the events' rows) made of a run's extremes."""
+    if table == "events":
+        keep = [i for i, kind in enumerate(ref["kind"]) if not kind.startswith("peak_")]
+        return {c: [v[i] for i in keep] for c, v in ref.items()}
+    if table in ("summary", "sweep_summary", "fig13", "fig14", "fig15", "effective_stiffness"):
+        return {c: v for c, v in ref.items() if not c.startswith(EXTREMES)}
+    return ref
 
 
 def before_first_contact(case: str, table: str, ref: dict) -> dict:
@@ -109,6 +128,9 @@ def test_results_equal_those_before_the_refactor(case, tmp_path):
     out = run_case(data, tmp_path / case)
     for table, ref in data["tables"].items():
         df = thin(case, table, pd.read_parquet(out / f"{table}.parquet"))
+        if table == "events":
+            df = df[~df.kind.str.startswith("peak_")].reset_index(drop=True)
+        ref = without_extremes(table, ref)
         assert len(df) == len(next(iter(ref.values()))), f"{case}/{table}: {len(df)} rows"
         ref = before_first_contact(case, table, ref)
         compare(ref, df.iloc[: len(next(iter(ref.values())))], tolerance(case, table), f"{case}/{table}")

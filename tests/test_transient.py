@@ -638,3 +638,50 @@ def test_explicit_unbalance_is_the_missing_blades_inertia(rotor):
                                                w**2 * np.sin(ang) - wdot * np.cos(ang)])
         np.testing.assert_allclose(from_blades, br.ops.centre.T @ fu, rtol=1e-10,
                                    atol=1e-10 * np.abs(from_blades).max())
+
+
+def test_every_peak_is_taken_at_every_step_whatever_is_stored():
+    """The summary comes from every step, not from the stored samples: at 5 cm over 0.1 s it is the same
+    for decimate = 1, 10 and 1000 (to 1e-12), and equals the extremes of the run stored at every step
+    (the largest disk radius, contact load, tip load and deflection, bearing loads and displacements, the
+    first contact and its duration, and the first clear peak of the radius by scipy's find_peaks on the
+    whole series)."""
+    from scipy.signal import find_peaks
+
+    from pipeline.stages.transient import simulate, summary_row
+    from tests.conftest import compose_config
+
+    sims = {d: simulate(compose_config(["stage=transient", "clearance=5", "transient.duration=0.1",
+                                         f"transient.decimate={d}"]), progress=False) for d in (1, 10, 1000)}
+    rows = {d: summary_row(sim.summary()) for d, sim in sims.items()}
+    for key, value in rows[1].items():
+        for d in (10, 1000):
+            assert rows[d][key] == (pytest.approx(value, rel=1e-12) if isinstance(value, float) else value), key
+    res, s = sims[1].result, rows[1]
+    r, load = np.hypot(*res.disk_centre().T), res.tips.force.sum(axis=1)
+    assert s["peak_disk_radial"] == r.max() and s["time_at_peak"] == res.time[np.argmax(r)]
+    assert s["peak_contact_load"] == load.max() and s["time_at_peak_contact"] == res.time[np.argmax(load)]
+    assert s["max_tip_load"] == res.tips.force.max() and s["max_tip_deflection"] == np.abs(res.tips.deflection).max()
+    assert s["peak_bearing_load_b3"] == res.bearing_load[:, 2].max()
+    assert s["peak_bearing_displacement_b3"] == pytest.approx(np.hypot(*res.bearing_displacement()[:, 2].T).max(),
+                                                             rel=1e-12)
+    touching = np.flatnonzero(load > 0)
+    assert s["first_contact_time"] == res.time[touching[0]]
+    after = np.flatnonzero((res.time > res.time[touching[0]]) & (load <= 0))
+    assert s["first_contact_duration"] == pytest.approx(res.time[after[0]] - res.time[touching[0]], rel=1e-12)
+    peaks, _ = find_peaks(r, prominence=0.1 * r.max())
+    assert s["first_peak_disk_radial"] == r[peaks[0]] and s["time_at_first_peak"] == res.time[peaks[0]]
+    assert len(sims[1000].result.time) == 6  # 0 and every 1000th of the 5000 steps, the last among them
+
+
+def test_the_last_step_is_stored():
+    """A step count that the decimation does not divide still stores the last step, and the summary ends
+    there: 505 steps of 20 us, every 10th stored."""
+    from pipeline.stages.transient import simulate
+    from tests.conftest import compose_config
+
+    sim = simulate(compose_config(["stage=transient", "transient.duration=0.0101", "transient.decimate=10"]),
+                   progress=False)
+    assert sim.result.steps == 505 and len(sim.result.time) == 52
+    assert sim.result.time[-1] == pytest.approx(505 * 2e-5, rel=1e-12)
+    assert sim.summary().time_end == sim.result.time[-1]

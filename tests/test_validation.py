@@ -62,6 +62,7 @@ BAD = [
     ("modal.unbalance_points=100000000", "modal.unbalance_points", "<= 100000"),
     ("rotor.speed_rpm=1e308", "rotor.speed_rpm", "<= 1e+06"),
     ("transient.loss_time=-1", "transient.loss_time", ">= 0"),
+    ("transient.decimate=1000000", "transient.decimate", "<= the run's 60000 steps"),
     ("+integrator.stepp=1e-5", "integrator.stepp", "did you mean integrator.step?"),
     ("+transient.step=1e-5", "transient.step", "renamed integrator.step"),
     ("+rub.full_circumference=true", "rub.full_circumference", "removed"),
@@ -88,6 +89,12 @@ def test_bad_value_names_key_and_rule(override, key, rule):
     msg = str(err.value)
     assert msg.startswith(key), msg
     assert rule in msg, msg
+
+
+def test_a_run_of_no_step_is_refused():
+    """transient.duration below half a step would run no step and end 'ok' with the initial state."""
+    with pytest.raises(ConfigError, match="transient.duration = 0.0004: shorter than half a step"):
+        validate(compose_config(["transient.duration=4e-4", "integrator.step=1e-3"]))
 
 
 def test_default_config_is_valid():

@@ -93,10 +93,87 @@ def bearing_checks(t, y, kernel, state, guards, rec, row, count):
         load = np.sqrt(fb[0] ** 2 + fb[1] ** 2) if alive[i] else 0.0
         if 0 <= row < loads.shape[0]:
             loads[row, i] = load
+        peaks = rec.peaks
+        peaks.bearing_load[i] = max(peaks.bearing_load[i], load)
+        peaks.bearing_displacement[i] = max(peaks.bearing_displacement[i], np.sqrt(uv[0] ** 2 + uv[1] ** 2))
         if alive[i] and guards.bearing_failure and load > capacity[i]:
             alive[i] = False
             count = add_event(rec.events, count, t, BEARING_FAILURE, i, load)
     return count
+
+
+#: a reversal of the radius counts as a turning point once it exceeds this share of the candidate extreme
+#: (the steady orbit's round-off jitter is not a turning point; it moves a prominence by at most this much)
+TURN_TOLERANCE = 1e-9
+
+
+@njit(cache=True)
+def add_turn(peaks, radius, t, speed):
+    """Store a turning point of the radius (dropped once the store is full)."""
+    k = peaks.turn_count[0]
+    if k < peaks.turn_radius.shape[0]:
+        peaks.turn_radius[k] = radius
+        peaks.turn_time[k] = t
+        peaks.turn_speed[k] = speed
+        peaks.turn_count[0] = k + 1
+
+
+@njit(cache=True)
+def follow_turns(peaks, radius, t, speed):
+    """The next sample of the disk-centre radius [m] at t [s], spin [rad/s]: extend the candidate extreme
+    or, on a reversal beyond TURN_TOLERANCE, store it as a turning point and start the next."""
+    cand = peaks.turn_candidate
+    direction = peaks.turn_direction[0]
+    margin = TURN_TOLERANCE * max(cand[0], 1e-12)
+    if direction == 0:
+        if abs(radius - cand[0]) > margin:
+            peaks.turn_direction[0] = 1 if radius > cand[0] else -1
+            cand[0], cand[1], cand[2] = radius, t, speed
+        return
+    if (radius - cand[0]) * direction >= 0.0:
+        cand[0], cand[1], cand[2] = radius, t, speed
+    elif abs(radius - cand[0]) > margin:
+        add_turn(peaks, cand[0], cand[1], cand[2])
+        peaks.turn_direction[0] = -direction
+        cand[0], cand[1], cand[2] = radius, t, speed
+
+
+@njit(cache=True)
+def track_peaks(t, y, kernel, state, peaks):
+    """Take the accepted state y at t [s] into the run's extremes (``Peaks``): disk radius, total contact
+    load, each tip's load and deflection, the first contact and its end, the radius' turning points."""
+    tips = state.tips
+    radius = disk_radius(y, kernel)
+    speed = y[y.shape[0] - 1]
+    load = 0.0
+    for j in range(tips.force.shape[0]):
+        load += tips.force[j]
+        peaks.tip_load[j] = max(peaks.tip_load[j], tips.force[j])
+        peaks.tip_deflection[j] = max(peaks.tip_deflection[j], abs(tips.deflection[j]))
+    if radius > peaks.disk_radius[0]:
+        peaks.disk_radius[0], peaks.disk_time[0], peaks.disk_speed[0] = radius, t, speed
+    if load > peaks.contact_load[0]:
+        peaks.contact_load[0], peaks.contact_time[0], peaks.contact_speed[0] = load, t, speed
+    if load > 0.0 and np.isnan(peaks.first_contact[0]):
+        peaks.first_contact[0] = t
+    if load <= 0.0 and not np.isnan(peaks.first_contact[0]) and np.isnan(peaks.first_contact_end[0]):
+        peaks.first_contact_end[0] = t
+    if peaks.turn_count[0] == 0:
+        add_turn(peaks, radius, t, speed)
+        peaks.turn_candidate[0], peaks.turn_candidate[1], peaks.turn_candidate[2] = radius, t, speed
+    else:
+        follow_turns(peaks, radius, t, speed)
+
+
+@njit(cache=True)
+def close_turns(peaks, t, radius, speed):
+    """End the turning points with the pending candidate and the last sample (radius [m] at t [s])."""
+    cand = peaks.turn_candidate
+    if peaks.turn_direction[0] != 0 and cand[1] != t:
+        add_turn(peaks, cand[0], cand[1], cand[2])
+    k = peaks.turn_count[0]
+    if k == 0 or peaks.turn_time[k - 1] != t:
+        add_turn(peaks, radius, t, speed)
 
 
 @njit(cache=True)

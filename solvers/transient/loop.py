@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .events import DIVERGED, add_event, bearing_checks, contact_events, diverged, record_row, update_wear
+from .events import DIVERGED, add_event, bearing_checks, contact_events, diverged, record_row, track_peaks, update_wear
 from .rhs import rhs
 from .structures import Counters
 
@@ -29,8 +29,10 @@ def rk_step(t, y, h, tableau, kernel, state, stages, tmp):
 @njit(cache=True)
 def integrate(y, start, nsteps, tableau, kernel, state, rec, guards):
     """Advance ``nsteps`` steps of ``guards.step`` [s] with ``tableau`` from the state y at ``start``
-    (Counters: time, and the rows and events recorded so far), recording every ``guards.decimate`` steps
-    into ``rec``; stops early when the run diverges. Returns the Counters where it ended."""
+    (Counters: time, steps, and the rows and events recorded so far), taking every step into the run's
+    extremes (``rec.peaks``) and recording every ``guards.decimate``-th and the run's last step into
+    ``rec``; stops early, recording that step, when the run diverges. Returns the Counters where it
+    ended."""
     h = guards.step
     stages = np.zeros((tableau.b.shape[0], y.shape[0]))
     tmp = np.zeros(y.shape[0])
@@ -45,11 +47,13 @@ def integrate(y, start, nsteps, tableau, kernel, state, rec, guards):
         rhs(t, y, tmp, kernel, state)  # the tips' diagnostics at the accepted state
         count = contact_events(t, state, rec.events, count)
         update_wear(y, kernel, state)
-        record = (step + 1) % guards.decimate == 0
+        done = start.steps + step + 1
+        gone, radius = diverged(y, kernel, guards)
+        record = done % guards.decimate == 0 or done == guards.steps or gone
         count = bearing_checks(t, y, kernel, state, guards, rec, row if record else -1, count)
+        track_peaks(t, y, kernel, state, rec.peaks)
         if record:
             row = record_row(t, y, state.tips, rec, row)
-        gone, radius = diverged(y, kernel, guards)
         if gone:
             count = add_event(rec.events, count, t, DIVERGED, -1, radius)
             return Counters(t, step + 1, row, count, 1)

@@ -11,14 +11,16 @@ import numpy as np
 from ..rk import Integrator
 from ..system import BladedRotor
 from .build import TransientModel, scratch
-from .events import EVENT_KINDS, leave_cell
+from .events import EVENT_KINDS, close_turns, disk_radius, leave_cell, track_peaks
 from .inputs import RunOptions
 from .loop import integrate
 from .rhs import rhs as compiled_rhs
-from .structures import Counters, Guards, Kernel, Recorder, RunState, TipDiagnostics, tip_diagnostics
+from .structures import Counters, Guards, Kernel, Peaks, Recorder, RunState, TipDiagnostics, new_peaks, tip_diagnostics
 
 #: rows of the events table a run can hold
 EVENT_CAPACITY = 20000
+#: turning points of the disk-centre radius a run can hold (the first clear peak is found among them)
+TURN_CAPACITY = 2_000_000
 
 
 class TransientFailed(RuntimeError):
@@ -34,17 +36,19 @@ class TransientFailed(RuntimeError):
 class TransientResult:
     """Recorded samples (every ``decimate`` steps) and events of one run.
 
-    time [s]; state (rows, 2n + 2): (f, X, f', X', theta [rad], Omega [rad/s]); tips: per-blade
-    contact force [N], its filler part [N], cutting flag, tip deflection eta(L) [m], friction torque
-    [N m], ploughing torque [N m], each (rows, N); bearing_load (rows, bearings) [N]; events: list of
-    dicts (time [s], kind, index, value); status 'ok' | 'diverged' | 'failed' (see TransientFailed);
-    reason; steps taken; the lining's final wear per cell [m]; which bearings are still intact."""
+    time [s] (every ``decimate`` steps and the last); state (rows, 2n + 2): (f, X, f', X', theta [rad],
+    Omega [rad/s]); tips: per-blade contact force [N], its filler part [N], cutting flag, tip
+    deflection eta(L) [m], friction torque [N m], ploughing torque [N m], each (rows, N); bearing_load
+    (rows, bearings) [N]; events: list of dicts (time [s], kind, index, value); peaks: the extremes over
+    every step (``Peaks``); status 'ok' | 'diverged' | 'failed' (see TransientFailed); reason; steps
+    taken; the lining's final wear per cell [m]; which bearings are still intact."""
 
     time: np.ndarray
     state: np.ndarray
     tips: TipDiagnostics
     bearing_load: np.ndarray
     events: list[dict]
+    peaks: Peaks
     status: str
     reason: str
     steps: int
@@ -128,10 +132,37 @@ def rhs(model: TransientModel, t: float, y: np.ndarray, present: np.ndarray | No
     return out, state.tips
 
 
-def recorder(model: TransientModel, rows: int) -> Recorder:
+def recorder(model: TransientModel, rows: int, steps: int) -> Recorder:
+    """Empty storage for ``rows`` samples of a run of ``steps`` steps."""
+    bearings = model.stations.shape[0]
     return Recorder(time=np.zeros(rows), state=np.zeros((rows, 2 * model.size + 2)),
-                    tips=tip_diagnostics(model.count, rows), bearing_load=np.zeros((rows, model.stations.shape[0])),
-                    events=np.zeros((EVENT_CAPACITY, 4)))
+                    tips=tip_diagnostics(model.count, rows), bearing_load=np.zeros((rows, bearings)),
+                    events=np.zeros((EVENT_CAPACITY, 4)),
+                    peaks=new_peaks(model.count, bearings, min(steps + 2, TURN_CAPACITY)))
+
+
+def steps_of(options: RunOptions, integrator: Integrator) -> int:
+    """The run's step count round(duration / step); ValueError for a run of no step or a decimation
+    beyond the step count (nothing would be recorded but the start)."""
+    nsteps = int(round(options.duration / integrator.step))
+    if nsteps < 1:
+        raise ValueError(f"duration = {options.duration!r} s and step = {integrator.step!r} s: a run of no step")
+    if options.decimate > nsteps:
+        raise ValueError(f"decimate = {options.decimate!r}: beyond the run's {nsteps} steps")
+    return nsteps
+
+
+def start(model: TransientModel, kernel: Kernel, state: RunState, rec: Recorder, y: np.ndarray) -> None:
+    """The first sample: the tips at the start, stored and taken into the extremes."""
+    compiled_rhs(0.0, y, np.zeros(y.size), kernel, state)
+    rec.time[0] = 0.0
+    rec.state[0] = y
+    for recorded, now in zip(rec.tips, state.tips):
+        recorded[0] = now
+    rec.bearing_load[0] = bearing_loads(model, y)
+    rec.peaks.bearing_load[:] = rec.bearing_load[0]
+    rec.peaks.bearing_displacement[:] = np.hypot(*(model.stations @ y[:model.ns]).T)
+    track_peaks(0.0, y, kernel, state, rec.peaks)
 
 
 def chunk_steps(nsteps: int, options: RunOptions) -> int:
@@ -148,9 +179,11 @@ def result_of(model: TransientModel, rec: Recorder, state: RunState, at: Counter
     events = [{"time": float(e[0]), "kind": EVENT_KINDS[int(e[1])], "index": int(e[2]), "value": float(e[3])}
               for e in rec.events[:at.events]]
     tips = TipDiagnostics(*(a[:at.rows] for a in rec.tips))
+    last = rec.state[at.rows - 1]
+    close_turns(rec.peaks, rec.time[at.rows - 1], disk_radius(last, model.kernel), float(last[-1]))
     return TransientResult(time=rec.time[:at.rows], state=rec.state[:at.rows], tips=tips,
-                           bearing_load=rec.bearing_load[:at.rows], events=events, status=status, reason=reason,
-                           steps=at.steps, wear=state.wear, bearings_alive=state.alive, model=model)
+                           bearing_load=rec.bearing_load[:at.rows], events=events, peaks=rec.peaks, status=status,
+                           reason=reason, steps=at.steps, wear=state.wear, bearings_alive=state.alive, model=model)
 
 
 def run(model: TransientModel, y0: np.ndarray, options: RunOptions, integrator: Integrator | None = None,
@@ -170,20 +203,15 @@ def run(model: TransientModel, y0: np.ndarray, options: RunOptions, integrator: 
         limit or the state became non-finite (the run stops there). The blade of
         ``Unbalances.removed_blade`` is removed by the kernel at the loss time."""
     integrator = integrator or Integrator()
+    nsteps = steps_of(options, integrator)
     kernel = fresh(model)
-    guards = Guards(step=float(integrator.step), decimate=int(options.decimate),
+    guards = Guards(step=float(integrator.step), steps=nsteps, decimate=int(options.decimate),
                     divergence_limit=float(options.divergence_limit),
                     bearing_failure=bool(options.bearing_failure))
-    nsteps = int(round(options.duration / integrator.step))
-    rec = recorder(model, nsteps // options.decimate + 1)
+    rec = recorder(model, nsteps // options.decimate + 2, nsteps)
     state = new_state(kernel)
     y = np.array(y0, dtype=float)
-    compiled_rhs(0.0, y, np.zeros(y.size), kernel, state)  # the tips at the start
-    rec.time[0] = 0.0
-    rec.state[0] = y
-    for recorded, now in zip(rec.tips, state.tips):
-        recorded[0] = now
-    rec.bearing_load[0] = bearing_loads(model, y)
+    start(model, kernel, state, rec, y)
     at = Counters(time=0.0, steps=0, rows=1, events=0, status=0)
     per_chunk = chunk_steps(nsteps, options)
     tableau = integrator.tableau.arrays()

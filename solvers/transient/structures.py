@@ -174,22 +174,69 @@ class RunState(NamedTuple):
     cut_depth: np.ndarray
 
 
+class Peaks(NamedTuple):
+    """A run's extremes over every step (arrays updated in place by the loop; ``decimate`` only thins
+    the stored samples): the largest disk-centre radius [m] with its time [s] and spin [rad/s]; the
+    largest total contact load [N] with its time and spin; per blade the largest tip load [N] and the
+    largest |eta(L)| [m]; per bearing the largest load [N] and displacement [m]; the first contact's
+    time and the time its total load first fell to zero after it [s] (NaN until then); the turning
+    points of the radius (radius, time, spin; ``turn_count`` of them, with the first and the last
+    sample), from which the first clear peak is found exactly, and the running state of their search
+    (``turn_direction``: 0 unknown, +1 rising, -1 falling; the candidate extreme)."""
+
+    disk_radius: np.ndarray
+    disk_time: np.ndarray
+    disk_speed: np.ndarray
+    contact_load: np.ndarray
+    contact_time: np.ndarray
+    contact_speed: np.ndarray
+    tip_load: np.ndarray
+    tip_deflection: np.ndarray
+    bearing_load: np.ndarray
+    bearing_displacement: np.ndarray
+    first_contact: np.ndarray
+    first_contact_end: np.ndarray
+    turn_radius: np.ndarray
+    turn_time: np.ndarray
+    turn_speed: np.ndarray
+    turn_count: np.ndarray
+    turn_direction: np.ndarray
+    turn_candidate: np.ndarray
+
+
+def new_peaks(count: int, bearings: int, capacity: int) -> Peaks:
+    """Empty extremes for ``count`` blades, ``bearings`` bearings and ``capacity`` turning points."""
+    def one(value: float = -np.inf) -> np.ndarray:
+        return np.full(1, value)
+
+    return Peaks(disk_radius=one(), disk_time=one(0.0), disk_speed=one(0.0), contact_load=one(), contact_time=one(0.0),
+                 contact_speed=one(0.0), tip_load=np.zeros(count), tip_deflection=np.zeros(count),
+                 bearing_load=np.zeros(bearings), bearing_displacement=np.zeros(bearings),
+                 first_contact=one(np.nan), first_contact_end=one(np.nan), turn_radius=np.zeros(capacity),
+                 turn_time=np.zeros(capacity), turn_speed=np.zeros(capacity), turn_count=np.zeros(1, dtype=np.int64),
+                 turn_direction=np.zeros(1, dtype=np.int64), turn_candidate=np.zeros(3))
+
+
 class Recorder(NamedTuple):
-    """Recorded samples (every ``decimate`` steps): time (rows,) [s], state (rows, 2 n + 2), tips (each
-    (rows, N)), bearing_load (rows, b) [N]; events (capacity, 4): time, kind (EVENT_KINDS), index, value."""
+    """What a run keeps: samples every ``decimate`` steps and at the last step (time (rows,) [s], state
+    (rows, 2 n + 2), tips (each (rows, N)), bearing_load (rows, b) [N]); events (capacity, 4): time,
+    kind (EVENT_KINDS), index, value; and the extremes over every step (``Peaks``)."""
 
     time: np.ndarray
     state: np.ndarray
     tips: TipDiagnostics
     bearing_load: np.ndarray
     events: np.ndarray
+    peaks: Peaks
 
 
 class Guards(NamedTuple):
-    """The loop's settings: the fixed ``step`` [s]; record every ``decimate`` steps; stop as diverged
-    beyond ``divergence_limit`` [m]; let bearings fail (``bearing_failure``)."""
+    """The loop's settings: the fixed ``step`` [s]; record every ``decimate`` steps and the last of the
+    run's ``steps``; stop as diverged beyond ``divergence_limit`` [m]; let bearings fail
+    (``bearing_failure``)."""
 
     step: float
+    steps: int
     decimate: int
     divergence_limit: float
     bearing_failure: bool

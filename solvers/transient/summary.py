@@ -1,5 +1,5 @@
-"""What a run found: its peaks, first contact and the inputs of Figs. 13-15 (Section 8.1), from the
-recorded samples of a ``TransientResult``."""
+"""What a run found: its peaks, first contact and the inputs of Figs. 13-15 (Section 8.1), over every
+step of the run (the extremes the loop keeps, ``structures.Peaks``), not only its stored samples."""
 
 from __future__ import annotations
 
@@ -11,6 +11,7 @@ from ..blades import BladeForms, critical_tip_loads
 from ..params import Rotor
 from .inputs import RubCase
 from .run import TransientResult
+from .structures import Peaks
 
 #: lateral tip deflection / blade length beyond which the modal blade (linear, with second-order
 #: shortening) is outside its range: its shortening 1/2 int eta'^2 is then off by more than a few per cent
@@ -63,62 +64,61 @@ class RunSummary:
         return self.max_tip_deflection_ratio > LINEAR_BLADE_LIMIT
 
 
-def first_peak(radial: np.ndarray) -> int:
-    """Index of the first clear maximum of the disk-centre radius after the loss (the 'free movement'
-    right after the blade loss, Fig. 9's first peak): the first local maximum whose prominence is at
-    least a tenth of the largest radius; the global maximum if there is none."""
+def first_peak(peaks: Peaks) -> Peak:
+    """The first clear maximum of the disk-centre radius after the loss (the 'free movement' right after
+    the blade loss, Fig. 9's first peak): the first local maximum whose prominence is at least a tenth
+    of the largest radius, over every step (found among the radius' turning points, which give every
+    prominence exactly); the largest radius if there is none."""
     from scipy.signal import find_peaks
 
-    if radial.size < 3:
-        return int(np.argmax(radial))
-    peaks, _ = find_peaks(radial, prominence=0.1 * float(radial.max()))
-    return int(peaks[0]) if peaks.size else int(np.argmax(radial))
+    k = int(peaks.turn_count[0])
+    radius = peaks.turn_radius[:k]
+    largest = Peak(float(peaks.disk_radius[0]), float(peaks.disk_time[0]), float(peaks.disk_speed[0]))
+    if k < 3:
+        return largest
+    found, _ = find_peaks(radius, prominence=0.1 * largest.value)
+    if not found.size:
+        return largest
+    i = int(found[0])
+    return Peak(float(radius[i]), float(peaks.turn_time[i]), float(peaks.turn_speed[i]))
 
 
-def first_contact(res: TransientResult, load: np.ndarray) -> tuple[float, float]:
-    """(time [s] of the first contact event, its duration [s] until the total load ``load`` first falls
-    to zero after it, or until the end); NaN for a run without contact."""
-    starts = [e["time"] for e in res.events if e["kind"] == "contact_start"]
-    if not starts:
-        return float("nan"), float("nan")
-    first = min(starts)
-    after = (res.time >= first) & (load <= 0.0)
-    return float(first), float(res.time[after][0] - first) if after.any() else float(res.time[-1] - first)
+def first_contact(peaks: Peaks, time_end: float) -> tuple[float, float]:
+    """(time [s] of the first step with a tip in contact, the first contact's duration [s] until the total
+    contact load first falls to zero after it, or until the end ``time_end``); NaN without contact."""
+    first, end = float(peaks.first_contact[0]), float(peaks.first_contact_end[0])
+    if np.isnan(first):
+        return first, float("nan")
+    return first, (end if not np.isnan(end) else time_end) - first
 
 
 def summarise(res: TransientResult, case: RubCase, rotor: Rotor, forms: BladeForms) -> RunSummary:
-    """The findings of the run ``res`` of ``rotor`` (its blades' ``forms``) against ``case``.
+    """The findings of the run ``res`` of ``rotor`` (its blades' ``forms``) against ``case``, every peak
+    over every step of the run (not only the stored samples).
 
     Args:
-        res: the recorded run.
+        res: the run.
         case: its rub case (clearance, lining).
         rotor: the rotor (operating speed [rad/s], unbalance, blades).
         forms: the blade forms of the run (for the rotating Euler load at the operating speed).
 
     Returns:
-        The run's ``RunSummary``; peaks taken over the recorded samples."""
-    radial = np.hypot(*res.disk_centre().T)
-    load = res.tips.force.sum(axis=1)
-    speed = res.speed()
-
-    def peak(series: np.ndarray, at: int) -> Peak:
-        return Peak(float(series[at]), float(res.time[at]), float(speed[at]))
-
-    first, duration = first_contact(res, load)
+        The run's ``RunSummary``."""
+    p = res.peaks
+    first, duration = first_contact(p, float(res.time[-1]))
     p_cr = critical_tip_loads(forms, rotor.speed)[0]
-    tips = res.tips.force
-    deflection = float(np.abs(res.tips.deflection).max())
+    deflection = float(p.tip_deflection.max())
     names = res.model.bearing_names
-    displacement = res.bearing_displacement()
     return RunSummary(
         status=res.status, clearance=float(case.clearance), filler_stiffness=float(case.filler_stiffness),
         rub=str(case.name), time_end=float(res.time[-1]),
-        disk_radial=peak(radial, int(np.argmax(radial))), first_disk_radial=peak(radial, first_peak(radial)),
-        contact_load=peak(load, int(np.argmax(load)) if load.size else 0), max_tip_load=float(tips.max()),
-        first_contact_time=first, first_contact_duration=duration,
-        blades_beyond_critical_load=int((tips.max(axis=0) > p_cr).sum()), critical_tip_load_rotating=float(p_cr),
+        disk_radial=Peak(float(p.disk_radius[0]), float(p.disk_time[0]), float(p.disk_speed[0])),
+        first_disk_radial=first_peak(p),
+        contact_load=Peak(float(p.contact_load[0]), float(p.contact_time[0]), float(p.contact_speed[0])),
+        max_tip_load=float(p.tip_load.max()), first_contact_time=first, first_contact_duration=duration,
+        blades_beyond_critical_load=int((p.tip_load > p_cr).sum()), critical_tip_load_rotating=float(p_cr),
         max_tip_deflection=deflection, max_tip_deflection_ratio=float(deflection / rotor.blades.length),
         bearings_failed=int((~res.bearings_alive).sum()),
         unbalance_force=float(rotor.unbalance.moment * rotor.speed**2), tip_radius=float(rotor.blades.tip_radius),
-        peak_bearing_load={n: float(res.bearing_load[:, j].max()) for j, n in enumerate(names)},
-        peak_bearing_displacement={n: float(np.hypot(*displacement[:, j].T).max()) for j, n in enumerate(names)})
+        peak_bearing_load={n: float(p.bearing_load[j]) for j, n in enumerate(names)},
+        peak_bearing_displacement={n: float(p.bearing_displacement[j]) for j, n in enumerate(names)})
