@@ -20,7 +20,31 @@ light); each name's docstring lists its arguments and returns with units and the
 
 from __future__ import annotations
 
+import hashlib
 import importlib
+import os
+from pathlib import Path
+
+
+def _key_numba_cache() -> None:
+    """Give numba's on-disk cache a directory per version of this package's source.
+
+    numba checks a cached function against its own file only: an edit in a function it calls or inlines
+    from another file (the transient kernel's contacts, its laws, its kinematics) would run the old
+    machine code, silently. With the directory keyed by a hash of every module of ``solvers/``, an edit
+    anywhere compiles anew (under ``NUMBA_CACHE_DIR`` if the user set one, else ``solvers/__pycache__``)."""
+    import numba
+
+    here = Path(__file__).resolve().parent
+    h = hashlib.sha256()
+    for path in sorted(here.rglob("*.py")):
+        h.update(str(path.relative_to(here)).encode())
+        h.update(path.read_bytes())
+    root = os.environ.get("NUMBA_CACHE_DIR") or str(here / "__pycache__")
+    numba.config.CACHE_DIR = str(Path(root) / f"numba-{h.hexdigest()[:16]}")
+
+
+_key_numba_cache()
 
 #: public name -> the module that defines it
 _EXPORTS = {

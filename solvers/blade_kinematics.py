@@ -9,15 +9,26 @@ normal n_j = cos(beta) e_t - sin(beta) e_z):
 
     P(s) = c + rho e_r - rho s_r e_z + eta(s) n_j           (``blade_points``, the display)
 
-and the tip's radial reach beyond the undeformed tip radius R, with the blade's second-order radial
-shortening 1/2 int eta'^2 = 1/2 X' G X (G = int Y'Y'^T):
+The tip's radial reach beyond the undeformed tip radius R on the circular case (centred on the fixed
+axis) follows from the tip's exact position, the displaced and tilted disk carrying the deflected,
+staggered blade, P = c + R_tilt(phi) [(R - w) e_r + eta n_j], w = 1/2 X' G X (G = int Y'Y'^T) the blade's
+radial shortening, phi = (-v', u') the disk tilt: to second order in the small quantities, with
+c_r, c_t = c . e_r, c . e_t, s_r, s_t the slopes (u', v')(l) along e_r, e_t, and eta = eta(L),
 
-    d_j = e_r . c - 1/2 X_j' G X_j                           (``tip_reach``; contact when d_j > gap)
+    p_r = R + c_r - w - sin(b) eta s_r - 1/2 R s_r^2,   p_t = c_t + cos(b) eta - sin(b) eta s_t - 1/2 R s_r s_t
+    d_j = |p| - R = c_r - w - sin(b) eta s_r - 1/2 R s_r^2 + (c_t + cos(b) eta)^2 / (2 R)    (``tip_reach``)
+
+(the tilt lowers the rim by R s_r^2 / 2 and tips the blade's normal deflection out by -sin(b) eta s_r; a
+tip displaced tangentially by delta comes delta^2 / 2R closer to the case). The paper's gap keeps only
+d_j = c_r - w (``complete=False``). The stagger's hand: for beta > 0 (Fig. 1) a positive eta moves the
+tip along +e_t and towards -z, the blade's leading edge forward; beta < 0 is the other hand.
 
 The functions are compiled (the transient kernel calls them per blade) and take plain numbers, so
 that Python code (the display, the tests' contact potential) calls the very same ones."""
 
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -29,19 +40,49 @@ def blade_angle(theta, j, count):
     return theta + 2.0 * np.pi * (j + 1) / count
 
 
-@njit(cache=True)
-def tip_reach(er0: float, er1: float, cx: float, cy: float, shortening2: float) -> float:
-    """d_j = e_r . c - 1/2 X'GX [m]: radial reach of the tip beyond R for the disk centre c [m] and the
-    blade's quadratic form ``shortening2`` = X'GX [m] (twice its radial shortening)."""
-    return er0 * cx + er1 * cy - 0.5 * shortening2
+class TipPlace(NamedTuple):
+    """Where one tip is, in its blade's frame e_r, e_t: the disk centre's c_r, c_t [m], the disk slopes'
+    s_r, s_t [rad], the tip deflection eta = eta(L) [m], and X'GX [m] (twice the blade's shortening w)."""
+
+    c_r: float
+    c_t: float
+    s_r: float
+    s_t: float
+    eta: float
+    shortening2: float
+
+
+class TipGradient(NamedTuple):
+    """The reach's derivatives (with d d / d c_r = 1 and d d / d w = -1): along c_t [-], s_r [m], eta [-],
+    and the rotor angle theta [m/rad] (at fixed fixed-frame coordinates)."""
+
+    c_t: float
+    s_r: float
+    eta: float
+    theta: float
 
 
 @njit(cache=True)
-def tip_reach_rate(er0: float, er1: float, cx: float, cy: float, cdx: float, cdy: float, speed: float,
-                   shortening_rate: float) -> float:
-    """d_j' = e_r . c' + Omega e_t . c - X'G X' [m/s], for the disk centre c [m], its velocity c' [m/s],
-    the spin Omega [rad/s] and ``shortening_rate`` = X'G X' [m/s]."""
-    return er0 * cdx + er1 * cdy + speed * (-er1 * cx + er0 * cy) - shortening_rate
+def tip_reach(place, tip_radius, cos_stagger, sin_stagger, complete):
+    """d_j [m], the tip's radial reach beyond the tip radius R [m] (the module docstring): the complete
+    second-order form, or the paper's c_r - w (``complete`` False)."""
+    d = place.c_r - 0.5 * place.shortening2
+    if not complete:
+        return d
+    delta = place.c_t + cos_stagger * place.eta
+    return (d - sin_stagger * place.eta * place.s_r - 0.5 * tip_radius * place.s_r * place.s_r
+            + delta * delta / (2.0 * tip_radius))
+
+
+@njit(cache=True)
+def reach_gradient(place, tip_radius, cos_stagger, sin_stagger, complete):
+    """The derivatives of ``tip_reach`` (``TipGradient``); the paper's form has only d d / d theta = c_t."""
+    if not complete:
+        return TipGradient(0.0, 0.0, 0.0, place.c_t)
+    delta = place.c_t + cos_stagger * place.eta
+    lever = sin_stagger * place.eta + tip_radius * place.s_r
+    return TipGradient(delta / tip_radius, -lever, -sin_stagger * place.s_r + cos_stagger * delta / tip_radius,
+                       place.c_t - lever * place.s_t - delta * place.c_r / tip_radius)
 
 
 @njit(cache=True)

@@ -111,8 +111,12 @@ def thin(case: str, table: str, df: pd.DataFrame) -> pd.DataFrame:
     return df.iloc[:: THIN.get(table, 1)].reset_index(drop=True)
 
 
+#: what c7332dc had and today's defaults replaced (issue 13): the paper's gap for the tip on the case
+THEN = ["rub.tip_position=paper"]
+
+
 def run_case(data: dict, out: Path) -> Path:
-    overrides = [new_override(o) for o in data["overrides"]]
+    overrides = [new_override(o) for o in data["overrides"]] + THEN
     if data["mode"] == "sweep":
         cmd = [sys.executable, "-m", "pipeline", "-m", *overrides, f"hydra.sweep.dir={out}"]
         done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)

@@ -346,17 +346,24 @@ def _lagrangian(br, theta):
 
 def _contact_potential(br, q, theta, clearance: float, stiffness: float, exponent: float = 1.0):
     """Penalty potential V = sum_j k (d_j - clearance)_+^(e+1) / (e+1) of the rigid case, with the tip
-    reach d_j = e_r(theta_j) . c - 1/2 X_j' G X_j, and its explicit theta-derivative."""
-    from solvers.coupling import blade_angles
+    reach d_j of blade_kinematics (checked against the exact tip position in tests/test_tip_contact.py),
+    and its explicit theta-derivative."""
+    from solvers.blade_kinematics import TipPlace, blade_angle, reach_gradient, tip_reach
 
-    c = br.ops.centre @ q[: br.index.shaft]
+    ns = br.index.shaft
+    c, s = br.ops.centre @ q[:ns], br.ops.slope @ q[:ns]
+    forms, tip_radius = br.forms, 1.5
+    cb, sb = np.cos(forms.stagger), np.sin(forms.stagger)
     v = dv = 0.0
-    for j, th in enumerate(blade_angles(br.index.count, theta)):
+    for j in range(br.index.count):
         x = q[br.index.blade(j)]
-        gap = np.cos(th) * c[0] + np.sin(th) * c[1] - 0.5 * x @ br.forms.geometric @ x - clearance
+        th = blade_angle(theta, j, br.index.count)
+        er, et = np.array([np.cos(th), np.sin(th)]), np.array([-np.sin(th), np.cos(th)])
+        place = TipPlace(er @ c, et @ c, er @ s, et @ s, forms.tip @ x, x @ forms.geometric @ x)
+        gap = tip_reach(place, tip_radius, cb, sb, True) - clearance
         if gap > 0:
             v += stiffness * gap ** (exponent + 1) / (exponent + 1)
-            dv += stiffness * gap**exponent * (-np.sin(th) * c[0] + np.cos(th) * c[1])
+            dv += stiffness * gap**exponent * reach_gradient(place, tip_radius, cb, sb, True).theta
     return v, dv
 
 
@@ -423,11 +430,13 @@ def test_energy_balance_of_the_full_model(rotor):
 @pytest.mark.parametrize("k, exponent", [(1e9, 1.0), (2e10, 1.5)])
 def test_energy_balance_with_contact_and_friction(rotor, k, exponent):
     """The same with the rigid case 1 cm from the tips (a linear 1 GN/m or a Hertzian 2e10 N/m^1.5
-    penalty: the tips hit it hard, the contact load enters the blades' geometric stiffness) and
-    Coulomb friction (mu 0.1 static, 0.01 dynamic): the energy function plus the penalty potential
-    changes by the work of the unbalance, damping, friction and drive, within 1 % of the largest
-    change; the friction work on the lateral motion is not zero, and the contact is the conservative
-    -grad V of the penalty potential."""
+    penalty: the tips hit it hard, up to 8-10 MN, the contact load enters the blades' geometric stiffness)
+    and Coulomb friction (mu 0.1 static, 0.01 dynamic), the tips on the complete position (the tilted,
+    displaced disk, the circular case): the energy function plus the penalty potential changes by the
+    work of the unbalance, damping, friction and drive, within 1e-4 of the largest change (measured 8e-6
+    and 7e-6, every step sampled: the trapezoid rule over the kinks of the contact sets the residual);
+    the friction work on the lateral motion is not zero, and the contact is the conservative -grad V of
+    the penalty potential."""
     r, br = _damped_small(rotor, blade_modes=2)
     mr, phi, clearance = 10.0, 0.4, 0.01
     unb = transient.Unbalances(loss_moment=mr, loss_angle=phi)
@@ -436,11 +445,11 @@ def test_energy_balance_with_contact_and_friction(rotor, k, exponent):
     free = _model(br, r, unbalances=unb, friction_static=0.0, friction_dynamic=0.0, **case)
     y0 = np.zeros(2 * tm.size + 2)
     y0[-1] = W0
-    res = _run(tm, y0, 0.08, 5e-6, decimate=2)
+    res = _run(tm, y0, 0.04, 2.5e-6, decimate=1)
     loads = res.tips.force.sum(axis=1)
-    assert res.status == "ok" and loads.max() > 1e5
+    assert res.status == "ok" and loads.max() > 5e6
     change, work, friction = _energy_balance(br, tm, res, mr, phi, free, clearance, k, exponent)
-    np.testing.assert_allclose(change, work, atol=1e-2 * np.abs(change).max())
+    np.testing.assert_allclose(change, work, atol=1e-4 * np.abs(change).max())
     assert np.abs(friction).max() > 1e-3 * np.abs(change).max()
 
 

@@ -14,3 +14,5 @@ penalty_stiffness: 1.0e9      # rigid case: k [N/m^e] of the contact penalty F =
 penalty_exponent: 1.0         # e: 1 linear, 1.5 Hertzian contact (the paper's concluding remark)
 penalty_damping: 0.0          # c [N s/m] of the contact with the rigid case
 wear_bins: 360                # circumferential cells of the lining's wear record
+tip_position: complete        # complete: the tip's second-order position on the tilted, displaced disk against
+                              # the circular case, with the moments of the contact | paper: the paper's gap c.e_r - 1/2 int eta'^2

@@ -92,8 +92,8 @@ def contact_law(case: RubCase, rotor: Rotor) -> ContactLaw:
     def typed(value):
         return value if isinstance(value, int) and not isinstance(value, bool) else float(value)
 
-    values = {name: typed(getattr(case, name)) for name in ContactLaw._fields if name != "chord"}
-    return ContactLaw(**values, chord=float(rotor.blades.chord))
+    values = {name: typed(getattr(case, name)) for name in ContactLaw._fields if name not in ("chord", "complete_tip")}
+    return ContactLaw(**values, chord=float(rotor.blades.chord), complete_tip=case.tip_position == "complete")
 
 
 def rotor_polar_inertia(br: BladedRotor, rotor: Rotor) -> float:
@@ -131,8 +131,9 @@ def unbalance_terms(unb: Unbalances) -> UnbalanceTerms:
 def scratch(shaft_size: int, modes: int, count: int) -> Scratch:
     """Fresh work arrays for a model of these sizes."""
     size = shaft_size + count * modes
-    per_blade = {name: np.zeros(count) for name in ("blade_angle", "cos_angle", "sin_angle", "reach", "reach_rate",
-                                                    "slide", "slope_t", "slope_rate_t")}
+    per_blade = {name: np.zeros(count) for name in Scratch._fields if name not in (
+        "frame_sums", "shaft_rhs", "effective_mass", "factor", "blade_stiffness", "blade_vector", "blade_rhs",
+        "blade_solve", "spare_rate")}
     return Scratch(**per_blade, frame_sums=np.zeros((3, 2, 2)), shaft_rhs=np.zeros(shaft_size),
                    effective_mass=np.zeros((shaft_size, shaft_size)),
                    factor=np.zeros((shaft_size, shaft_size)), blade_stiffness=np.zeros((modes, modes)),

@@ -13,23 +13,29 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from ..blade_kinematics import blade_angle, lining_cell, tip_reach, tip_reach_rate, tip_sliding_velocity
+from ..blade_kinematics import TipPlace, blade_angle, lining_cell, reach_gradient, tip_reach, tip_sliding_velocity
 from ..contact import filler_force, friction_coefficient, lining_stiffness_per_tip, penalty_force, plough_torque
 
 
 class DiskMotion(NamedTuple):
-    """Disk centre c = (x, y) [m] and its velocity (vx, vy) [m/s]."""
+    """Disk centre c = (x, y) [m] and its velocity (vx, vy) [m/s]; its slopes (u', v')(l) = (sx, sy) [rad]
+    and their rates (svx, svy) [rad/s]."""
 
     x: float
     y: float
     vx: float
     vy: float
+    sx: float
+    sy: float
+    svx: float
+    svy: float
 
 
 @njit(cache=True, inline='always')
-def disk_motion(y, centre, n):
-    """The disk centre and its velocity from the shaft coordinates f = y[:n_s] and f' = y[n:n + n_s]."""
-    cx = cy = cdx = cdy = 0.0
+def disk_motion(y, centre, slope, n):
+    """The disk's centre and slopes and their rates from the shaft coordinates f = y[:n_s] and
+    f' = y[n:n + n_s]."""
+    cx = cy = cdx = cdy = sx = sy = sdx = sdy = 0.0
     for k in range(centre.shape[1]):
         qk = y[k]
         qdk = y[n + k]
@@ -37,7 +43,11 @@ def disk_motion(y, centre, n):
         cy += centre[1, k] * qk
         cdx += centre[0, k] * qdk
         cdy += centre[1, k] * qdk
-    return DiskMotion(cx, cy, cdx, cdy)
+        sx += slope[0, k] * qk
+        sy += slope[1, k] * qk
+        sdx += slope[0, k] * qdk
+        sdy += slope[1, k] * qdk
+    return DiskMotion(cx, cy, cdx, cdy, sx, sy, sdx, sdy)
 
 
 @njit(cache=True, inline='always')
@@ -55,12 +65,14 @@ def blade_frames(theta, scratch):
 @njit(cache=True, inline='always')
 def tip_kinematics(y, n, kernel, present, deflection):
     """Every tip's deflection eta_j(L) [m] (into ``deflection``) and, for the present blades, its radial
-    reach d_j [m], reach rate [m/s] and sliding velocity on the case [m/s] (into the scratch)."""
-    sc, blades, s = kernel.shaft.centre, kernel.blades, kernel.scratch
-    geo, ytip, nb, cb, R = blades.geometric, blades.tip, blades.modes, blades.cos_stagger, blades.tip_radius
+    reach d_j [m] (``blade_kinematics.tip_reach``), reach rate [m/s], sliding velocity on the case [m/s],
+    the reach's gradient and the place's tangential offset and slope (into the scratch)."""
+    sc, sp, blades, s = kernel.shaft.centre, kernel.shaft.slope, kernel.blades, kernel.scratch
+    geo, ytip, nb, cb, sb = blades.geometric, blades.tip, blades.modes, blades.cos_stagger, blades.sin_stagger
+    R, complete = blades.tip_radius, kernel.contact.complete_tip
     cos_j, sin_j, reach, rate, slide = s.cos_angle, s.sin_angle, s.reach, s.reach_rate, s.slide
     w = y[2 * n + 1]
-    disk = disk_motion(y, sc, n)
+    disk = disk_motion(y, sc, sp, n)
     for j in range(blades.count):
         base = sc.shape[1] + j * nb
         tip = 0.0
@@ -77,15 +89,24 @@ def tip_kinematics(y, n, kernel, present, deflection):
             xgx += y[base + a] * ga
             gxd += ga * y[n + base + a]
             tipd += ytip[a] * y[n + base + a]
-        reach[j] = tip_reach(cos_j[j], sin_j[j], disk.x, disk.y, xgx)
-        rate[j] = tip_reach_rate(cos_j[j], sin_j[j], disk.x, disk.y, disk.vx, disk.vy, w, gxd)
-        slide[j] = tip_sliding_velocity(cos_j[j], sin_j[j], disk.vx, disk.vy, w, R, cb, tipd)
+        er0, er1 = cos_j[j], sin_j[j]
+        place = TipPlace(er0 * disk.x + er1 * disk.y, -er1 * disk.x + er0 * disk.y, er0 * disk.sx + er1 * disk.sy,
+                         -er1 * disk.sx + er0 * disk.sy, tip, xgx)
+        g = reach_gradient(place, R, cb, sb, complete)
+        reach[j] = tip_reach(place, R, cb, sb, complete)
+        rate[j] = (er0 * disk.vx + er1 * disk.vy + g.c_t * (-er1 * disk.vx + er0 * disk.vy)
+                   + g.s_r * (er0 * disk.svx + er1 * disk.svy) + g.eta * tipd + w * g.theta - gxd)
+        slide[j] = tip_sliding_velocity(er0, er1, disk.vx, disk.vy, w, R, cb, tipd)
+        s.grad_ct[j], s.grad_sr[j], s.grad_eta[j], s.grad_theta[j] = g.c_t, g.s_r, g.eta, g.theta
+        s.offset_t[j], s.slope_s_t[j], s.slope_s_r[j] = place.c_t + cb * tip, place.s_t, place.s_r
 
 
 @njit(cache=True, inline='always')
 def tip_forces(speed, kernel, state):
     """Every tip's contact force (case and lining), lining part, cutting flag, friction and ploughing
-    torques (``state.tips``) from its kinematics in the scratch; returns the total rub torque [N m]."""
+    torques (``state.tips``) from its kinematics in the scratch, and the loads they put on the disk
+    and the blade (``tip_loads``); returns the total rub torque against the spin [N m]: friction,
+    ploughing and the normal force's moment about the spin axis (the complete tip position only)."""
     law, blades, s, tips = kernel.contact, kernel.blades, kernel.scratch, state.tips
     R, stagger = blades.tip_radius, np.arccos(blades.cos_stagger)
     force, filler, cutting = tips.force, tips.filler, tips.cutting
@@ -95,6 +116,7 @@ def tip_forces(speed, kernel, state):
     torque = 0.0
     for j in range(blades.count):
         force[j] = filler[j] = cutting[j] = friction[j] = plough[j] = 0.0
+        s.load_cr[j] = s.load_ct[j] = s.load_sr[j] = s.load_st[j] = s.load_eta[j] = 0.0
         if not present[j]:
             continue
         f_case = penalty_force(reach[j] - law.clearance, rate[j], law.penalty_stiffness, law.penalty_damping,
@@ -109,8 +131,33 @@ def tip_forces(speed, kernel, state):
         friction[j] = mu * force[j] * R
         if cuts:
             plough[j] = plough_torque(f_fill, speed, R, stagger, law.filler_density, law.shear_strength)
-        torque += friction[j] + plough[j]
+        torque += friction[j] + plough[j] + tip_loads(j, kernel, force[j], friction[j] / R, tips.deflection[j])
     return torque
+
+
+@njit(cache=True, inline='always')
+def tip_loads(j, kernel, force, mu_force, eta):
+    """The generalized forces of tip j's normal force F = ``force`` [N] (along the case's normal) and
+    friction mu F = ``mu_force`` [N] (along the case, against the sliding), with the tip deflection
+    ``eta`` [m], as coefficients of the
+    disk centre's e_r, e_t, the slopes' e_r, e_t and the blade's Y(L) (into the scratch); returns the
+    normal force's moment against the spin, F d d / d theta [N m] (0 in the paper's form). The normal
+    force's are -F grad d; the friction's -mu F (dP/dq . e_tau), e_tau the case's tangent, to first
+    order in the displacements."""
+    s, blades = kernel.scratch, kernel.blades
+    if not kernel.contact.complete_tip:
+        s.load_cr[j] = -force
+        s.load_ct[j] = -mu_force
+        s.load_eta[j] = -(mu_force * blades.cos_stagger)
+        return 0.0
+    R, cb, sb = blades.tip_radius, blades.cos_stagger, blades.sin_stagger
+    delta, s_t, s_r = s.offset_t[j], s.slope_s_t[j], s.slope_s_r[j]
+    s.load_cr[j] = -force + mu_force * delta / R
+    s.load_ct[j] = -force * s.grad_ct[j] - mu_force
+    s.load_sr[j] = -force * s.grad_sr[j] + 0.5 * mu_force * R * s_t
+    s.load_st[j] = mu_force * (sb * eta + 0.5 * R * s_r)
+    s.load_eta[j] = -force * s.grad_eta[j] - mu_force * (cb - sb * s_t)
+    return force * s.grad_theta[j]
 
 
 @njit(cache=True, inline='always')

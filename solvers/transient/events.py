@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ..blade_kinematics import blade_angle, lining_cell, tip_reach
+from ..blade_kinematics import lining_cell
 
 CONTACT_START, CONTACT_END, BEARING_FAILURE, DIVERGED = 1, 2, 3, 4
 EVENT_KINDS = {CONTACT_START: "contact_start", CONTACT_END: "contact_end", BEARING_FAILURE: "bearing_failure",
@@ -48,22 +48,18 @@ def leave_cell(state, j):
 
 
 @njit(cache=True)
-def update_wear(y, kernel, state):
+def update_wear(kernel, state):
     """Wear of a cut lining: tip j cutting in cell ``cut_cell[j]`` keeps its deepest incursion there in
     ``cut_depth[j]`` and leaves it in ``wear`` when it moves on (or stops cutting), so that a tip cuts
-    against the groove of the blades before it, not against its own last step."""
+    against the groove of the blades before it, not against its own last step. The reaches and angles
+    are those of the evaluation at the accepted state (in the scratch)."""
     blades, law = kernel.blades, kernel.contact
-    sc, geo = kernel.shaft.centre, blades.geometric
     cutting, cut_cell, cut_depth = state.tips.cutting, state.cut_cell, state.cut_depth
-    ns = sc.shape[1]
-    n = ns + blades.count * blades.modes
+    reach, angle = kernel.scratch.reach, kernel.scratch.blade_angle
     for j in range(blades.count):
         if cutting[j] > 0.0:
-            th = blade_angle(y[2 * n], j, blades.count)
-            cell = lining_cell(th, law.wear_bins)
-            x = y[ns + j * blades.modes: ns + (j + 1) * blades.modes]
-            c = sc @ y[:ns]
-            inc = tip_reach(np.cos(th), np.sin(th), c[0], c[1], x @ (geo @ x)) - law.filler_gap
+            cell = lining_cell(angle[j], law.wear_bins)
+            inc = reach[j] - law.filler_gap
             if cell != cut_cell[j]:
                 leave_cell(state, j)
                 cut_cell[j] = cell

@@ -19,6 +19,8 @@ from dataclasses import dataclass
 from ..params import Rotor
 from ..rules import DEG, RPM, Choice, Flag, ListOf, Number, Text, check, param
 
+#: the tip's reach on the case: the complete second-order position, or the paper's gap (blade_kinematics)
+TIP_POSITIONS = ("complete", "paper")
 #: spin-speed laws (SpeedProfile.kind), in the kernel's numbering
 SPEED_PROFILES = ("constant", "constant_deceleration", "exponential", "table", "torque_balance")
 
@@ -35,7 +37,11 @@ class RubCase:
     Eq. 20); the tip skates on it while 2 K_rub / N < 2 tau c and cuts it (force 2 tau c delta, wear,
     ploughing torque Eq. 23) otherwise, c the blade chord (``params.Blades.chord``); Coulomb friction
     mu(v) from mu_static to mu_dynamic over the Stribeck velocity, regularised by tanh(v / v_eps);
-    the lining's wear kept in ``wear_bins`` circumferential cells."""
+    the lining's wear kept in ``wear_bins`` circumferential cells. ``tip_position`` is the tip's reach
+    on the case and the loads that follow from it: 'complete', the second-order position of the tip of
+    the deflected blade on the displaced, tilted disk against the circular case, with the normal force's
+    and the friction's moments on the disk and on the spin, or 'paper', the paper's gap c . e_r -
+    1/2 int eta'^2 with the forces at the disk centre (``blade_kinematics``)."""
 
     clearance: float = param(0.05, Number("m", ge=0), config=False)
     name: str = param("air_gap", Text())
@@ -51,6 +57,7 @@ class RubCase:
     penalty_exponent: float = param(1.0, Number("-", ge=1, le=2))
     penalty_damping: float = param(0.0, Number("N s/m", ge=0))
     wear_bins: int = param(360, Number("-", ge=1, le=100000, integer=True))
+    tip_position: str = param("complete", Choice(TIP_POSITIONS))
 
     def __post_init__(self) -> None:
         check(self)

@@ -108,37 +108,38 @@ def tangential_slopes(y, n, kernel, present):
 def blade_right_hand_sides(y, n, wdot, kernel, state):
     """rb_j [N] of every present blade (scratch.blade_rhs), its equation without the disk
     accelerations: -(K(Omega) - F_j G) X - C_b X' - 2 Omega s_b yr p_t' - dOmega s_b yr p_t
-    - dOmega c_b yr - mu F_j c_b Y(L)."""
+    - dOmega c_b yr + Q_eta Y(L), Q_eta the tip's load (``contacts.tip_loads``; -mu F_j c_b in the paper's
+    form)."""
     blades, s, tips = kernel.blades, kernel.scratch, state.tips
     nb, ns, w = blades.modes, kernel.shaft.centre.shape[1], y[2 * n + 1]
-    cb, sb, R = blades.cos_stagger, blades.sin_stagger, blades.tip_radius
+    cb, sb = blades.cos_stagger, blades.sin_stagger
     kw, geo, cbl, ytip, yr = s.blade_stiffness, blades.geometric, blades.damping, blades.tip, blades.radius_moment
-    rb, pt, pdt, present = s.blade_rhs, s.slope_t, s.slope_rate_t, state.present
+    rb, pt, pdt, present, tip_load = s.blade_rhs, s.slope_t, s.slope_rate_t, state.present, s.load_eta
     blade_stiffness(w, blades, kw)
     for j in range(blades.count):
         if not present[j]:
             continue
         base = ns + j * nb
         force = tips.force[j]
-        mu_f = tips.friction_torque[j] / R
         for a in range(nb):
             acc = 0.0
             for b in range(nb):
                 acc += (kw[a, b] - force * geo[a, b]) * y[base + b] + cbl[a, b] * y[n + base + b]
             rb[j, a] = (-acc - 2.0 * w * sb * pdt[j] * yr[a] - wdot * sb * pt[j] * yr[a] - wdot * cb * yr[a]
-                        - mu_f * cb * ytip[a])
+                        + tip_load[j] * ytip[a])
 
 
 @njit(cache=True, inline='always')
 def disk_loads(t, y, n, wdot, kernel, state):
     """The blades' and the unbalances' loads on the disk, (centre x, centre y, slope x, slope y) [N, N m],
-    each blade's as coefficients of e_r, e_t with the Schur correction by its own right-hand side
+    each blade's as coefficients of e_r, e_t (its inertia and the tip's contact loads of
+    ``contacts.tip_loads``) with the Schur correction by its own right-hand side
     (-c_b t_c (y1 M_b^-1 rb) - s_b r_p (yr M_b^-1 rb)); the sums of the blades' frames into
     scratch.frame_sums. Returns the loads and the present blades' total mass [kg]."""
-    blades, s, unb, tips = kernel.blades, kernel.scratch, kernel.unbalance, state.tips
+    blades, s, unb = kernel.blades, kernel.scratch, kernel.unbalance
     nb, ns, theta, w = blades.modes, kernel.shaft.centre.shape[1], y[2 * n], y[2 * n + 1]
     cb, sb, j1, j2 = blades.cos_stagger, blades.sin_stagger, blades.radius_first, blades.radius_second
-    y1, yr, minv, R = blades.first_moment, blades.radius_moment, blades.mass_inv, blades.tip_radius
+    y1, yr, minv = blades.first_moment, blades.radius_moment, blades.mass_inv
     rb, solve, frames, pt, pdt = s.blade_rhs, s.blade_solve, s.frame_sums, s.slope_t, s.slope_rate_t
     acx, acy = unbalance_force(t, theta, w, wdot, unb)
     apx, apy = unb.axial_offset * acx, unb.axial_offset * acy
@@ -156,11 +157,10 @@ def disk_loads(t, y, n, wdot, kernel, state):
             y1x += y1[a] * y[base + a]
             yrx += yr[a] * y[base + a]
             y1xd += y1[a] * y[n + base + a]
-        force = tips.force[j]
-        mu_f = tips.friction_torque[j] / R
-        rc = 2.0 * w * cb * y1xd + wdot * cb * y1x + w * w * j1 - force
-        tc = w * w * cb * y1x - wdot * j1 - mu_f
-        rp = -2.0 * w * j2 * pdt[j] - w * w * sb * yrx - wdot * j2 * pt[j]
+        rc = 2.0 * w * cb * y1xd + wdot * cb * y1x + w * w * j1 + s.load_cr[j]
+        tc = w * w * cb * y1x - wdot * j1 + s.load_ct[j]
+        rp = -2.0 * w * j2 * pdt[j] - w * w * sb * yrx - wdot * j2 * pt[j] + s.load_sr[j]
+        tp = s.load_st[j]
         my1 = myr = 0.0
         for a in range(nb):
             acc = 0.0
@@ -173,8 +173,8 @@ def disk_loads(t, y, n, wdot, kernel, state):
         rp -= sb * myr
         acx += rc * er[0] + tc * et[0]
         acy += rc * er[1] + tc * et[1]
-        apx += rp * er[0]
-        apy += rp * er[1]
+        apx += rp * er[0] + tp * et[0]
+        apy += rp * er[1] + tp * et[1]
         for a in range(2):
             for b in range(2):
                 frames[0, a, b] += er[a] * er[b]

@@ -46,7 +46,7 @@ def integrate(y, start, nsteps, tableau, kernel, state, rec, guards):
         t += h
         rhs(t, y, tmp, kernel, state)  # the tips' diagnostics at the accepted state
         count = contact_events(t, state, rec.events, count)
-        update_wear(y, kernel, state)
+        update_wear(kernel, state)
         done = start.steps + step + 1
         gone, radius = diverged(y, kernel, guards)
         record = done % guards.decimate == 0 or done == guards.steps or gone

@@ -73,8 +73,10 @@ class BladeArrays(NamedTuple):
 
 
 #: the rub case as the kernel reads it: every number of ``RubCase`` under its own name (a field added to the
-#: rub case reaches the kernel as it is), and the blade chord c [m] of the cutting and ploughing laws
-ContactLaw = namedtuple("ContactLaw", [f.name for f in fields(RubCase) if f.name != "name"] + ["chord"])
+#: rub case reaches the kernel as it is), the blade chord c [m] of the cutting and ploughing laws, and
+#: complete_tip (``RubCase.tip_position`` == 'complete')
+ContactLaw = namedtuple("ContactLaw", [f.name for f in fields(RubCase) if not isinstance(f.default, str)]
+                        + ["chord", "complete_tip"])
 
 
 class SpeedLaw(NamedTuple):
@@ -110,8 +112,12 @@ class UnbalanceTerms(NamedTuple):
 
 class Scratch(NamedTuple):
     """Work arrays of one right-hand-side evaluation. Per blade (N,): blade_angle theta_j [rad] and its
-    cos_angle, sin_angle; the tip's reach [m], reach_rate and slide (sliding velocity) [m/s]; slope_t
-    p_t = e_t . phi [rad] and slope_rate_t [rad/s]. frame_sums (3, 2, 2): sums of e_r e_r^T, e_t e_t^T,
+    cos_angle, sin_angle; the tip's reach [m], reach_rate and slide (sliding velocity) [m/s]; the reach's
+    gradient (``blade_kinematics.TipGradient``: grad_ct, grad_sr, grad_eta, grad_theta), the tip's
+    tangential offset c_t + cos(b) eta [m] and the disk slopes s_t, s_r [rad] along the blade; the tip's
+    loads on the disk centre along e_r, e_t [N], on the slopes along e_r, e_t [N m] and on the blade's
+    Y(L) [N] (``contacts.tip_loads``); slope_t p_t = e_t . phi [rad] and slope_rate_t [rad/s] (the
+    blade coupling's). frame_sums (3, 2, 2): sums of e_r e_r^T, e_t e_t^T,
     e_t e_r^T over the present blades. shaft_rhs (n_s), effective_mass and its factor (n_s, n_s),
     blade_stiffness (n, n) at the current speed, blade_vector (n), blade_rhs (N, n), blade_solve (n),
     spare_rate (2 n_total + 2) for the spin-reaction solve."""
@@ -122,6 +128,18 @@ class Scratch(NamedTuple):
     reach: np.ndarray
     reach_rate: np.ndarray
     slide: np.ndarray
+    grad_ct: np.ndarray
+    grad_sr: np.ndarray
+    grad_eta: np.ndarray
+    grad_theta: np.ndarray
+    offset_t: np.ndarray
+    slope_s_t: np.ndarray
+    slope_s_r: np.ndarray
+    load_cr: np.ndarray
+    load_ct: np.ndarray
+    load_sr: np.ndarray
+    load_st: np.ndarray
+    load_eta: np.ndarray
     slope_t: np.ndarray
     slope_rate_t: np.ndarray
     frame_sums: np.ndarray
