@@ -559,12 +559,13 @@ def test_hard_rub_at_5_cm_buckles_blades_and_the_disk_passes_the_clearance():
     assert 0.02 < s["first_contact_duration"] < 0.2
 
 
-def test_filler_lowers_the_movement():
-    """Fig. 9: a stiffer filler lining (K_rub = 0, 5, 10, 20 MN/m) lowers the peak disk movement
-    (at 5 cm from the tips to the rigid case; at the paper's 7 cm the effect is within 0.5 cm and not
-    monotone, docs/paper-notes.md)."""
-    peaks = [_summary(["clearance=5", "transient.duration=0.3", f"rub={r}"])["peak_disk_radial"]
-             for r in ("air_gap", "filler_5", "filler_10", "filler_20")]
+def test_filler_lowers_the_movement_with_the_papers_gap():
+    """Fig. 9: a stiffer filler lining (K_rub = 0, 5, 10, 20 MN/m) lowers the peak disk movement, at 5 cm
+    from the tips to the rigid case with the paper's tip gap (rub.tip_position=paper: 9.21, 9.07, 8.78,
+    8.39 cm). With the complete tip position the linings move the peak by less than 2 % and not
+    monotonically (6.65, 6.62, 6.54, 6.58 cm; docs/paper-notes.md, "The tip on the case")."""
+    peaks = [_summary(["clearance=5", "transient.duration=0.3", f"rub={r}", "rub.tip_position=paper"])
+             ["peak_disk_radial"] for r in ("air_gap", "filler_5", "filler_10", "filler_20")]
     assert np.all(np.diff(peaks) < 0), peaks
 
 
@@ -620,7 +621,8 @@ def test_hard_rub_movement_converges_with_the_mode_counts():
     """Physics first: in the converged discretisation (+experiment=converged: Legendre shaft basis,
     bearings refitted) the 5 cm peak disk movement changes by less than 1 % from m = 6 to 8 shaft
     functions and from n = 6 to 8 blade functions (benchmarks/mode_study.py has the full study; the
-    peak contact load is not converged in n, docs/paper-notes.md)."""
+    peak contact load is not converged in n, docs/paper-notes.md). With the complete tip position the
+    movement is 6.8 cm (with the paper's gap 12 cm)."""
     def peak(*overrides):
         return _summary(["+experiment=converged", "clearance=5", "transient.duration=0.2", *overrides])
 
@@ -628,7 +630,7 @@ def test_hard_rub_movement_converges_with_the_mode_counts():
     blade = [peak("model.shaft_modes=8", f"model.blade_modes={n}")["peak_disk_radial"] for n in (6, 8)]
     assert shaft[1] == pytest.approx(shaft[0], rel=1e-2)
     assert blade[1] == pytest.approx(blade[0], rel=1e-2)
-    assert 0.10 < shaft[0] < 0.13
+    assert 0.06 < shaft[0] < 0.08
 
 
 def test_explicit_unbalance_is_the_missing_blades_inertia(rotor):
