@@ -253,6 +253,9 @@ def check_relations(cfg: DictConfig, stages: list[str], bearings: dict[str, Any]
     count = cfg.rotor.blades.count
     _check(not (cfg.model.blade_angles == "coleman" and cfg.model.blades == "flexible" and count < 3),
            f"model.blade_angles = 'coleman': needs rotor.blades.count >= 3, got {count!r}")
+    _check(not ("transient" in stages and cfg.model.blades == "rigid"),
+           "model.blades = 'rigid': the transient needs the flexible blades (the tips' contact, buckling and "
+           "friction act through them); use model.blades=rigid with stage=modal or stage=stability")
     _check(not ("transient" in stages and count < 3),
            f"rotor.blades.count = {count!r}: the transient needs >= 3 blades (its steady initial state is solved in "
            "multi-blade coordinates)")

@@ -63,6 +63,7 @@ BAD = [
     ("rotor.speed_rpm=1e308", "rotor.speed_rpm", "<= 1e+06"),
     ("transient.loss_time=-1", "transient.loss_time", ">= 0"),
     ("transient.decimate=1000000", "transient.decimate", "<= the run's 60000 steps"),
+    ("model.blades=rigid", "model.blades", "the transient needs the flexible blades"),
     ("+integrator.stepp=1e-5", "integrator.stepp", "did you mean integrator.step?"),
     ("+transient.step=1e-5", "transient.step", "renamed integrator.step"),
     ("+rub.full_circumference=true", "rub.full_circumference", "removed"),
