@@ -17,6 +17,8 @@ debug:
   fault: none         # fault injection for the fault-tolerance tests: none | sigterm | sigkill | raise
   fault_at: 0.5       # ... at this fraction of the transient's duration
   fault_job: null     # ... only in the sweep job with this number (null: every job)
+  skip_step_check: false  # run a fixed integrator.step beyond the stability limit (to see it blow up: the job
+                          # fails as numerically unstable)
 
 model:
   shaft_modes: 6              # m: flexible shaft functions W_1..W_m (Eqs. 26-27), >= 1

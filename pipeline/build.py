@@ -212,3 +212,38 @@ def rotor_from(cfg: DictConfig) -> Rotor:
 
 def discretisation_from(cfg: DictConfig) -> Discretisation:
     return from_mapping(Discretisation, section(cfg, "model"), "model.")
+
+
+@dataclass(frozen=True)
+class TransientSetup:
+    """The transient of a validated config, built and ready to run: the rotor, its discretisation, the
+    bladed rotor, the rub case, the blade loss, the run options, the integrator and the kernel's model."""
+
+    rotor: Rotor
+    disc: Discretisation
+    bladed: BladedRotor
+    case: transient.RubCase
+    loss: transient.BladeLoss
+    options: transient.RunOptions
+    integrator: Integrator
+    model: transient.TransientModel
+
+    def step(self, check: bool = True) -> transient.StepChoice:
+        """The run's step (``solvers.transient.stepping``): 'auto' chosen, a fixed one checked."""
+        return transient.step_of(self.model, self.integrator, self.options.duration, self.rotor.speed, check)
+
+    def initial_state(self) -> np.ndarray:
+        """The steady unbalance response at the operating speed, before the blade is lost."""
+        ub = self.rotor.unbalance
+        return transient.steady_unbalance_state(self.bladed, self.rotor.speed, self.loss.residual_unbalance,
+                                                ub.phase, ub.axial_offset)
+
+
+def transient_setup_from(cfg: DictConfig) -> TransientSetup:
+    """The transient of a config (its sections checked as they are built)."""
+    rotor, disc = rotor_from(cfg), discretisation_from(cfg)
+    br = bladed_rotor(rotor, disc)
+    case, loss = rub_case_from(cfg), blade_loss_from(cfg)
+    model = transient.build(br, rotor, case, speed_profile_from(cfg), transient.unbalances_of(loss, rotor))
+    return TransientSetup(rotor=rotor, disc=disc, bladed=br, case=case, loss=loss, options=run_options_from(cfg),
+                          integrator=integrator_from(cfg), model=model)

@@ -23,7 +23,7 @@ from solvers import transient
 from solvers.rk import Integrator
 from solvers.rules import Choice, Flag, InputError, ListOf, Number, from_mapping
 
-from .build import BEARING_RULES, ROTOR_RULES, Discretisation, bearing_entries, section
+from .build import BEARING_RULES, ROTOR_RULES, Discretisation, bearing_entries, section, transient_setup_from
 from .settings import DebugSettings, ModalSettings, ParametricSettings, StabilitySettings, TransientDisplay
 
 STAGES = ("modal", "stability", "transient", "stiffness")
@@ -243,13 +243,6 @@ def check_relations(cfg: DictConfig, stages: list[str], bearings: dict[str, Any]
     """The rules that relate sections."""
     Choice(tuple(bearings)).check("modal.unbalance_station", _get(cfg, "modal.unbalance_station"))
     ListOf(Choice(tuple(bearings)), min_len=0).check("modal.fit_free", _get(cfg, "modal.fit_free"))
-    _check(cfg.transient.duration / cfg.integrator.step <= 5e7,
-           f"integrator.step = {cfg.integrator.step!r}: transient.duration / integrator.step must be <= 5e7 steps")
-    steps = round(cfg.transient.duration / cfg.integrator.step)
-    _check(steps >= 1, f"transient.duration = {cfg.transient.duration!r}: shorter than half a step (integrator.step = "
-           f"{cfg.integrator.step!r} s): a run of no step")
-    _check(cfg.transient.decimate <= steps, f"transient.decimate = {cfg.transient.decimate!r}: must be <= the run's "
-           f"{steps} steps (transient.duration / integrator.step)")
     count = cfg.rotor.blades.count
     _check(not (cfg.model.blade_angles == "coleman" and cfg.model.blades == "flexible" and count < 3),
            f"model.blade_angles = 'coleman': needs rotor.blades.count >= 3, got {count!r}")
@@ -263,6 +256,23 @@ def check_relations(cfg: DictConfig, stages: list[str], bearings: dict[str, Any]
            f"stability.blade_angles = 'coleman': needs rotor.blades.count >= 3, got {count!r}")
 
 
+def check_step(cfg: DictConfig, stages: list[str]) -> None:
+    """The transient's step (``solvers.transient.stepping``): a fixed integrator.step beyond the method's
+    stability limit for the model is refused (unless debug.skip_step_check), and with the step fixed or
+    chosen, the run has 1 to 5e7 steps and no more decimation than steps."""
+    if "transient" not in stages:
+        return
+    choice = transient_setup_from(cfg).step(check=not cfg.debug.skip_step_check)
+    h, duration = choice.step, cfg.transient.duration
+    what = "integrator.step" if not choice.automatic else f"the step chosen for the model ({h:.3g} s)"
+    _check(duration / h <= 5e7, f"transient.duration = {duration!r}: more than 5e7 steps of {what}")
+    steps = round(duration / h)
+    _check(steps >= 1, f"transient.duration = {duration!r}: shorter than half a step ({what} = {h!r} s): a run of "
+           "no step")
+    _check(cfg.transient.decimate <= steps, f"transient.decimate = {cfg.transient.decimate!r}: must be <= the run's "
+           f"{steps} steps (transient.duration / {what})")
+
+
 def validate(cfg: DictConfig) -> None:
     """Raise ConfigError on the first broken rule (checked in a fixed order), on a key that no part of
     tiprub reads, or on a key of an earlier version."""
@@ -274,3 +284,4 @@ def validate(cfg: DictConfig) -> None:
     bearings = check_rotor(cfg)
     check_sections(cfg)
     check_relations(cfg, stages, bearings)
+    check_step(cfg, stages)

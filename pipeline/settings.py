@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from solvers.params import BLADE_ANGLE_TREATMENTS
-from solvers.rules import Choice, ListOf, Maybe, Number, Text, check, param
+from solvers.rules import Choice, Flag, ListOf, Maybe, Number, Text, check, param
 from solvers.stability import PARAMETERS as STABILITY_PARAMETERS
 
 PARAMETRIC_KINDS = ("axial_load", "torque", "case_load")
@@ -129,11 +129,13 @@ class TransientDisplay:
 @dataclass(frozen=True)
 class DebugSettings:
     """Fault injection for the fault-tolerance tests: ``fault`` at ``fault_at`` of the transient's
-    duration, in the sweep job ``fault_job`` only (None: every job)."""
+    duration, in the sweep job ``fault_job`` only (None: every job); ``skip_step_check``: run a fixed
+    integrator.step beyond the method's stability limit (the run then fails as numerically unstable)."""
 
     fault: str = param(rule=Choice(FAULTS))
     fault_at: float = param(rule=Number("-", ge=0, le=1))
     fault_job: int | None = param(rule=Maybe(Number("-", ge=0, integer=True)))
+    skip_step_check: bool = param(False, Flag())
 
     def __post_init__(self) -> None:
         check(self)

@@ -10,7 +10,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .rules import Choice, Number, check, param
+from .rules import Choice, Either, Number, check, param
 
 
 @dataclass(frozen=True)
@@ -32,6 +32,44 @@ class Tableau:
         """The tableau as the compiled integrator takes it."""
         return TableauArrays(a=np.ascontiguousarray(self.a, dtype=float), b=np.ascontiguousarray(self.b, dtype=float),
                              c=np.ascontiguousarray(self.c, dtype=float))
+
+    def amplification(self, z: np.ndarray) -> np.ndarray:
+        """The stability function R(z) = 1 + z b^T (I - z A)^-1 1 of y' = lambda y, z = h lambda: the factor
+        a step multiplies the solution by (|R| <= 1: the step is stable). For an explicit method (A strictly
+        lower triangular, so nilpotent) the polynomial 1 + sum_k b^T A^(k-1) 1 z^k, k = 1..s."""
+        if np.any(np.triu(self.a) != 0):
+            raise ValueError("amplification: an implicit tableau (A not strictly lower triangular)")
+        ak = np.ones(self.stages)
+        coefficients = [1.0]
+        for _ in range(self.stages):
+            coefficients.append(float(self.b @ ak))
+            ak = self.a @ ak
+        return np.polynomial.polynomial.polyval(np.asarray(z, dtype=complex), coefficients)
+
+    def stable_step(self, eigenvalues: np.ndarray, duration: float, growth: float = 1e-3) -> float:
+        """The largest step [s] for which no mode of ``eigenvalues`` [1/s] (a linear system's) grows by more
+        than ``growth`` over ``duration`` [s] beyond its exact growth: |R(h lambda)| / max(1, |e^(h lambda)|)
+        - 1 <= growth h / duration for all of them (bisection; a mode that grows in fact, Re lambda > 0,
+        may grow as fast in the integration, a decaying one may not grow).
+
+        A method whose R exceeds 1 near the imaginary axis (Butcher's RK6: |R(0.5 i)| = 1 + 2.4e-6) feeds
+        undamped modes a little at every step; the bound keeps that below ``growth`` over the run."""
+        lam = np.asarray(eigenvalues, dtype=complex)
+        lam = lam[np.abs(lam) > 0]
+        if not lam.size:
+            return np.inf
+
+        def stable(h: float) -> bool:
+            exact = np.maximum(1.0, np.exp(h * lam.real))
+            return bool((np.abs(self.amplification(h * lam)) / exact).max() - 1.0 <= growth * h / duration)
+
+        lo, hi = 0.0, 4.0 / np.abs(lam).max()
+        while stable(hi):
+            lo, hi = hi, 2.0 * hi
+        for _ in range(40):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if stable(mid) else (lo, mid)
+        return lo
 
 
 class TableauArrays(NamedTuple):
@@ -63,10 +101,15 @@ TABLEAUX = {"rk4": RK4, "rk6": RK6}
 @dataclass(frozen=True)
 class Integrator:
     """The integrator of a run (conf/integrator/*.yaml): ``method`` (a name of ``TABLEAUX``) with a fixed
-    ``step`` [s] (step-size study: benchmarks/step_study.py)."""
+    ``step`` [s], or 'auto': chosen for the model by ``solvers.transient.stepping`` (within the method's
+    stability limit, resolving the contact; step-size study: benchmarks/step_study.py)."""
 
     method: str = param("rk4", Choice(tuple(TABLEAUX)))
-    step: float = param(2.0e-5, Number("s", gt=0, le=1e-3))
+    step: float | str = param("auto", Either((Choice(("auto",)), Number("s", gt=0, le=1e-3))))
+
+    @property
+    def automatic(self) -> bool:
+        return self.step == "auto"
 
     def __post_init__(self) -> None:
         check(self)

@@ -123,6 +123,26 @@ class Maybe:
 
 
 @dataclass(frozen=True)
+class Either:
+    """A value that one of ``rules`` accepts (e.g. 'auto' or a number)."""
+
+    rules: tuple
+
+    def check(self, key: str, value: Any) -> None:
+        errors = []
+        for rule in self.rules:
+            try:
+                rule.check(key, value)
+                return
+            except InputError as err:
+                errors.append(str(err).split(": ", 1)[-1])
+        raise InputError(f"{key} = {value!r}: " + "; or ".join(errors), [key])
+
+    def describe(self) -> str:
+        return " or ".join(r.describe() for r in self.rules)
+
+
+@dataclass(frozen=True)
 class ListOf:
     """A list of at least ``min_len`` items, each checked by ``item``."""
 
@@ -139,7 +159,7 @@ class ListOf:
         return f"list of {self.item.describe()}"
 
 
-Rule = Number | Choice | Flag | Text | ListOf | Maybe
+Rule = Number | Choice | Flag | Text | ListOf | Maybe | Either
 
 
 def param(default: Any = MISSING, rule: Rule | None = None, *, scale: float = 1.0, config: bool = True) -> Any:
@@ -158,6 +178,8 @@ def _typed(value: Any, rule: Rule | None, scale: float) -> Any:
     as int, other numbers as float times ``scale``."""
     if isinstance(rule, Maybe):
         rule = rule.rule
+    if isinstance(rule, Either) and isinstance(value, str):
+        return value
     if isinstance(value, (list, tuple)):
         item = rule.item if isinstance(rule, ListOf) else None
         return tuple(_typed(v, item, scale) for v in value)
@@ -169,6 +191,8 @@ def _typed(value: Any, rule: Rule | None, scale: float) -> Any:
 
 
 def _unscaled(value: Any, scale: float) -> Any:
+    if isinstance(value, str):
+        return value
     if isinstance(value, (list, tuple)):
         return [_unscaled(v, scale) for v in value]
     if isinstance(value, bool) or not isinstance(value, (int, float)) or scale == 1.0:

@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+from omegaconf import OmegaConf
 
 from pipeline.__main__ import run_job
 from pipeline.schema import RENAMED
@@ -111,12 +112,22 @@ def thin(case: str, table: str, df: pd.DataFrame) -> pd.DataFrame:
     return df.iloc[:: THIN.get(table, 1)].reset_index(drop=True)
 
 
-#: what c7332dc had and today's defaults replaced (issue 13): the paper's gap for the tip on the case
-THEN = ["rub.tip_position=paper"]
+#: what c7332dc had and today's defaults replaced (issue 13): the paper's gap for the tip on the case, the
+#: fixed step of 20 us (today: chosen for the model)
+THEN = {"rub.tip_position": "paper", "integrator.step": 2e-5}
+
+
+def then_defaults(overrides: list[str]) -> list[str]:
+    """The defaults of c7332dc for the keys that the case's config (its overrides and experiments) leaves
+    at today's defaults."""
+    now = compose_config([o.split(",")[0] for o in overrides if not o.startswith("hydra.")])  # a sweep's first job
+    today = compose_config([])
+    return [f"{k}={v}" for k, v in THEN.items() if OmegaConf.select(now, k) == OmegaConf.select(today, k)]
 
 
 def run_case(data: dict, out: Path) -> Path:
-    overrides = [new_override(o) for o in data["overrides"]] + THEN
+    overrides = [new_override(o) for o in data["overrides"]]
+    overrides += then_defaults(overrides)
     if data["mode"] == "sweep":
         cmd = [sys.executable, "-m", "pipeline", "-m", *overrides, f"hydra.sweep.dir={out}"]
         done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)

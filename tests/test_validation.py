@@ -94,8 +94,8 @@ def test_bad_value_names_key_and_rule(override, key, rule):
 
 def test_a_run_of_no_step_is_refused():
     """transient.duration below half a step would run no step and end 'ok' with the initial state."""
-    with pytest.raises(ConfigError, match="transient.duration = 0.0004: shorter than half a step"):
-        validate(compose_config(["transient.duration=4e-4", "integrator.step=1e-3"]))
+    with pytest.raises(ConfigError, match="transient.duration = 4e-05: shorter than half a step"):
+        validate(compose_config(["transient.duration=4e-5", "integrator.step=1e-4"]))
 
 
 def test_default_config_is_valid():

@@ -20,19 +20,7 @@ from solvers import transient
 from solvers.params import Rotor
 from solvers.system import BladedRotor
 
-from ..build import (
-    RPM,
-    Discretisation,
-    blade_loss_from,
-    bladed_rotor,
-    discretisation_from,
-    integrator_from,
-    rotor_from,
-    rub_case_from,
-    run_options_from,
-    speed_profile_from,
-    transient_display_from,
-)
+from ..build import RPM, Discretisation, transient_display_from, transient_setup_from
 from ..context import Job
 from ..io.atomic import write_text
 from ..views.transient import record
@@ -65,14 +53,10 @@ class SimulationFailed(RuntimeError):
 
 def simulate(cfg: DictConfig, progress: bool = True) -> Simulation:
     """Build the transient of a validated config and run it (a progress bar on stderr if ``progress``).
-    A run stopped by an exception raises SimulationFailed with the part it had computed."""
-    rotor, disc = rotor_from(cfg), discretisation_from(cfg)
-    br = bladed_rotor(rotor, disc)
-    case, loss = rub_case_from(cfg), blade_loss_from(cfg)
-    options = run_options_from(cfg)
-    model = transient.build(br, rotor, case, speed_profile_from(cfg), transient.unbalances_of(loss, rotor))
-    ub = rotor.unbalance
-    y0 = transient.steady_unbalance_state(br, rotor.speed, loss.residual_unbalance, ub.phase, ub.axial_offset)
+    A run stopped by an exception or blown up numerically raises SimulationFailed with the part it had
+    computed."""
+    setup = transient_setup_from(cfg)
+    options = setup.options
     bar = tqdm(total=options.duration, unit="s sim", desc="transient", disable=not progress,
                bar_format="{l_bar}{bar}| {n:.3f}/{total:.3f} s simulated [{elapsed}<{remaining}]")
     fault = cfg.debug.fault
@@ -85,12 +69,13 @@ def simulate(cfg: DictConfig, progress: bool = True) -> Simulation:
             inject_fault(fault)
 
     try:
-        res = transient.run(model, y0, options, integrator_from(cfg), progress=tick)
+        res = transient.run(setup.model, setup.initial_state(), options, setup.integrator, progress=tick,
+                            check_step=not cfg.debug.skip_step_check)
     except transient.TransientFailed as err:
-        raise SimulationFailed(Simulation(err.result, rotor, disc, br, case), err) from err
+        raise SimulationFailed(Simulation(err.result, setup.rotor, setup.disc, setup.bladed, setup.case), err) from err
     finally:
         bar.close()
-    return Simulation(res, rotor, disc, br, case)
+    return Simulation(res, setup.rotor, setup.disc, setup.bladed, setup.case)
 
 
 def _job_number() -> int | None:
@@ -149,7 +134,7 @@ SUMMARY_UNITS = {
     "speed_at_peak_contact_rpm": "rpm", "max_tip_load": "N", "first_contact_time": "s",
     "first_contact_duration": "s", "blades_beyond_critical_load": "-", "critical_tip_load_rotating": "N",
     "max_tip_deflection": "m", "max_tip_deflection_ratio": "-", "bearings_failed": "-", "unbalance_force": "N",
-    "tip_radius": "m",
+    "tip_radius": "m", "time_step": "s", "step_limit": "s",
 }
 
 
@@ -205,7 +190,7 @@ def write_outputs(job: Job, sim: Simulation) -> transient.RunSummary:
               "Events of the transient: contact start/end per blade, bearing failures, divergence, peaks. index: "
               "0-based blade (or bearing) index, -1 for the disk; name: the blade numbered from 1 (blade 1 = index "
               "0), the bearing's name, or disk.")
-    row = summary_row(summary)
+    row = {**summary_row(summary), "time_step": res.step.step, "step_limit": res.step.limit}
     job.table("summary", pd.DataFrame([row]),
               {**SUMMARY_UNITS, **{k: "N" for k in row if k.startswith("peak_bearing_load")},
                **{k: "m" for k in row if k.startswith("peak_bearing_displacement")}},
@@ -219,9 +204,11 @@ def finished_status(sim: Simulation, summary: transient.RunSummary, elapsed: flo
     beyond the range of the modal blade."""
     res = sim.result
     status = {"status": res.status, "reason": res.reason, "simulated_time": round(float(res.time[-1]), 12),
-              "steps": int(res.steps), "wall_time": elapsed}
-    log.info("transient: %s, %.3f s simulated in %.2f s, peak disk radial %.4f m, peak contact %.3f MN",
-             res.status, res.time[-1], elapsed, summary.disk_radial.value, summary.contact_load.value / 1e6)
+              "steps": int(res.steps), "wall_time": elapsed, "step": res.step.metadata()}
+    log.info("transient: %s, %.3f s simulated in %.2f s with a %s step of %.3g s (stability limit %.3g s), peak disk "
+             "radial %.4f m, peak contact %.3f MN", res.status, res.time[-1], elapsed,
+             "chosen" if res.step.automatic else "fixed", res.step.step, res.step.limit, summary.disk_radial.value,
+             summary.contact_load.value / 1e6)
     if summary.beyond_linear_blade:
         status["warnings"] = [f"blade tip deflection {summary.max_tip_deflection_ratio:.2f} L is beyond the range of "
                               f"the linear blade with second-order shortening ({transient.LINEAR_BLADE_LIMIT} L)"]
@@ -239,7 +226,8 @@ def run(job: Job) -> None:
             sim = simulate(job.cfg, progress=True)
         except SimulationFailed as err:
             part = err.simulation.result
-            status.update(reason=part.reason, simulated_time=round(float(part.time[-1]), 12), steps=int(part.steps))
+            status.update(reason=part.reason, simulated_time=round(float(part.time[-1]), 12), steps=int(part.steps),
+                          step=part.step.metadata())
             if part.time.size > 1:
                 write_outputs(job, err.simulation)
             raise

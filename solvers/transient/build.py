@@ -9,16 +9,29 @@ import numpy as np
 from ..params import Rotor
 from ..system import BladedRotor
 from .inputs import RubCase, SpeedProfile, Unbalances
-from .structures import BearingArrays, BladeArrays, ContactLaw, Kernel, Scratch, ShaftArrays, SpeedLaw, UnbalanceTerms
+from .structures import (
+    BearingArrays,
+    BladeArrays,
+    ContactLaw,
+    Kernel,
+    RunState,
+    Scratch,
+    ShaftArrays,
+    SpeedLaw,
+    UnbalanceTerms,
+    tip_diagnostics,
+)
 
 
 @dataclass(frozen=True)
 class TransientModel:
-    """The compiled kernel's model (``kernel``) with the names of its coordinates and bearings."""
+    """The compiled kernel's model (``kernel``) with the names of its coordinates and bearings, and the
+    disk and blades' mass M_D + N M_b [kg] (the contact frequency of ``stepping``)."""
 
     kernel: Kernel
     names: tuple[str, ...] = ()
     bearing_names: tuple[str, ...] = ()
+    lumped_mass: float = 0.0
 
     @property
     def ns(self) -> int:
@@ -159,4 +172,23 @@ def build(br: BladedRotor, rotor: Rotor, case: RubCase, speed: SpeedProfile, unb
                     contact=contact_law(case, rotor), speed=speed_law(speed, br, rotor),
                     unbalance=unbalance_terms(unbalances),
                     scratch=scratch(br.index.shaft, br.index.per_blade, br.index.count))
-    return TransientModel(kernel=kernel, names=br.names, bearing_names=tuple(b.name for b in rotor.bearings))
+    return TransientModel(kernel=kernel, names=br.names, bearing_names=tuple(b.name for b in rotor.bearings),
+                          lumped_mass=rotor.disk.mass + br.index.count * rotor.blades.mass)
+
+
+
+def new_state(kernel: Kernel, present: np.ndarray | None = None, alive: np.ndarray | None = None,
+              wear: np.ndarray | None = None) -> RunState:
+    """A run's starting state: every blade present and bearing intact (unless given), no wear."""
+    count = kernel.blades.count
+    return RunState(present=np.ones(count, dtype=np.bool_) if present is None else present,
+                    alive=np.ones(kernel.bearings.capacity.size, dtype=np.bool_) if alive is None else alive,
+                    wear=np.zeros(kernel.contact.wear_bins) if wear is None else wear,
+                    tips=tip_diagnostics(count), in_contact=np.zeros(count, dtype=np.int64),
+                    cut_cell=np.full(count, -1, dtype=np.int64), cut_depth=np.zeros(count))
+
+
+def fresh(model: TransientModel) -> Kernel:
+    """The model's kernel with its own work arrays (two runs never share them)."""
+    k = model.kernel
+    return k._replace(scratch=scratch(model.ns, model.modes, model.count))

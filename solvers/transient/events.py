@@ -10,6 +10,11 @@ from numba import njit
 from ..blade_kinematics import lining_cell
 
 CONTACT_START, CONTACT_END, BEARING_FAILURE, DIVERGED = 1, 2, 3, 4
+#: why the loop stopped (Counters.status)
+RUNNING, DIVERGING, UNSTABLE = 0, 1, 2
+#: a one-step growth of the disk-centre radius beyond JUMP_FACTOR times, to beyond JUMP_FLOOR [m], is a
+#: numerical blow-up
+JUMP_FACTOR, JUMP_FLOOR = 10.0, 1.0e-3
 EVENT_KINDS = {CONTACT_START: "contact_start", CONTACT_END: "contact_end", BEARING_FAILURE: "bearing_failure",
                DIVERGED: "diverged"}
 
@@ -197,7 +202,14 @@ def disk_radius(y, kernel):
 
 
 @njit(cache=True)
-def diverged(y, kernel, guards):
-    """(the run diverged: a disk-centre radius beyond the limit or a non-finite state, the radius [m])."""
+def stop_code(y, kernel, guards, before):
+    """Whether the run stops after a step, and why: 0 (RUNNING) no; 1 (DIVERGING) diverged, the disk-centre radius
+    beyond the limit; 2 (UNSTABLE) numerically unstable, a non-finite state or the radius grown more than
+    JUMP_FACTOR times in one step beyond JUMP_FLOOR [m] (no physical motion does that in a step of the
+    transient); with the radius [m] after the step (``before``: before it)."""
     radius = disk_radius(y, kernel)
-    return not np.isfinite(radius) or not np.all(np.isfinite(y)) or radius > guards.divergence_limit, radius
+    if not np.isfinite(radius) or not np.all(np.isfinite(y)):
+        return UNSTABLE, radius
+    if radius > JUMP_FLOOR and radius > JUMP_FACTOR * before:
+        return UNSTABLE, radius
+    return (DIVERGING if radius > guards.divergence_limit else RUNNING), radius

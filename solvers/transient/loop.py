@@ -6,7 +6,18 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .events import DIVERGED, add_event, bearing_checks, contact_events, diverged, record_row, track_peaks, update_wear
+from .events import (
+    DIVERGED,
+    RUNNING,
+    add_event,
+    bearing_checks,
+    contact_events,
+    disk_radius,
+    record_row,
+    stop_code,
+    track_peaks,
+    update_wear,
+)
 from .rhs import rhs
 from .structures import Counters
 
@@ -31,14 +42,15 @@ def integrate(y, start, nsteps, tableau, kernel, state, rec, guards):
     """Advance ``nsteps`` steps of ``guards.step`` [s] with ``tableau`` from the state y at ``start``
     (Counters: time, steps, and the rows and events recorded so far), taking every step into the run's
     extremes (``rec.peaks``) and recording every ``guards.decimate``-th and the run's last step into
-    ``rec``; stops early, recording that step, when the run diverges. Returns the Counters where it
-    ended."""
+    ``rec``; stops early, recording that step, when the run diverges or blows up numerically
+    (``events.stop_code``). Returns the Counters where it ended."""
     h = guards.step
     stages = np.zeros((tableau.b.shape[0], y.shape[0]))
     tmp = np.zeros(y.shape[0])
     t, row, count = start.time, start.rows, start.events
     unb = kernel.unbalance
     removed = unb.removed_blade
+    before = disk_radius(y, kernel)
     for step in range(nsteps):
         if removed >= 0 and t >= unb.loss_time and state.present[removed]:
             state.present[removed] = False
@@ -48,7 +60,9 @@ def integrate(y, start, nsteps, tableau, kernel, state, rec, guards):
         count = contact_events(t, state, rec.events, count)
         update_wear(kernel, state)
         done = start.steps + step + 1
-        gone, radius = diverged(y, kernel, guards)
+        stop, radius = stop_code(y, kernel, guards, before)
+        before = radius
+        gone = stop != RUNNING
         record = done % guards.decimate == 0 or done == guards.steps or gone
         count = bearing_checks(t, y, kernel, state, guards, rec, row if record else -1, count)
         track_peaks(t, y, kernel, state, rec.peaks)
@@ -56,5 +70,5 @@ def integrate(y, start, nsteps, tableau, kernel, state, rec, guards):
             row = record_row(t, y, state.tips, rec, row)
         if gone:
             count = add_event(rec.events, count, t, DIVERGED, -1, radius)
-            return Counters(t, step + 1, row, count, 1)
-    return Counters(t, nsteps, row, count, 0)
+            return Counters(t, step + 1, row, count, stop)
+    return Counters(t, nsteps, row, count, RUNNING)

@@ -10,11 +10,12 @@ import numpy as np
 
 from ..rk import Integrator
 from ..system import BladedRotor
-from .build import TransientModel, scratch
-from .events import EVENT_KINDS, close_turns, disk_radius, leave_cell, track_peaks
+from .build import TransientModel, fresh, new_state
+from .events import EVENT_KINDS, RUNNING, UNSTABLE, close_turns, disk_radius, leave_cell, track_peaks
 from .inputs import RunOptions
 from .loop import integrate
 from .rhs import rhs as compiled_rhs
+from .stepping import StepChoice, choose_step, step_basis, top_speed
 from .structures import Counters, Guards, Kernel, Peaks, Recorder, RunState, TipDiagnostics, new_peaks, tip_diagnostics
 
 #: rows of the events table a run can hold
@@ -41,7 +42,8 @@ class TransientResult:
     deflection eta(L) [m], friction torque [N m], ploughing torque [N m], each (rows, N); bearing_load
     (rows, bearings) [N]; events: list of dicts (time [s], kind, index, value); peaks: the extremes over
     every step (``Peaks``); status 'ok' | 'diverged' | 'failed' (see TransientFailed); reason; steps
-    taken; the lining's final wear per cell [m]; which bearings are still intact."""
+    taken; the lining's final wear per cell [m]; which bearings are still intact; the step and what it
+    was chosen from (``stepping.StepChoice``)."""
 
     time: np.ndarray
     state: np.ndarray
@@ -54,6 +56,7 @@ class TransientResult:
     steps: int
     wear: np.ndarray
     bearings_alive: np.ndarray
+    step: StepChoice
     model: TransientModel = field(repr=False)
 
     def shaft(self) -> np.ndarray:
@@ -94,23 +97,6 @@ def bearing_loads(model: TransientModel, y: np.ndarray) -> np.ndarray:
     return np.hypot(f[:, 0], f[:, 1])
 
 
-def new_state(kernel: Kernel, present: np.ndarray | None = None, alive: np.ndarray | None = None,
-              wear: np.ndarray | None = None) -> RunState:
-    """A run's starting state: every blade present and bearing intact (unless given), no wear."""
-    count = kernel.blades.count
-    return RunState(present=np.ones(count, dtype=np.bool_) if present is None else present,
-                    alive=np.ones(kernel.bearings.capacity.size, dtype=np.bool_) if alive is None else alive,
-                    wear=np.zeros(kernel.contact.wear_bins) if wear is None else wear,
-                    tips=tip_diagnostics(count), in_contact=np.zeros(count, dtype=np.int64),
-                    cut_cell=np.full(count, -1, dtype=np.int64), cut_depth=np.zeros(count))
-
-
-def fresh(model: TransientModel) -> Kernel:
-    """The model's kernel with its own work arrays (two runs never share them)."""
-    k = model.kernel
-    return k._replace(scratch=scratch(model.ns, model.modes, model.count))
-
-
 def rhs(model: TransientModel, t: float, y: np.ndarray, present: np.ndarray | None = None,
         alive: np.ndarray | None = None, wear: np.ndarray | None = None) -> tuple[np.ndarray, TipDiagnostics]:
     """dy/dt at a state and the tips' diagnostics there (for tests and baselines).
@@ -141,15 +127,25 @@ def recorder(model: TransientModel, rows: int, steps: int) -> Recorder:
                     peaks=new_peaks(model.count, bearings, min(steps + 2, TURN_CAPACITY)))
 
 
-def steps_of(options: RunOptions, integrator: Integrator) -> int:
-    """The run's step count round(duration / step); ValueError for a run of no step or a decimation
-    beyond the step count (nothing would be recorded but the start)."""
-    nsteps = int(round(options.duration / integrator.step))
+def steps_of(options: RunOptions, step: float) -> int:
+    """The run's step count round(duration / step) for a ``step`` [s]; ValueError for a run of no step
+    or a decimation beyond the step count (nothing would be recorded but the start)."""
+    nsteps = int(round(options.duration / step))
     if nsteps < 1:
-        raise ValueError(f"duration = {options.duration!r} s and step = {integrator.step!r} s: a run of no step")
+        raise ValueError(f"duration = {options.duration!r} s and step = {step!r} s: a run of no step")
     if options.decimate > nsteps:
         raise ValueError(f"decimate = {options.decimate!r}: beyond the run's {nsteps} steps")
     return nsteps
+
+
+def step_of(model: TransientModel, integrator: Integrator, duration: float, speed: float,
+            check: bool = True) -> StepChoice:
+    """The step of a run of ``model`` with ``integrator`` for ``duration`` [s] from the spin ``speed``
+    [rad/s] (``stepping``): 'auto' chosen for the model, a fixed step refused beyond the method's
+    stability limit unless ``check`` is False."""
+    kernel = fresh(model)
+    at = top_speed(kernel.speed, speed, duration)
+    return choose_step(step_basis(kernel, new_state(kernel), at, model.lumped_mass), integrator, duration, check)
 
 
 def start(model: TransientModel, kernel: Kernel, state: RunState, rec: Recorder, y: np.ndarray) -> None:
@@ -172,7 +168,7 @@ def chunk_steps(nsteps: int, options: RunOptions) -> int:
 
 
 def result_of(model: TransientModel, rec: Recorder, state: RunState, at: Counters, status: str,
-              reason: str) -> TransientResult:
+              reason: str, step: StepChoice) -> TransientResult:
     """The result from the recorder up to ``at``; the cells still being cut keep their groove."""
     for j in range(model.count):
         leave_cell(state, j)
@@ -183,50 +179,69 @@ def result_of(model: TransientModel, rec: Recorder, state: RunState, at: Counter
     close_turns(rec.peaks, rec.time[at.rows - 1], disk_radius(last, model.kernel), float(last[-1]))
     return TransientResult(time=rec.time[:at.rows], state=rec.state[:at.rows], tips=tips,
                            bearing_load=rec.bearing_load[:at.rows], events=events, peaks=rec.peaks, status=status,
-                           reason=reason, steps=at.steps, wear=state.wear, bearings_alive=state.alive, model=model)
+                           reason=reason, steps=at.steps, wear=state.wear, bearings_alive=state.alive, step=step,
+                           model=model)
 
 
 def run(model: TransientModel, y0: np.ndarray, options: RunOptions, integrator: Integrator | None = None,
-        progress: Callable[[float, float], None] | None = None) -> TransientResult:
+        progress: Callable[[float, float], None] | None = None, check_step: bool = True) -> TransientResult:
     """Integrate from ``y0`` at t = 0 with fixed steps.
 
     Args:
         model: from ``build``.
         y0: the initial state (f, X, f', X', theta [rad], Omega [rad/s]), e.g. ``steady_unbalance_state``.
         options: duration [s], decimation, divergence limit [m], bearing failure (``RunOptions``).
-        integrator: the Runge-Kutta method and step [s] (``rk.Integrator``; default RK4 at 20 us).
+        integrator: the Runge-Kutta method and step [s] or 'auto' (``rk.Integrator``; default RK4, 'auto').
         progress: called as progress(t, duration) [s] between chunks; an exception it raises (e.g. on
             SIGTERM) stops the run with ``TransientFailed`` holding the samples computed so far.
+        check_step: refuse a fixed step beyond the method's stability limit (``stepping.StepTooLarge``).
 
     Returns:
-        The samples and events; status 'ok', or 'diverged' when the disk-centre radius passed the
-        limit or the state became non-finite (the run stops there). The blade of
+        The samples and events, and the step's choice (``result.step``); status 'ok', or 'diverged' when
+        the disk-centre radius passed the limit (the run stops there). A numerical blow-up (a non-finite
+        state, a tenfold jump of the radius in one step, or a divergence with a step beyond the stability
+        limit) raises TransientFailed with the run so far, status 'failed'. The blade of
         ``Unbalances.removed_blade`` is removed by the kernel at the loss time."""
     integrator = integrator or Integrator()
-    nsteps = steps_of(options, integrator)
+    choice = step_of(model, integrator, options.duration, float(y0[-1]), check_step)
+    nsteps = steps_of(options, choice.step)
     kernel = fresh(model)
-    guards = Guards(step=float(integrator.step), steps=nsteps, decimate=int(options.decimate),
+    guards = Guards(step=choice.step, steps=nsteps, decimate=int(options.decimate),
                     divergence_limit=float(options.divergence_limit),
                     bearing_failure=bool(options.bearing_failure))
     rec = recorder(model, nsteps // options.decimate + 2, nsteps)
     state = new_state(kernel)
     y = np.array(y0, dtype=float)
     start(model, kernel, state, rec, y)
-    at = Counters(time=0.0, steps=0, rows=1, events=0, status=0)
+    at = Counters(time=0.0, steps=0, rows=1, events=0, status=RUNNING)
     per_chunk = chunk_steps(nsteps, options)
     tableau = integrator.tableau.arrays()
     try:
-        while at.steps < nsteps and at.status == 0:
+        while at.steps < nsteps and at.status == RUNNING:
             c = integrate(y, at, min(per_chunk, nsteps - at.steps), tableau, kernel, state, rec, guards)
             at = Counters(time=c.time, steps=at.steps + c.steps, rows=c.rows, events=c.events, status=c.status)
             if progress is not None:
                 progress(at.time, options.duration)
     except Exception as err:  # e.g. SIGTERM raised in the progress callback: keep what was computed
-        raise TransientFailed(result_of(model, rec, state, at, "failed", f"{type(err).__name__}: {err}")) from err
-    if at.status == 0:
-        return result_of(model, rec, state, at, "ok", "")
-    return result_of(model, rec, state, at, "diverged",
-                     f"disk-centre radius beyond {options.divergence_limit} m or non-finite state")
+        raise TransientFailed(result_of(model, rec, state, at, "failed", f"{type(err).__name__}: {err}",
+                                        choice)) from err
+    return ending(model, rec, state, at, choice, options)
+
+
+def ending(model: TransientModel, rec: Recorder, state: RunState, at: Counters, choice: StepChoice,
+           options: RunOptions) -> TransientResult:
+    """The result of a run that ended by itself: ok, diverged, or (TransientFailed) numerically unstable."""
+    if at.status == RUNNING:
+        return result_of(model, rec, state, at, "ok", "", choice)
+    beyond = not choice.automatic and choice.step > choice.limit
+    if at.status == UNSTABLE or beyond:
+        why = ("a non-finite state or a tenfold jump of the disk-centre radius in one step" if at.status == UNSTABLE
+               else f"the disk-centre radius beyond {options.divergence_limit} m")
+        reason = (f"numerically unstable at t = {at.time:.6g} s: {why} with the step {choice.step:.3g} s (the "
+                  f"stability limit of the linearised rotor with the tips on the case: {choice.limit:.3g} s)")
+        raise TransientFailed(result_of(model, rec, state, at, "failed", reason, choice))
+    return result_of(model, rec, state, at, "diverged", f"disk-centre radius beyond {options.divergence_limit} m",
+                     choice)
 
 
 def steady_unbalance_state(br: BladedRotor, speed: float, moment: float, phase: float = 0.0,

@@ -262,7 +262,7 @@ class Guards(NamedTuple):
 
 class Counters(NamedTuple):
     """Where a chunk of the loop ended: time [s], steps done, rows recorded, events recorded, status
-    (0 running or done, 1 diverged)."""
+    (``events.stop_code``: 0 running or done, 1 diverged, 2 numerically unstable)."""
 
     time: float
     steps: int

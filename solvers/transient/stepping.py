@@ -1,0 +1,174 @@
+"""The transient's time step: the explicit method's stability limit on the kernel's own equations,
+linearised with every blade tip on the case, and the resolution of the contact
+(``Integrator.step = 'auto'``).
+
+An explicit Runge-Kutta step h is stable for y' = lambda y while |R(h lambda)| <= 1 (``rk.Tableau``).
+The fastest modes of a run are those of the equations the kernel integrates (per-blade coordinates,
+so no multi-blade frequency shift), at the run's top speed, with every tip pressed on the case: the
+eigenvalues of the Jacobian of ``rhs`` by central differences about the undeflected spinning rotor
+whose tips all touch the case with the contact's tangent stiffness k_t (the penalty's, at the tip load
+REFERENCE_TIP_LOAD for a Hertz law, plus the lining's), without friction. ``limit`` is the largest step
+for which none of them grows by more than GROWTH over the run (``Tableau.stable_step``); the automatic
+step is the round number below SAFETY times that limit (a margin for the contact's nonlinearity) and a
+STEPS_PER_CONTACT_PERIOD-th of the period of the disk on the case, 2 pi / omega_c with
+omega_c^2 = k_t N / 2 / (M_D + N M_b), so that the impacts are resolved, not only survived."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse.linalg as spla
+
+from ..contact import lining_stiffness_per_tip
+from ..rk import Integrator
+from ..rules import InputError
+from .rhs import rhs
+from .speed import CONSTANT_DECELERATION, TABLE
+from .structures import ContactLaw, Kernel, RunState, SpeedLaw
+
+#: tip load [N] at which a Hertz contact's tangent stiffness d F / d delta is taken
+REFERENCE_TIP_LOAD = 2.0e7
+#: steps per period of the disk on the case (the contact's resolution)
+STEPS_PER_CONTACT_PERIOD = 50
+#: the fraction of the linear stability limit the automatic step keeps
+SAFETY = 0.5
+#: the largest growth of any mode over a run that the step may cause (1 %)
+GROWTH = 1.0e-2
+#: how far the tips are pressed into the case for the Jacobian [m]
+PRESS = 1.0e-5
+#: state sizes beyond which only the largest eigenvalues are computed (ARPACK), and how many
+DENSE_LIMIT, TOP_COUNT = 800, 24
+
+
+@dataclass(frozen=True)
+class StepChoice:
+    """The step of a run [s] and what it was chosen from: the stability ``limit`` [s] of the method on
+    the linearised equations with the tips on the case, their largest |lambda| [1/s], the contact
+    frequency omega_c [rad/s], the step that resolves the contact [s], and whether it was chosen
+    ('auto') or fixed."""
+
+    step: float
+    limit: float
+    top_eigenvalue: float
+    contact_frequency: float
+    contact_step: float
+    automatic: bool
+
+    def metadata(self) -> dict:
+        """The choice as plain data (status.json)."""
+        return {"step": self.step, "automatic": self.automatic, "stability_limit": self.limit,
+                "top_eigenvalue": self.top_eigenvalue, "contact_frequency": self.contact_frequency,
+                "contact_step": self.contact_step}
+
+
+class StepTooLarge(InputError):
+    """A fixed step beyond the method's stability limit for the model."""
+
+
+def tip_stiffness(law: ContactLaw, count: int) -> float:
+    """A tip's contact stiffness on the case [N/m]: the penalty's k, or for a Hertz law F = k delta^e its
+    tangent e k^(1/e) F*^(1 - 1/e) at the tip load F* = REFERENCE_TIP_LOAD, plus the lining's: 2 K_rub / N
+    while the tip skates, 2 tau c once it cuts (Eqs. 20, 23), whichever is the smaller."""
+    e = law.penalty_exponent
+    penalty = e * law.penalty_stiffness ** (1.0 / e) * REFERENCE_TIP_LOAD ** (1.0 - 1.0 / e)
+    lining = min(lining_stiffness_per_tip(law.filler_stiffness, count), 2.0 * law.shear_strength * law.chord)
+    return penalty + lining
+
+
+def pressed(kernel: Kernel) -> Kernel:
+    """The kernel with every tip pressed PRESS into the case by a linear contact of the tangent stiffness,
+    no lining and no friction (the system whose Jacobian bounds the step)."""
+    law = kernel.contact
+    stiff = tip_stiffness(law, kernel.blades.count)
+    contact = law._replace(clearance=-PRESS, penalty_stiffness=stiff, penalty_exponent=1.0, filler_stiffness=0.0,
+                           filler_gap=0.5, friction_static=0.0, friction_dynamic=0.0)
+    return kernel._replace(contact=contact)
+
+
+def jacobian(kernel: Kernel, state: RunState, y: np.ndarray, t: float = 0.0) -> np.ndarray:
+    """d(dy/dt)/dy of the lateral state (f, X, f', X') by central differences at y (theta and Omega held),
+    with steps of 1e-8 max(1, |y_i|)."""
+    n = y.size - 2
+    out = np.zeros((n, n))
+    plus, minus = np.zeros(y.size), np.zeros(y.size)
+    for i in range(n):
+        h = 1e-8 * max(1.0, abs(y[i]))
+        yp, ym = y.copy(), y.copy()
+        yp[i] += h
+        ym[i] -= h
+        rhs(t, yp, plus, kernel, state)
+        rhs(t, ym, minus, kernel, state)
+        out[:, i] = (plus[:n] - minus[:n]) / (2.0 * h)
+    return out
+
+
+def eigenvalues(matrix: np.ndarray) -> np.ndarray:
+    """Every eigenvalue of ``matrix``, or for a large one the TOP_COUNT largest in magnitude (which
+    bound the step of an explicit method)."""
+    if matrix.shape[0] <= DENSE_LIMIT:
+        return np.linalg.eigvals(matrix)
+    return spla.eigs(matrix, k=TOP_COUNT, which="LM", return_eigenvectors=False)
+
+
+def top_speed(law: SpeedLaw, speed: float, duration: float) -> float:
+    """The highest spin [rad/s] of a run of ``duration`` [s] from ``speed`` [rad/s] under the speed law."""
+    if law.kind == TABLE:
+        return max(speed, float(np.max(law.table_speed)))
+    if law.kind == CONSTANT_DECELERATION and law.deceleration < 0:
+        return speed - law.deceleration * duration
+    return speed
+
+
+def nice_floor(x: float) -> float:
+    """The largest 1, 2 or 5 x 10^k not above x > 0 (a decimal number: 5e-06, not 4.9999999999999996e-06)."""
+    k = math.floor(math.log10(x))
+    return max(float(f"{m}e{p}") for p in (k - 1, k, k + 1) for m in (1, 2, 5) if float(f"{m}e{p}") <= x)
+
+
+@dataclass(frozen=True)
+class StepBasis:
+    """What a run's step is chosen from: the eigenvalues [1/s] of the pressed kernel's Jacobian at the
+    top speed, and the contact frequency omega_c [rad/s]."""
+
+    eigenvalues: np.ndarray
+    contact_frequency: float
+
+
+def step_basis(kernel: Kernel, state: RunState, speed: float, lumped_mass: float) -> StepBasis:
+    """The step basis of a kernel (with its own work arrays and state) at ``speed`` [rad/s], the disk and
+    blades' mass ``lumped_mass`` [kg]."""
+    n = kernel.shaft.centre.shape[1] + kernel.blades.count * kernel.blades.modes
+    y = np.zeros(2 * n + 2)
+    y[-1] = speed
+    lam = eigenvalues(jacobian(pressed(kernel), state, y))
+    omega_c = math.sqrt(0.5 * kernel.blades.count * tip_stiffness(kernel.contact, kernel.blades.count) / lumped_mass)
+    return StepBasis(lam, omega_c)
+
+
+def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check: bool = True) -> StepChoice:
+    """The step of a run: a fixed step, refused beyond the method's stability limit, or 'auto': the round
+    number below SAFETY x the limit and a STEPS_PER_CONTACT_PERIOD-th of the contact period.
+
+    Args:
+        basis: the eigenvalues and contact frequency (``step_basis``).
+        integrator: the method and its step [s] or 'auto'.
+        duration: the run's length [s] (the growth a weakly unstable method may cause over it).
+        check: refuse (StepTooLarge, naming integrator.step and the limit) a fixed step beyond the limit.
+
+    Returns:
+        The ``StepChoice``."""
+    limit = integrator.tableau.stable_step(basis.eigenvalues, duration, GROWTH)
+    contact_step = 2.0 * math.pi / (STEPS_PER_CONTACT_PERIOD * basis.contact_frequency)
+    top = float(np.abs(basis.eigenvalues).max())
+    if integrator.automatic:
+        step = nice_floor(min(SAFETY * limit, contact_step))
+        return StepChoice(step, limit, top, basis.contact_frequency, contact_step, True)
+    step = float(integrator.step)
+    if check and step > limit:
+        raise StepTooLarge(
+            f"integrator.step = {step!r}: beyond the stability limit {limit:.3g} s of {integrator.method} for this "
+            f"model (its fastest mode |lambda| = {top:.4g} 1/s with the tips on the case); use integrator.step=auto "
+            f"or a step <= {nice_floor(limit):.3g} s (debug.skip_step_check=true runs it anyway)", ["integrator.step"])
+    return StepChoice(step, limit, top, basis.contact_frequency, contact_step, False)
