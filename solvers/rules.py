@@ -129,17 +129,17 @@ class Either:
     rules: tuple
 
     def check(self, key: str, value: Any) -> None:
-        errors = []
         for rule in self.rules:
             try:
                 rule.check(key, value)
                 return
-            except InputError as err:
-                errors.append(str(err).split(": ", 1)[-1])
-        raise InputError(f"{key} = {value!r}: " + "; or ".join(errors), [key])
+            except InputError:
+                pass
+        raise InputError(f"{key} = {value!r}: must be {self.describe()}", [key])
 
     def describe(self) -> str:
-        return " or ".join(r.describe() for r in self.rules)
+        return " or ".join(("a number " if isinstance(r, Number) else "") + r.describe().removeprefix("one of ")
+                           for r in self.rules)
 
 
 @dataclass(frozen=True)
