@@ -20,15 +20,17 @@ debug:
   skip_step_check: false  # run a fixed integrator.step beyond the stability limit (to see it blow up: the job
                           # fails as numerically unstable)
 
-model:
-  shaft_modes: 6              # m: flexible shaft functions W_1..W_m (Eqs. 26-27), >= 1
-  blade_modes: 4              # n: blade functions Y_1..Y_n per blade (Eq. 13), >= 1 (4: modes 1-3 within 0.1 %)
+model:                        # the converged, physically complete model; +experiment=paper: the paper's choices
+  shaft_modes: 12             # m: flexible shaft functions W_1..W_m (Eqs. 26-27), >= 1 (paper: 6)
+  blade_modes: 10             # n: blade functions Y_1..Y_n per blade (Eq. 13), >= 1 (4: modes 1-3 within 0.1 %; the
+                              # rub needs 10 for its peaks within 1 % of n = 20; paper: 4)
   blades: flexible            # flexible (N blades with their own coordinates) | rigid (lumped into the disk)
   blade_basis: geometric      # geometric (Eq. 13, a_1n = 0) | tip_load (Eq. 13 with the F_a-dependent a_1n, a_2n: the
                               # critical tip loads of Table 4; at F_a = 0, as the transient builds it, the two are equal)
-  blade_angles: frozen        # frozen (blade angles at t = 0 in eigen-analysis, as the paper) | coleman (exact, N >= 3)
-  spin_softening: false       # -rho A Omega^2 cos^2(beta) eta^2 of the in-plane part (the paper leaves it out)
-  shaft_basis: paper          # paper (1 - cos alpha_m z, Eqs. 26-27) | legendre (converges with a tip moment)
+  blade_angles: coleman       # coleman (exact, multi-blade coordinates, N >= 3) | frozen (the paper's: the blade
+                              # angles at t = 0 in eigen-analysis; a spurious negative stiffness at speed)
+  spin_softening: true        # -rho A Omega^2 cos^2(beta) eta^2 of the in-plane part (the paper leaves it out: false)
+  shaft_basis: legendre       # legendre (carries the overhung disk's tip moment) | paper (1 - cos alpha_m z, Eqs. 26-27)
   root_slope: clamped         # clamped (the paper's basis: W'(0) = 0) | free (adds the rigid tilt W = z/l)
   shaft_rotary_inertia: true  # shaft I_d, I_p terms (Rayleigh beam); false = Euler-Bernoulli shaft
 
@@ -67,6 +69,8 @@ stability:
   modes: 8                    # lowest modes tracked in the map and the root locus
   rub_stiffness: 1.0e7        # K_rub [N/m] of the 360 deg rub when parameter = friction
   rub_friction: 0.01          # mu of the 360 deg rub when parameter = rub_stiffness
+  rub_interference: 1.0e-3    # the tips' interference with the 360 deg rub's lining [m] (as rub=full_360): a
+                              # preload 2 K_rub / N times it on every tip; the tip position is rub.tip_position
   parametric:
     kind: axial_load          # axial_load (P_t) | torque (T_t) on the shaft, rigid blades | case_load (F_case on one blade)
     order: 2.0                # q of psi(t) = cos(q Omega t) for axial_load and torque

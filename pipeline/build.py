@@ -48,8 +48,8 @@ class Discretisation:
     shaft_rotary_inertia: bool = param(rule=Flag())
     blades: str = param("flexible", Choice(("flexible", "rigid")))
     blade_basis: str = param("geometric", Choice(BLADE_BASES))
-    blade_angles: str = param("frozen", Choice(BLADE_ANGLE_TREATMENTS))
-    spin_softening: bool = param(False, Flag())
+    blade_angles: str = param("coleman", Choice(BLADE_ANGLE_TREATMENTS))
+    spin_softening: bool = param(True, Flag())
 
     def __post_init__(self) -> None:
         check(self)

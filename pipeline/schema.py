@@ -245,7 +245,8 @@ def check_relations(cfg: DictConfig, stages: list[str], bearings: dict[str, Any]
     ListOf(Choice(tuple(bearings)), min_len=0).check("modal.fit_free", _get(cfg, "modal.fit_free"))
     count = cfg.rotor.blades.count
     _check(not (cfg.model.blade_angles == "coleman" and cfg.model.blades == "flexible" and count < 3),
-           f"model.blade_angles = 'coleman': needs rotor.blades.count >= 3, got {count!r}")
+           f"rotor.blades.count = {count!r}: model.blade_angles = 'coleman' needs >= 3 blades (or model.blade_angles="
+           "frozen)")
     _check(not ("transient" in stages and cfg.model.blades == "rigid"),
            "model.blades = 'rigid': the transient needs the flexible blades (the tips' contact, buckling and "
            "friction act through them); use model.blades=rigid with stage=modal or stage=stability")
@@ -253,7 +254,8 @@ def check_relations(cfg: DictConfig, stages: list[str], bearings: dict[str, Any]
            f"rotor.blades.count = {count!r}: the transient needs >= 3 blades (its steady initial state is solved in "
            "multi-blade coordinates)")
     _check(not ("stability" in stages and cfg.stability.blade_angles == "coleman" and count < 3),
-           f"stability.blade_angles = 'coleman': needs rotor.blades.count >= 3, got {count!r}")
+           f"rotor.blades.count = {count!r}: stability.blade_angles = 'coleman' needs >= 3 blades (or "
+           "stability.blade_angles=frozen)")
 
 
 def check_step(cfg: DictConfig, stages: list[str]) -> None:

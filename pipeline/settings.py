@@ -96,7 +96,8 @@ class ParametricSettings:
 class StabilitySettings:
     """The stability map: the blade-angle treatment of its eigen-analysis, the parameter it varies
     (``STABILITY_PARAMETERS``) and its values, the speed axis, the modes tracked, the 360 deg rub's
-    K_rub [N/m] and mu when the other of the two is varied; ``parametric`` is its own section."""
+    K_rub [N/m] and mu when the other of the two is varied and the tips' interference with its lining [m];
+    ``parametric`` is its own section."""
 
     blade_angles: str = param(rule=Choice(BLADE_ANGLE_TREATMENTS))
     parameter: str = param(rule=Choice(tuple(STABILITY_PARAMETERS)))
@@ -107,6 +108,7 @@ class StabilitySettings:
     modes: int = param(rule=Number("-", ge=1, le=100, integer=True))
     rub_stiffness: float = param(rule=Number("N/m", ge=0))
     rub_friction: float = param(rule=Number("-", ge=0))
+    rub_interference: float = param(rule=Number("m", ge=0, le=0.1))
     parametric: ParametricSettings | None = param(None, None, config=False)
 
     def __post_init__(self) -> None:

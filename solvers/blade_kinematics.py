@@ -85,6 +85,34 @@ def reach_gradient(place, tip_radius, cos_stagger, sin_stagger, complete):
                        place.c_t - lever * place.s_t - delta * place.c_r / tip_radius)
 
 
+class TipLoads(NamedTuple):
+    """A tip's contact loads as generalized forces [N, N m]: coefficients of the disk centre's e_r, e_t,
+    of the slopes' e_r, e_t and of the blade's Y(L) (the blade's own -F d w / d X = F G X aside)."""
+
+    c_r: float
+    c_t: float
+    s_r: float
+    s_t: float
+    eta: float
+
+
+@njit(cache=True)
+def tip_loads(place, gradient, force, mu_force, tip_radius, cos_stagger, sin_stagger, complete):
+    """The generalized forces (``TipLoads``) of the tip's normal force F = ``force`` [N] along the case's
+    normal and its friction mu F = ``mu_force`` [N] along the case against the sliding (the tip moving
+    along +e_t): the normal force's are -F grad d (``reach_gradient`` as ``gradient``), the friction's
+    -mu F (dP/dq . e_tau), e_tau the case's tangent at the tip, to first order in the displacements. The
+    paper's form has -F e_r and -mu F (e_t + cos(b) Y(L))."""
+    if not complete:
+        return TipLoads(-force, -mu_force, 0.0, 0.0, -(mu_force * cos_stagger))
+    delta = place.c_t + cos_stagger * place.eta
+    return TipLoads(-force + mu_force * delta / tip_radius,
+                    -force * gradient.c_t - mu_force,
+                    -force * gradient.s_r + 0.5 * mu_force * tip_radius * place.s_t,
+                    mu_force * (sin_stagger * place.eta + 0.5 * tip_radius * place.s_r),
+                    -force * gradient.eta - mu_force * (cos_stagger - sin_stagger * place.s_t))
+
+
 @njit(cache=True)
 def tip_sliding_velocity(er0: float, er1: float, cdx: float, cdy: float, speed: float, tip_radius: float,
                          cos_stagger: float, tip_rate: float) -> float:

@@ -12,8 +12,10 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.optimize import brentq
 
-from . import modal, tracking, xy
+from . import bearings as brg
+from . import full_rub, modal, tracking
 from .blades import BladeForms, clamped_blade_stiffness
+from .contact import lining_stiffness_per_tip
 from .floquet import multipliers
 from .params import Rotor
 from .state_space import state_matrix
@@ -24,16 +26,34 @@ from .system import LinearModel
 # --------------------------------------------------------------------------------------------
 
 
-def with_full_rub(model: LinearModel, stiffness: float, friction: float, tip_preload: float = 0.0) -> LinearModel:
-    """Add a 360 deg rub (Eqs. 20-21): an isotropic radial stiffness K_rub at the disk and the skew
-    friction terms F_x = mu K_rub v, F_y = -mu K_rub u (Fig. 3), plus a compressive preload [N] on every
-    blade tip (its geometric softening; ``tip_preload`` needs the bladed model's ``tip_geometric``)."""
-    w = model.basis.evaluate(model.basis.length, 0)[:, 0]
-    ns = 2 * model.basis.size
-    add = np.zeros_like(model.stiffness)
-    add[:ns, :ns] = stiffness * (xy.both_planes(np.outer(w, w)) - friction * xy.cross_planes(np.outer(w, w)))
-    if tip_preload and model.tip_geometric is not None:
-        add -= tip_preload * model.tip_geometric
+def with_full_rub(model: LinearModel, stiffness: float, friction: float, preload: float = 0.0,
+                  complete: bool = True) -> LinearModel:
+    """Add a 360 deg rub (Eqs. 20-21, Fig. 3) linearised from the tips' contact (``full_rub``): every tip
+    presses a lining of total stiffness K_rub [N/m] with the preload F_0 [N] and slides with Coulomb mu
+    [-]. To first order K_rub on the disk centre and the skew F_x = mu K_rub v, F_y = -mu K_rub u, with the
+    blades' friction load; the preload adds the blades' geometric softening and, with the complete tip
+    position, the disk tilt's -F_0 R N/2 and the case curvature's terms (``full_rub`` docstring).
+
+    Args:
+        model: the linear model, with its blade tips (``LinearModel.tips``).
+        stiffness: K_rub [N/m] of the whole lining.
+        friction: mu [-].
+        preload: F_0 [N] on every tip.
+        complete: the complete tip position (else the paper's gap c_r - w).
+
+    Returns:
+        The model with the rub's stiffness added."""
+    if model.tips is None:
+        raise ValueError("the 360 deg rub needs a model with its blade tips (rigid blades, or the full set of "
+                         "flexible ones)")
+    ring, basis = model.tips, model.basis
+    centre = brg.station_operator(basis, basis.length)
+    slope = np.kron(basis.evaluate(basis.length, 1)[:, 0][None, :], np.eye(2))
+    size = centre.shape[1] + ring.count * ring.modes
+    add = full_rub.fixed_frame_stiffness(ring, full_rub.RubContact(stiffness, friction, preload, complete), centre,
+                                         slope, size, model.rotor_angle)
+    if model.to_physical is not None:
+        add = model.to_physical.T @ add @ model.to_physical
     return replace(model, stiffness=model.stiffness + add)
 
 
@@ -70,13 +90,16 @@ def rotor_with(rotor: Rotor, name: str, value: float) -> Rotor:
 class MapModels:
     """The models of a stability map over one parameter: the rotor and how it is assembled (a rotor ->
     LinearModel), the parameter's name (``PARAMETERS``), and the 360 deg rub's K_rub [N/m] and mu that
-    hold when the other of the two is varied."""
+    hold when the other of the two is varied, the tips' interference with its lining [m] (preload
+    2 K_rub / N times it on every tip) and whether the tip position is complete (else the paper's gap)."""
 
     rotor: Rotor
     assemble: Callable[[Rotor], LinearModel]
     parameter: str
     rub_stiffness: float = 0.0
     rub_friction: float = 0.0
+    rub_interference: float = 0.0
+    rub_complete: bool = True
 
     def __post_init__(self) -> None:
         if self.parameter not in PARAMETERS:
@@ -85,11 +108,12 @@ class MapModels:
     def at(self, value: float) -> LinearModel:
         """The model with the parameter at ``value`` [its unit]."""
         model = self.assemble(rotor_with(self.rotor, self.parameter, value))
-        if self.parameter == "friction":
-            return with_full_rub(model, self.rub_stiffness, value)
-        if self.parameter == "rub_stiffness":
-            return with_full_rub(model, value, self.rub_friction)
-        return model
+        if self.parameter not in ("friction", "rub_stiffness"):
+            return model
+        stiffness = value if self.parameter == "rub_stiffness" else self.rub_stiffness
+        friction = value if self.parameter == "friction" else self.rub_friction
+        preload = lining_stiffness_per_tip(stiffness, self.rotor.blades.count) * self.rub_interference
+        return with_full_rub(model, stiffness, friction, preload, self.rub_complete)
 
 
 # --------------------------------------------------------------------------------------------

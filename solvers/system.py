@@ -21,6 +21,7 @@ from . import disk, shaft, xy
 from .bases import BladeBasis, ShaftBasis
 from .blades import BladeForms, blade_forms
 from .coupling import BladeIndex, DiskOperators, periodic_blade_terms
+from .full_rub import TipRing
 from .multiblade import harmonic_labels, transform
 from .params import BLADE_ANGLE_TREATMENTS, Rotor
 from .state_space import state_matrix
@@ -73,6 +74,10 @@ class LinearModel:
     #: a constant orthogonal transform T under which the matrices are block diagonal (the multi-blade
     #: transform of a frozen model: only the 1-ND pair couples to the shaft), used to split eigenproblems
     decoupling: np.ndarray | None = None
+    #: the blade tips (for the 360 deg rub, ``stability.with_full_rub``) and the rotor angle [rad] at which
+    #: the fixed-frame coordinates are taken (frozen, or of ``to_physical``)
+    tips: TipRing | None = None
+    rotor_angle: float = 0.0
 
     def physical_blades(self, shapes: np.ndarray) -> np.ndarray:
         """Blade deflection coordinates X (N, n, modes) of each mode in the physical (per-blade)
@@ -169,7 +174,15 @@ def assemble_shaft_disk(rotor: Rotor, basis: ShaftBasis, *, rigid_blades: bool =
         basis=basis,
         torque=s.torque,
         parts=parts,
+        tips=rigid_tip_ring(rotor) if rigid_blades else None,
     )
+
+
+def rigid_tip_ring(rotor: Rotor) -> TipRing:
+    """The tips of rigid (lumped) blades: no blade coordinates."""
+    b = rotor.blades
+    return TipRing(count=b.count, tip_radius=b.tip_radius, stagger=b.stagger, tip=np.zeros(0),
+                   geometric=np.zeros((0, 0)))
 
 
 # --------------------------------------------------------------------------------------------
@@ -225,6 +238,7 @@ class BladedRotor:
     index: BladeIndex
     spin_softening: bool = False
     present: tuple[bool, ...] | None = None
+    tips: TipRing | None = None
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -276,12 +290,12 @@ class BladedRotor:
         if angles not in BLADE_ANGLE_TREATMENTS:
             raise ValueError(f"blade angle treatment {angles!r} unknown; allowed: {BLADE_ANGLE_TREATMENTS}")
         p = self.parts(theta)
+        full_set = self.index.count >= 3 and (self.present is None or all(self.present))
         common = dict(basis=self.base.basis, torque=self.base.torque, blade_count=self.index.count,
-                      blade_modes=self.index.per_blade)
+                      blade_modes=self.index.per_blade, tips=self.tips if full_set else None, rotor_angle=theta)
         if angles == "coleman":
             return LinearModel(**self._coleman(p, theta), **common,
                                to_physical=transform(self.index.shaft, self.index.per_blade, self.index.count, theta))
-        full_set = self.index.count >= 3 and (self.present is None or all(self.present))
         decoupling = transform(self.index.shaft, self.index.per_blade, self.index.count, theta) if full_set else None
         return LinearModel(names=self.names, mass=p.mass, damping=p.damping, gyroscopic=p.gyroscopic,
                            stiffness=p.stiffness, spin_stiffness=p.spin_stiffness, circulatory=p.circulatory,
@@ -334,7 +348,9 @@ def assemble_bladed_rotor(rotor: Rotor, basis: ShaftBasis, blade_basis: BladeBas
                         slope=np.kron(basis.evaluate(ell, 1)[:, 0][None, :], np.eye(2)))
     forms = blade_forms(rotor.blades, blade_basis)
     index = BladeIndex(shaft=2 * basis.size, per_blade=blade_basis.size, count=rotor.blades.count)
-    return BladedRotor(base=base, ops=ops, forms=forms, index=index, spin_softening=spin_softening)
+    tips = TipRing(count=rotor.blades.count, tip_radius=rotor.blades.tip_radius, stagger=rotor.blades.stagger,
+                   tip=forms.tip, geometric=forms.geometric)
+    return BladedRotor(base=base, ops=ops, forms=forms, index=index, spin_softening=spin_softening, tips=tips)
 
 
 def periodic_state_matrix(rotor: BladedRotor, speed: float, theta0: float = 0.0):

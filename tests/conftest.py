@@ -35,6 +35,13 @@ def disc(cfg):
 
 
 @pytest.fixture(scope="session")
+def paper_rotor():
+    """The rotor of the paper's model (+experiment=paper): the bearings fitted to the paper's system modes
+    on its 1 - cos shaft basis with m = 6 (bearing=damped_paper)."""
+    return rotor_from(compose_config(["+experiment=paper"]))
+
+
+@pytest.fixture(scope="session")
 def undamped_rotor():
     """The rotor on the paper's undamped rolling-element bearings (bearing=rolling_element), for the
     checks whose closed form or premise needs a conservative rotor."""

@@ -129,12 +129,12 @@ def test_unbalance_response_is_forward_circular_and_matches_complex_reduction(un
         np.testing.assert_allclose(fi[1::2], -1j * q, rtol=1e-9, atol=1e-15)
 
 
-def test_first_frequencies_converge_with_shaft_modes(rotor):
-    """Fan rotor on its bearings: modes 1-2 at rest converge as m grows, to the same limit for
-    both bases. The paper's basis converges slowly (W''(l) = 0 cannot carry the moment of the
-    disk's rotary inertia), the Legendre basis fast; see docs/paper-notes.md."""
+def test_first_frequencies_converge_with_shaft_modes(paper_rotor):
+    """Fan rotor on its bearings (those fitted on the paper's model): modes 1-2 at rest converge as m
+    grows, to the same limit for both bases. The paper's basis converges slowly (W''(l) = 0 cannot
+    carry the moment of the disk's rotary inertia), the Legendre basis fast; see docs/paper-notes.md."""
     def first_two(kind, m):
-        mod = _model(rotor, kind, m)
+        mod = _model(paper_rotor, kind, m)
         w, _ = modal.undamped_frequencies(mod.mass, mod.stiffness)
         return w[::2][:2] / (2 * np.pi)
 

@@ -119,12 +119,12 @@ def test_blockwise_eigenproblem_is_the_whole_one(rotor, angles, blocks):
         assert np.linalg.norm(residual) <= 1e-8 * np.linalg.norm(k) * np.linalg.norm(v)
 
 
-def test_campbell_branches_keep_their_names_through_zero_frequency(rotor):
-    """Frozen blade angles on the damped default: the first backward branch (14.86 Hz at rest) falls
-    through zero frequency near 2520 rpm and comes out whirling forward. Followed by continuity it
-    stays 'backward 1' (no jump), 'forward 1' stays the 34 Hz mode, and the 47 Hz backward crossing
-    of 1X is reported for 'backward 2', where the frequency-sorted families had named it mode 1."""
-    model = _bladed(rotor).linear_model("frozen")
+def test_campbell_branches_keep_their_names_through_zero_frequency(paper_rotor):
+    """The paper's model (frozen blade angles, its bearings on the damped supports): the first backward branch
+    (14.86 Hz at rest) falls through zero frequency near 2520 rpm and comes out whirling forward. Followed
+    by continuity it stays 'backward 1' (no jump), 'forward 1' stays the 34 Hz mode, and the 47 Hz backward
+    crossing of 1X is reported for 'backward 2', where the frequency-sorted families had named it mode 1."""
+    model = _bladed(paper_rotor).linear_model("frozen")
     speeds = np.linspace(0.0, 3000 * np.pi / 30, 31)
     sets = modal.mode_sets(model, speeds)
     c = modal.campbell(model, speeds, 2, sets=sets)

@@ -80,8 +80,8 @@ def test_recording_has_blueprint_and_mode_shapes(modal_job):
 
 def test_override_changes_results(tmp_path):
     short = tmp_path / "short"
-    run_job(compose_config(["rotor.shaft.length=3.4"]), short)
-    base = compose_config([])
+    run_job(compose_config(["stage=modal", "rotor.shaft.length=3.4"]), short)
+    base = compose_config(["stage=modal"])
     run_job(base, tmp_path / "base")
     a = pd.read_parquet(short / "system_modes.parquet").frequency_hz.iloc[0]
     b = pd.read_parquet(tmp_path / "base" / "system_modes.parquet").frequency_hz.iloc[0]
@@ -100,7 +100,7 @@ def test_cli_runs_the_default_job(tmp_path):
 
 
 def test_bearing_fit_reaches_the_papers_modes(tmp_path):
-    cfg = compose_config(["fit_bearings=true", "bearing.b2.kxx=1e7", "bearing.b2.kyy=1e7",
+    cfg = compose_config(["stage=modal", "fit_bearings=true", "bearing.b2.kxx=1e7", "bearing.b2.kyy=1e7",
                           "bearing.b3.kxx=1e7", "bearing.b3.kyy=1e7"])
     run_job(cfg, tmp_path)
     meta = read_metadata(tmp_path / "bearing_fit.parquet")
@@ -113,7 +113,8 @@ def test_bearing_fit_reaches_the_papers_modes(tmp_path):
         assert fit.stiffness_after[name] == pytest.approx(shipped[name].kxx, rel=1e-4)
 
 
-TRANSIENT_FAST = ["stage=transient", "transient.duration=0.06", "integrator.step=4e-5", "transient.replay_frames=20"]
+TRANSIENT_FAST = ["stage=transient", "transient.duration=0.06", "integrator.step=4e-5", "transient.replay_frames=20",
+                  "model.blade_modes=4"]
 
 
 def test_transient_stage_writes_its_outputs(tmp_path):

@@ -112,17 +112,34 @@ def thin(case: str, table: str, df: pd.DataFrame) -> pd.DataFrame:
     return df.iloc[:: THIN.get(table, 1)].reset_index(drop=True)
 
 
-#: what c7332dc had and today's defaults replaced (issue 13): the paper's gap for the tip on the case, the
-#: fixed step of 20 us (today: chosen for the model)
-THEN = {"rub.tip_position": "paper", "integrator.step": 2e-5}
+#: what c7332dc had and today's defaults replaced (issue 13): the paper's model (conf/experiment/paper.yaml:
+#: shaft basis, mode counts, frozen angles, no spin softening, Eq. 25 without the reaction, the paper's gap)
+#: and the fixed step of 20 us (today: chosen for the model)
+THEN = {"model.shaft_basis": "paper", "model.shaft_modes": 6, "model.blade_modes": 4, "model.blade_angles": "frozen",
+        "model.spin_softening": False, "speed.spin_reaction": False, "rub.tip_position": "paper",
+        "integrator.step": 2e-5}
+#: the bearings then: today's groups fitted on the paper's model
+THEN_BEARINGS = {"damped": "damped_paper", "rolling_element": "rolling_element_paper"}
+#: what an experiment then fixed that it leaves to today's defaults
+THEN_EXPERIMENTS = {"full_rub": {"integrator.step": 4e-5}}
 
 
 def then_defaults(overrides: list[str]) -> list[str]:
     """The defaults of c7332dc for the keys that the case's config (its overrides and experiments) leaves
-    at today's defaults."""
+    at today's defaults, and the bearings fitted then."""
     now = compose_config([o.split(",")[0] for o in overrides if not o.startswith("hydra.")])  # a sweep's first job
     today = compose_config([])
-    return [f"{k}={v}" for k, v in THEN.items() if OmegaConf.select(now, k) == OmegaConf.select(today, k)]
+    given = {o.split("=", 1)[0].lstrip("+~") for o in overrides}
+    then = dict(THEN)
+    for o in overrides:
+        if o.startswith("+experiment="):
+            for name in o.split("=", 1)[1].strip("[]").split(","):
+                then.update(THEN_EXPERIMENTS.get(name, {}))
+    out = [f"{k}={str(v).lower() if isinstance(v, bool) else v}" for k, v in then.items()
+           if k not in given and OmegaConf.select(now, k) == OmegaConf.select(today, k)]
+    if now.bearing.type in THEN_BEARINGS:
+        out.append(f"bearing={THEN_BEARINGS[now.bearing.type]}")
+    return out
 
 
 def run_case(data: dict, out: Path) -> Path:

@@ -19,8 +19,10 @@ from solvers import rk, transient
 from solvers.transient.stepping import nice_floor
 from tests.conftest import ROOT, compose_config
 
-#: a root bearing 1000 times stiffer and 12 blade modes: the top frequency 19 times the default's
-STIFF = ["stage=transient", "bearing.b1.kxx=1e12", "bearing.b1.kyy=1e12", "model.blade_modes=12", "clearance=2",
+#: the paper's shaft (1 - cos, m = 6, its bearings) with a root bearing 1000 times stiffer and 12 blade modes:
+#: the top frequency 26 times that of the same shaft with 4 blade modes
+STIFF = ["stage=transient", "model.shaft_basis=paper", "model.shaft_modes=6", "bearing=damped_paper",
+         "bearing.b1.kxx=1e12", "bearing.b1.kyy=1e12", "model.blade_modes=12", "clearance=2",
          "transient.bearing_failure=false"]
 FAST = ["stage=transient", "transient.duration=0.04", "transient.replay_frames=5", "model.blade_modes=2",
         "clearance=1"]
@@ -62,18 +64,24 @@ def test_the_limit_is_where_a_linear_oscillator_starts_to_grow():
 
 
 def test_the_round_step_is_below_its_argument():
-    for x, want in ((1.01e-4, 1e-4), (9.99e-5, 5e-5), (5.2e-6, 5e-6), (2.2e-5, 2e-5), (3e-7, 2e-7), (1e-4, 1e-4)):
+    for x, want in ((1.01e-4, 1e-4), (9.99e-5, 8e-5), (5.2e-6, 5e-6), (2.2e-5, 2e-5), (1.99e-5, 1.5e-5), (3e-7, 3e-7),
+                    (1e-4, 1e-4), (1.19e-3, 1e-3)):
         assert nice_floor(x) == want
 
 
-def test_the_default_step_is_chosen_from_the_contact_and_the_limit():
-    """The default rotor: the top |lambda| 1.39e4 1/s gives RK4's limit 2e-4 s; the disk on the case of
-    every tip (k = 1e9 N/m per tip) rings at 5706 rad/s, a 50th of whose period is 2.2e-5 s: 2e-5 s."""
+def test_the_default_step_is_chosen_from_the_limit_and_the_contact():
+    """The default rotor: its top |lambda| (the 10th blade functions, 7.1e4 1/s) gives RK4's limit 4.0e-5 s,
+    half of which rounds to 1.5e-5 s; the disk on the case of every tip (k = 1e9 N/m per tip) rings at
+    5706 rad/s, a 50th of whose period, 2.2e-5 s, is longer. The paper's model (1 - cos shaft basis, m = 6,
+    n = 4, top 1.0e4 1/s) takes the contact's 2e-5 s."""
     choice = transient_setup_from(compose_config(["stage=transient"])).step()
-    assert choice.automatic and choice.step == 2e-5
+    assert choice.automatic and choice.step == 1.5e-5
     assert choice.limit == pytest.approx(2.78 / choice.top_eigenvalue, rel=0.02)
-    assert 1e-4 < choice.limit < 3e-4
+    assert 3e-5 < choice.limit < 5e-5
     assert choice.contact_step == pytest.approx(2 * np.pi / 50 / choice.contact_frequency)
+    assert choice.contact_step == pytest.approx(2.2e-5, rel=0.01)
+    paper = transient_setup_from(compose_config(["stage=transient", "+experiment=paper"])).step()
+    assert paper.step == 2e-5 and 2e-4 < paper.limit < 3e-4
 
 
 def test_the_limit_holds_in_the_kernel():

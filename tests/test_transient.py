@@ -249,6 +249,11 @@ def _component_growth(res, frequency: float) -> float:
     return float(np.polyfit(centres, np.log(amps), 1)[0])
 
 
+#: Fig. 16's 360 deg rub on the paper's model and undamped bearings (a 6 s run: the comparison of the
+#: transient with the eigenvalue holds for any discretisation)
+FULL_RUB = ["+experiment=[paper,full_rub]", "bearing=rolling_element_paper"]
+
+
 def _full_rub_eigenvalue():
     """The least stable eigenvalue of the multi-blade model with the 360 deg rub's skew friction terms
     (K_rub, mu_dyn of +experiment=full_rub) at 3000 rpm, and the composed config."""
@@ -258,9 +263,13 @@ def _full_rub_eigenvalue():
     from solvers import modal, stability
     from tests.conftest import compose_config
 
-    cfg = compose_config(["+experiment=full_rub"])
-    base = linear_model(rotor_from(cfg), rep(discretisation_from(cfg), blade_angles="coleman"))
-    model = stability.with_full_rub(base, float(cfg.rub.filler_stiffness), float(cfg.rub.friction_dynamic))
+    cfg = compose_config(FULL_RUB)
+    rotor = rotor_from(cfg)
+    base = linear_model(rotor, rep(discretisation_from(cfg), blade_angles="coleman"))
+    stiffness, count = float(cfg.rub.filler_stiffness), rotor.blades.count
+    preload = 2 * stiffness / count * -float(cfg.rub.filler_gap)
+    model = stability.with_full_rub(base, stiffness, float(cfg.rub.friction_dynamic), preload,
+                                    cfg.rub.tip_position == "complete")
     ms = modal.modes(model, W0)
     k = int(np.argmax(ms.eigenvalues.real))
     return ms.eigenvalues[k], ms.whirl[k] < 0
@@ -272,7 +281,7 @@ def _full_rub_run():
     from pipeline.stages.transient import simulate
     from tests.conftest import compose_config
 
-    return simulate(compose_config(["+experiment=full_rub"]), progress=False).result
+    return simulate(compose_config(FULL_RUB), progress=False).result
 
 
 def test_full_rub_instability_grows_in_the_time_domain_as_the_eigenvalue_says():
@@ -305,7 +314,7 @@ def test_local_rub_rides_through_where_the_full_rub_grows():
 
     lam, _ = _full_rub_eigenvalue()
     full = _full_rub_run()
-    res = simulate(compose_config(["+experiment=full_rub", "rub=air_gap", "clearance=0.05"]), progress=False).result
+    res = simulate(compose_config(FULL_RUB + ["rub=air_gap", "clearance=0.05"]), progress=False).result
     assert res.status == "ok" and res.tips.force.sum(axis=1).max() > 1e5
     assert _radius_growth(res) < 1.25
     assert _component_amplitudes(res, lam.imag)[1][-1] < _component_amplitudes(full, lam.imag)[1][-1] / 3.0
@@ -521,11 +530,12 @@ def test_halving_the_step_changes_peaks_by_less_than_one_percent():
 def test_air_gap_free_movement_after_the_loss_is_the_papers_order():
     """Paper (Section 8.1, Figs. 9-10): the free radial movement of the disk centre after the loss
     'wants to be 12 cm'; the first peak comes at 450 m/s tip speed (2865 rpm) and the run-down peak
-    below the 44.49 Hz (2669.5 rpm) mode. Ours: the default run-down with the case out of reach."""
+    below the 44.49 Hz (2669.5 rpm) mode. Ours: the paper's model (+experiment=paper) run down with the
+    case out of reach (the default model: docs/paper-notes.md, "The paper's choices")."""
     from pipeline.stages.transient import simulate, summary_row
     from tests.conftest import compose_config
 
-    cfg = compose_config(["stage=transient", "clearance=100"])
+    cfg = compose_config(["stage=transient", "clearance=100", "+experiment=paper"])
     sim = simulate(cfg, progress=False)
     res = sim.result
     s = summary_row(sim.summary())
@@ -545,11 +555,12 @@ def _summary(overrides: list[str]) -> dict:
 
 
 def test_hard_rub_at_5_cm_buckles_blades_and_the_disk_passes_the_clearance():
-    """Paper (Section 8.1, Figs. 10-11), default config at 5 cm: the rubbing blades pulse-buckle (tip
-    load beyond their rotating Euler load), the disk centre moves beyond the clearance (paper 6.5 cm),
-    the total contact load is several times the unbalance force (paper 30 MN, ours about 6 MN: see
-    docs/paper-notes.md) and the first contact lasts a fraction of a tenth of a second (paper 0.06 s)."""
-    s = _summary(["clearance=5", "transient.duration=0.3"])
+    """Paper (Section 8.1, Figs. 10-11), the paper's model at 5 cm (+experiment=paper): the rubbing blades
+    pulse-buckle (tip load beyond their rotating Euler load), the disk centre moves beyond the clearance
+    (paper 6.5 cm), the total contact load is several times the unbalance force (paper 30 MN, ours about
+    6 MN: see docs/paper-notes.md) and the first contact lasts a fraction of a tenth of a second (paper
+    0.06 s)."""
+    s = _summary(["clearance=5", "transient.duration=0.3", "+experiment=paper"])
     assert s["status"] == "ok"
     assert s["blades_beyond_critical_load"] >= 3
     assert s["max_tip_load"] > 2 * s["critical_tip_load_rotating"]
@@ -561,10 +572,10 @@ def test_hard_rub_at_5_cm_buckles_blades_and_the_disk_passes_the_clearance():
 
 def test_filler_lowers_the_movement_with_the_papers_gap():
     """Fig. 9: a stiffer filler lining (K_rub = 0, 5, 10, 20 MN/m) lowers the peak disk movement, at 5 cm
-    from the tips to the rigid case with the paper's tip gap (rub.tip_position=paper: 9.21, 9.07, 8.78,
+    from the tips to the rigid case on the paper's model with its tip gap (+experiment=paper: 9.21, 9.07, 8.78,
     8.39 cm). With the complete tip position the linings move the peak by less than 2 % and not
     monotonically (6.65, 6.62, 6.54, 6.58 cm; docs/paper-notes.md, "The tip on the case")."""
-    peaks = [_summary(["clearance=5", "transient.duration=0.3", f"rub={r}", "rub.tip_position=paper"])
+    peaks = [_summary(["clearance=5", "transient.duration=0.3", f"rub={r}", "+experiment=paper"])
              ["peak_disk_radial"] for r in ("air_gap", "filler_5", "filler_10", "filler_20")]
     assert np.all(np.diff(peaks) < 0), peaks
 
@@ -593,7 +604,7 @@ def test_a_bearing_beyond_its_capacity_fails_and_is_removed():
     from tests.conftest import compose_config
 
     def run(capacity):
-        cfg = compose_config(["stage=transient", "clearance=100", "transient.duration=0.1",
+        cfg = compose_config(["stage=transient", "clearance=100", "transient.duration=0.1", "+experiment=paper",
                               f"bearing.b3.capacity={capacity}"])
         sim = simulate(cfg, progress=False)
         ts, _ = timeseries_table(sim.result)
@@ -618,13 +629,13 @@ def test_a_bearing_beyond_its_capacity_fails_and_is_removed():
 
 
 def test_hard_rub_movement_converges_with_the_mode_counts():
-    """Physics first: in the converged discretisation (+experiment=converged: Legendre shaft basis,
-    bearings refitted) the 5 cm peak disk movement changes by less than 1 % from m = 6 to 8 shaft
+    """Physics first: on the default model (Legendre shaft basis, bearings fitted for it) the 5 cm peak
+    disk movement changes by less than 1 % from m = 6 to 8 shaft
     functions and from n = 6 to 8 blade functions (benchmarks/mode_study.py has the full study; the
     peak contact load is not converged in n, docs/paper-notes.md). With the complete tip position the
     movement is 6.8 cm (with the paper's gap 12 cm)."""
     def peak(*overrides):
-        return _summary(["+experiment=converged", "clearance=5", "transient.duration=0.2", *overrides])
+        return _summary(["clearance=5", "transient.duration=0.2", *overrides])
 
     shaft = [peak(f"model.shaft_modes={m}", "model.blade_modes=4")["peak_disk_radial"] for m in (6, 8)]
     blade = [peak("model.shaft_modes=8", f"model.blade_modes={n}")["peak_disk_radial"] for n in (6, 8)]
@@ -662,7 +673,7 @@ def test_every_peak_is_taken_at_every_step_whatever_is_stored():
     from pipeline.stages.transient import simulate, summary_row
     from tests.conftest import compose_config
 
-    sims = {d: simulate(compose_config(["stage=transient", "clearance=5", "transient.duration=0.1",
+    sims = {d: simulate(compose_config(["stage=transient", "clearance=5", "transient.duration=0.1", "+experiment=paper",
                                          f"transient.decimate={d}"]), progress=False) for d in (1, 10, 1000)}
     rows = {d: summary_row(sim.summary()) for d, sim in sims.items()}
     for key, value in rows[1].items():
@@ -670,10 +681,13 @@ def test_every_peak_is_taken_at_every_step_whatever_is_stored():
             assert rows[d][key] == (pytest.approx(value, rel=1e-12) if isinstance(value, float) else value), key
     res, s = sims[1].result, rows[1]
     r, load = np.hypot(*res.disk_centre().T), res.tips.force.sum(axis=1)
-    assert s["peak_disk_radial"] == r.max() and s["time_at_peak"] == res.time[np.argmax(r)]
-    assert s["peak_contact_load"] == load.max() and s["time_at_peak_contact"] == res.time[np.argmax(load)]
-    assert s["max_tip_load"] == res.tips.force.max() and s["max_tip_deflection"] == np.abs(res.tips.deflection).max()
-    assert s["peak_bearing_load_b3"] == res.bearing_load[:, 2].max()
+    assert s["peak_disk_radial"] == pytest.approx(r.max(), rel=1e-12)  # hypot here, sqrt in the kernel
+    assert s["time_at_peak"] == res.time[np.argmax(r)]
+    assert s["peak_contact_load"] == pytest.approx(load.max(), rel=1e-12)  # summed in another order
+    assert s["time_at_peak_contact"] == res.time[np.argmax(load)]
+    assert s["max_tip_load"] == pytest.approx(res.tips.force.max(), rel=1e-12)
+    assert s["max_tip_deflection"] == pytest.approx(np.abs(res.tips.deflection).max(), rel=1e-12)
+    assert s["peak_bearing_load_b3"] == pytest.approx(res.bearing_load[:, 2].max(), rel=1e-12)
     assert s["peak_bearing_displacement_b3"] == pytest.approx(np.hypot(*res.bearing_displacement()[:, 2].T).max(),
                                                              rel=1e-12)
     touching = np.flatnonzero(load > 0)
@@ -681,7 +695,8 @@ def test_every_peak_is_taken_at_every_step_whatever_is_stored():
     after = np.flatnonzero((res.time > res.time[touching[0]]) & (load <= 0))
     assert s["first_contact_duration"] == pytest.approx(res.time[after[0]] - res.time[touching[0]], rel=1e-12)
     peaks, _ = find_peaks(r, prominence=0.1 * r.max())
-    assert s["first_peak_disk_radial"] == r[peaks[0]] and s["time_at_first_peak"] == res.time[peaks[0]]
+    assert s["first_peak_disk_radial"] == pytest.approx(r[peaks[0]], rel=1e-12)
+    assert s["time_at_first_peak"] == res.time[peaks[0]]
     assert len(sims[1000].result.time) == 6  # 0 and every 1000th of the 5000 steps, the last among them
 
 
@@ -691,8 +706,8 @@ def test_the_last_step_is_stored():
     from pipeline.stages.transient import simulate
     from tests.conftest import compose_config
 
-    sim = simulate(compose_config(["stage=transient", "transient.duration=0.0101", "transient.decimate=10"]),
-                   progress=False)
+    sim = simulate(compose_config(["stage=transient", "transient.duration=0.0101", "transient.decimate=10",
+                                   "integrator.step=2e-5"]), progress=False)
     assert sim.result.steps == 505 and len(sim.result.time) == 52
     assert sim.result.time[-1] == pytest.approx(505 * 2e-5, rel=1e-12)
     assert sim.summary().time_end == sim.result.time[-1]

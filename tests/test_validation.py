@@ -62,7 +62,7 @@ BAD = [
     ("modal.unbalance_points=100000000", "modal.unbalance_points", "<= 100000"),
     ("rotor.speed_rpm=1e308", "rotor.speed_rpm", "<= 1e+06"),
     ("transient.loss_time=-1", "transient.loss_time", ">= 0"),
-    ("transient.decimate=1000000", "transient.decimate", "<= the run's 60000 steps"),
+    ("transient.decimate=1000000", "transient.decimate", "<= the run's 80000 steps"),
     ("model.blades=rigid", "model.blades", "the transient needs the flexible blades"),
     ("+integrator.stepp=1e-5", "integrator.stepp", "did you mean integrator.step?"),
     ("+transient.step=1e-5", "transient.step", "renamed integrator.step"),
@@ -94,8 +94,8 @@ def test_bad_value_names_key_and_rule(override, key, rule):
 
 def test_a_run_of_no_step_is_refused():
     """transient.duration below half a step would run no step and end 'ok' with the initial state."""
-    with pytest.raises(ConfigError, match="transient.duration = 4e-05: shorter than half a step"):
-        validate(compose_config(["transient.duration=4e-5", "integrator.step=1e-4"]))
+    with pytest.raises(ConfigError, match="transient.duration = 1e-05: shorter than half a step"):
+        validate(compose_config(["transient.duration=1e-5", "integrator.step=3e-5"]))
 
 
 def test_default_config_is_valid():
@@ -189,10 +189,10 @@ def test_the_new_keys_work(tmp_path):
     """The renamed keys and the new groups compose and reach the inputs."""
     from pipeline.build import integrator_from, rub_case_from, speed_profile_from
 
-    cfg = compose_config(["integrator=rk6", "integrator.step=1e-5", "speed=table", "speed.table_speed=[3000,1500]",
+    cfg = compose_config(["integrator=rk6", "integrator.step=2e-6", "speed=table", "speed.table_speed=[3000,1500]",
                           "rub=filler_10", "rub.penalty_exponent=1.5", "clearance=7"])
     validate(cfg)
-    assert integrator_from(cfg).method == "rk6" and integrator_from(cfg).step == 1e-5
+    assert integrator_from(cfg).method == "rk6" and integrator_from(cfg).step == 2e-6
     speed = speed_profile_from(cfg)
     assert speed.kind == "table" and speed.table_speed[1] == pytest.approx(1500 * 2 * 3.141592653589793 / 60)
     case = rub_case_from(cfg)

@@ -18,5 +18,3 @@ rotor:
 transient:
   duration: 6.0
   decimate: 5
-integrator:
-  step: 4.0e-5

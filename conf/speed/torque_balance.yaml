@@ -9,5 +9,5 @@ table_speed: [3000.0, 2000.0] # table: speeds [rpm], one per time
 gas_torque: 1.5e5             # torque_balance: fan load torque at rotor.speed_rpm [N m], scales as Omega^2; not in the paper
 drive_torque: 0.0             # torque_balance: drive after the loss [N m] (0: the engine stalls)
 min_speed: 0.0                # the run-down stops decelerating at this speed [rpm]
-spin_reaction: false          # torque_balance: add the unbalances' reaction on the spin, -m_r e_t . c'' (not in
-                              # the paper's Eq. 25; see docs/paper-notes.md, "Spin reaction")
+spin_reaction: true           # torque_balance: the unbalances' reaction on the spin, -m_r e_t . c'' (not in the
+                              # paper's Eq. 25, false there; see docs/paper-notes.md, "Spin reaction")

@@ -24,6 +24,7 @@ from ..build import (
     linear_model,
     modal_settings_from,
     rotor_from,
+    rub_case_from,
     stability_settings_from,
 )
 from ..context import Job
@@ -33,10 +34,12 @@ from ..views.stability import record
 log = logging.getLogger(__name__)
 
 
-def map_models(rotor: Rotor, disc: Discretisation, s: StabilitySettings) -> stability.MapModels:
-    """The models of the map: the configured rotor model with the varied parameter."""
+def map_models(rotor: Rotor, disc: Discretisation, s: StabilitySettings, complete: bool = True) -> stability.MapModels:
+    """The models of the map: the configured rotor model with the varied parameter (and the 360 deg rub
+    with the complete tip position, or the paper's gap)."""
     return stability.MapModels(rotor=rotor, assemble=lambda r: linear_model(r, disc), parameter=s.parameter,
-                               rub_stiffness=s.rub_stiffness, rub_friction=s.rub_friction)
+                               rub_stiffness=s.rub_stiffness, rub_friction=s.rub_friction,
+                               rub_interference=s.rub_interference, rub_complete=complete)
 
 
 def track_rows(name: str, value: float, speeds: np.ndarray, tr: stability.TrackedModes) -> list[dict]:
@@ -177,7 +180,8 @@ def run(job: Job) -> None:
     s = stability_settings_from(job.cfg)
     rotor = rotor_from(job.cfg)
     disc = replace(discretisation_from(job.cfg), blade_angles=s.blade_angles)
-    data = stability_map(job, s, map_models(rotor, disc, s), modal_settings_from(job.cfg).min_shaft_share)
+    complete = rub_case_from(job.cfg).tip_position == "complete"
+    data = stability_map(job, s, map_models(rotor, disc, s, complete), modal_settings_from(job.cfg).min_shaft_share)
     par = parametric(job, rotor, disc, s.parametric)
     record(job, data, par)
     log.info("stability: %d boundaries, %d unstable parametric points", data["boundaries"], int(par.unstable.sum()))

@@ -13,7 +13,16 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from ..blade_kinematics import TipPlace, blade_angle, lining_cell, reach_gradient, tip_reach, tip_sliding_velocity
+from ..blade_kinematics import (
+    TipGradient,
+    TipPlace,
+    blade_angle,
+    lining_cell,
+    reach_gradient,
+    tip_reach,
+    tip_sliding_velocity,
+)
+from ..blade_kinematics import tip_loads as tip_loads_of
 from ..contact import filler_force, friction_coefficient, lining_stiffness_per_tip, penalty_force, plough_torque
 
 
@@ -66,7 +75,7 @@ def blade_frames(theta, scratch):
 def tip_kinematics(y, n, kernel, present, deflection):
     """Every tip's deflection eta_j(L) [m] (into ``deflection``) and, for the present blades, its radial
     reach d_j [m] (``blade_kinematics.tip_reach``), reach rate [m/s], sliding velocity on the case [m/s],
-    the reach's gradient and the place's tangential offset and slope (into the scratch)."""
+    the reach's gradient and the disk centre's and slopes' components along the blade (into the scratch)."""
     sc, sp, blades, s = kernel.shaft.centre, kernel.shaft.slope, kernel.blades, kernel.scratch
     geo, ytip, nb, cb, sb = blades.geometric, blades.tip, blades.modes, blades.cos_stagger, blades.sin_stagger
     R, complete = blades.tip_radius, kernel.contact.complete_tip
@@ -98,7 +107,7 @@ def tip_kinematics(y, n, kernel, present, deflection):
                    + g.s_r * (er0 * disk.svx + er1 * disk.svy) + g.eta * tipd + w * g.theta - gxd)
         slide[j] = tip_sliding_velocity(er0, er1, disk.vx, disk.vy, w, R, cb, tipd)
         s.grad_ct[j], s.grad_sr[j], s.grad_eta[j], s.grad_theta[j] = g.c_t, g.s_r, g.eta, g.theta
-        s.offset_t[j], s.slope_s_t[j], s.slope_s_r[j] = place.c_t + cb * tip, place.s_t, place.s_r
+        s.centre_t[j], s.slope_s_t[j], s.slope_s_r[j] = place.c_t, place.s_t, place.s_r
 
 
 @njit(cache=True, inline='always')
@@ -145,18 +154,13 @@ def tip_loads(j, kernel, force, mu_force, eta):
     force's are -F grad d; the friction's -mu F (dP/dq . e_tau), e_tau the case's tangent, to first
     order in the displacements."""
     s, blades = kernel.scratch, kernel.blades
+    place = TipPlace(0.0, s.centre_t[j], s.slope_s_r[j], s.slope_s_t[j], eta, 0.0)
+    gradient = TipGradient(s.grad_ct[j], s.grad_sr[j], s.grad_eta[j], s.grad_theta[j])
+    q = tip_loads_of(place, gradient, force, mu_force, blades.tip_radius, blades.cos_stagger, blades.sin_stagger,
+                     kernel.contact.complete_tip)
+    s.load_cr[j], s.load_ct[j], s.load_sr[j], s.load_st[j], s.load_eta[j] = q.c_r, q.c_t, q.s_r, q.s_t, q.eta
     if not kernel.contact.complete_tip:
-        s.load_cr[j] = -force
-        s.load_ct[j] = -mu_force
-        s.load_eta[j] = -(mu_force * blades.cos_stagger)
         return 0.0
-    R, cb, sb = blades.tip_radius, blades.cos_stagger, blades.sin_stagger
-    delta, s_t, s_r = s.offset_t[j], s.slope_s_t[j], s.slope_s_r[j]
-    s.load_cr[j] = -force + mu_force * delta / R
-    s.load_ct[j] = -force * s.grad_ct[j] - mu_force
-    s.load_sr[j] = -force * s.grad_sr[j] + 0.5 * mu_force * R * s_t
-    s.load_st[j] = mu_force * (sb * eta + 0.5 * R * s_r)
-    s.load_eta[j] = -force * s.grad_eta[j] - mu_force * (cb - sb * s_t)
     return force * s.grad_theta[j]
 
 

@@ -92,7 +92,7 @@ class SpeedProfile:
     gas_torque: float = param(1.5e5, Number("N m", ge=0))
     drive_torque: float = param(0.0, Number("N m"))
     min_speed: float = param(0.0, Number("rpm", ge=0), scale=RPM)
-    spin_reaction: bool = param(False, Flag())
+    spin_reaction: bool = param(True, Flag())
 
     def __post_init__(self) -> None:
         check(self)

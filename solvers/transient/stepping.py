@@ -9,7 +9,7 @@ eigenvalues of the Jacobian of ``rhs`` by central differences about the undeflec
 whose tips all touch the case with the contact's tangent stiffness k_t (the penalty's, at the tip load
 REFERENCE_TIP_LOAD for a Hertz law, plus the lining's), without friction. ``limit`` is the largest step
 for which none of them grows by more than GROWTH over the run (``Tableau.stable_step``); the automatic
-step is the round number below SAFETY times that limit (a margin for the contact's nonlinearity) and a
+step is the round number (ROUND_STEPS) below SAFETY times that limit (a margin for the contact's nonlinearity) and a
 STEPS_PER_CONTACT_PERIOD-th of the period of the disk on the case, 2 pi / omega_c with
 omega_c^2 = k_t N / 2 / (M_D + N M_b), so that the impacts are resolved, not only survived."""
 
@@ -121,10 +121,15 @@ def top_speed(law: SpeedLaw, speed: float, duration: float) -> float:
     return speed
 
 
+#: the round mantissas of an automatic step
+ROUND_STEPS = (1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0)
+
+
 def nice_floor(x: float) -> float:
-    """The largest 1, 2 or 5 x 10^k not above x > 0 (a decimal number: 5e-06, not 4.9999999999999996e-06)."""
+    """The largest round number m x 10^k (m in ROUND_STEPS) not above x > 0, as a decimal number (5e-06, not
+    4.9999999999999996e-06)."""
     k = math.floor(math.log10(x))
-    return max(float(f"{m}e{p}") for p in (k - 1, k, k + 1) for m in (1, 2, 5) if float(f"{m}e{p}") <= x)
+    return max(float(f"{m:g}e{p}") for p in (k - 1, k, k + 1) for m in ROUND_STEPS if float(f"{m:g}e{p}") <= x)
 
 
 @dataclass(frozen=True)

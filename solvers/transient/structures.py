@@ -132,7 +132,7 @@ class Scratch(NamedTuple):
     grad_sr: np.ndarray
     grad_eta: np.ndarray
     grad_theta: np.ndarray
-    offset_t: np.ndarray
+    centre_t: np.ndarray
     slope_s_t: np.ndarray
     slope_s_r: np.ndarray
     load_cr: np.ndarray
