@@ -27,15 +27,15 @@ from pipeline.stages.transient import simulate, summary_row
 CONF = Path(__file__).resolve().parents[1] / "conf"
 CLEARANCES_CM = (0.5, 1.0, 2.0, 4.0, 5.0, 7.0)
 VARIANTS = {
-    "default (linear penalty 1 GN/m)": [],
+    "default (converged model, linear penalty 1 GN/m)": [],
     "softer contact 0.3 GN/m": ["rub.penalty_stiffness=3e8"],
     "softer contact 0.1 GN/m": ["rub.penalty_stiffness=1e8"],
     "Hertz 1.6e10 N/m^1.5": ["rub.penalty_exponent=1.5", "rub.penalty_stiffness=1.6e10"],
     "anisotropic squeeze film": ["bearing=squeeze_film"],
-    "spin reaction": ["speed.spin_reaction=true"],
+    "without the spin reaction": ["speed.spin_reaction=false"],
     "constant 3000 rpm": ["speed=constant"],
-    "undamped bearings (paper)": ["bearing=rolling_element"],
-    "converged (Legendre m=12, n=8)": ["+experiment=converged"],
+    "undamped bearings": ["bearing=rolling_element"],
+    "the paper's model (+experiment=paper)": ["+experiment=paper"],
 }
 
 

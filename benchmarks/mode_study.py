@@ -1,10 +1,10 @@
 """Convergence of the blade-loss transient with the mode counts and the shaft basis (not a test).
 
-Runs the free run-down (case out of reach) and the 5 cm hard rub on the default config for several
-shaft bases, shaft mode counts m and blade mode counts n, and prints the peak disk movement, the
-peak total contact load and the first contact's duration. The paper's basis (1 - cos) converges
-slowly with the overhung disk; the Legendre basis converges, but moves the rest frequencies, so its
-rows use the bearings refitted for it (conf/experiment/converged.yaml).
+Runs the free run-down (case out of reach) and the 5 cm hard rub on the paper's model and on the
+default for several shaft and blade mode counts m and n, and prints the peak disk movement, the peak
+total contact load and the first contact's duration. The paper's basis (1 - cos) converges slowly
+with the overhung disk; the default's Legendre basis converges (benchmarks/convergence_table.py gives
+the default's table with each setting doubled).
 Run: python benchmarks/mode_study.py"""
 
 from __future__ import annotations
@@ -16,8 +16,9 @@ from hydra import compose, initialize_config_dir
 from pipeline.stages.transient import simulate, summary_row
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
-REFIT = ["bearing.b2.kxx=5.1630763e7", "bearing.b2.kyy=5.1630763e7", "bearing.b3.kxx=1.0431460e7",
-         "bearing.b3.kyy=1.0431460e7"]
+#: the paper's model (its shaft basis, n = 4, frozen angles, no spin softening or reaction, the paper's gap)
+#: on the bearings fitted for it
+PAPER = ["+experiment=paper"]
 
 
 def peaks(overrides: list[str]) -> dict:
@@ -35,14 +36,13 @@ def row(label: str, overrides: list[str]) -> None:
 
 
 if __name__ == "__main__":
-    print("paper's shaft basis, default bearings:")
+    print("the paper's model (+experiment=paper):")
     for m in (4, 6, 8, 12):
-        row(f"m = {m}, n = 4", [f"model.shaft_modes={m}"])
+        row(f"m = {m}, n = 4", [*PAPER, f"model.shaft_modes={m}"])
     for n in (2, 3, 6, 8, 12):
-        row(f"m = 6, n = {n}", [f"model.blade_modes={n}"])
-    print("Legendre shaft basis, bearings refitted for it:")
-    for m in (6, 8, 12):
-        row(f"m = {m}, n = 4", ["model.shaft_basis=legendre", f"model.shaft_modes={m}", *REFIT])
-    for n in (6, 8, 12):
-        row(f"m = 12, n = {n}", ["model.shaft_basis=legendre", "model.shaft_modes=12", f"model.blade_modes={n}",
-                                 *REFIT])
+        row(f"m = 6, n = {n}", [*PAPER, f"model.blade_modes={n}"])
+    print("the default model (Legendre shaft basis, bearings fitted for m = 12, n = 10):")
+    for m in (6, 8, 12, 24):
+        row(f"m = {m}, n = 10", [f"model.shaft_modes={m}"])
+    for n in (4, 6, 8, 12, 16):
+        row(f"m = 12, n = {n}", [f"model.blade_modes={n}"])

@@ -15,14 +15,15 @@ def matrix_rhs(br: BladedRotor, y: np.ndarray, wdot: float,
                unbalances: Iterable[tuple[float, float, float]] = ()) -> np.ndarray:
     """dy/dt for y = (f, X, f', X', theta, Omega) from ``BladedRotor.parts(theta)``:
     M q'' + (C_D + Omega (G + dM/dtheta)) q' + (K + Omega^2 (K_Omega + dN1/dtheta) + Omega K_I
-    + Omega' N1) q = Omega^2 g + Omega' g_a + unbalance forces, with Omega' = ``wdot`` [rad/s^2] and
+    + Omega' N1 + T_0 K_T) q = Omega^2 g + Omega' g_a + unbalance forces, with Omega' = ``wdot`` [rad/s^2] and
     each unbalance (m_r [kg m], angle [rad] from the rotor angle, axial offset [m]) acting on the disk
     with the inertial force m_r (Omega^2 e_r - Omega' e_t) at theta + angle."""
     n = br.index.size
     q, qd, theta, w = y[:n], y[n:2 * n], y[2 * n], y[2 * n + 1]
     p = br.parts(theta)
     c = p.damping + w * (p.gyroscopic + p.mass_rate)
-    k = p.stiffness + w**2 * (p.spin_stiffness + p.gyro_rate) + w * p.circulatory + wdot * p.accel_stiffness
+    k = (p.stiffness + w**2 * (p.spin_stiffness + p.gyro_rate) + w * p.circulatory + wdot * p.accel_stiffness
+         + br.base.torque * p.torque_stiffness)
     force = w**2 * p.spin_load + wdot * p.accel_load
     for moment, angle, offset in unbalances:
         ang = theta + angle
