@@ -75,15 +75,23 @@ def table(rows: list[dict]) -> str:
     return "\n".join(out)
 
 
+def jobs_option(argv: list[str]) -> tuple[int, list[str]]:
+    """The ``--jobs N`` option (2 by default) and the other arguments (the overrides)."""
+    if "--jobs" not in argv:
+        return 2, argv
+    i = argv.index("--jobs")
+    return int(argv[i + 1]), argv[:i] + argv[i + 2:]
+
+
+def measure_all(runs: list[tuple[str, list[str]]], base: list[str], jobs: int) -> list[dict]:
+    """Every run's numbers (``measure``) in ``jobs`` processes, the kernels compiled once before."""
+    simulate(config([*base, "transient.duration=0.001"]), progress=False)  # compile once (cached afterwards)
+    return Parallel(n_jobs=jobs)(delayed(measure)(label, over) for label, over in runs)
+
+
 def main(argv: list[str]) -> None:
-    jobs = 2
-    if "--jobs" in argv:
-        i = argv.index("--jobs")
-        jobs = int(argv[i + 1])
-        argv = argv[:i] + argv[i + 2:]
-    runs = variants(argv)
-    simulate(config([*argv, "transient.duration=0.001"]), progress=False)  # compile once (cached afterwards)
-    rows = Parallel(n_jobs=jobs)(delayed(measure)(label, over) for label, over in runs)
+    jobs, argv = jobs_option(argv)
+    rows = measure_all(variants(argv), argv, jobs)
     print(f"5 cm blade-loss run-down, overrides {argv or '(default)'}:")
     print(table(rows))
 

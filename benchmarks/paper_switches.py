@@ -13,10 +13,7 @@ from __future__ import annotations
 
 import sys
 
-from convergence_table import config, measure, table
-from joblib import Parallel, delayed
-
-from pipeline.stages.transient import simulate
+from convergence_table import jobs_option, measure_all, table
 
 SWITCHES = {
     "the paper's shaft basis, m = 6 (bearings fitted for it)": ["model.shaft_basis=paper", "model.shaft_modes=6",
@@ -31,14 +28,9 @@ SWITCHES = {
 
 
 def main(argv: list[str]) -> None:
-    jobs = 2
-    if "--jobs" in argv:
-        i = argv.index("--jobs")
-        jobs = int(argv[i + 1])
-        argv = argv[:i] + argv[i + 2:]
+    jobs, argv = jobs_option(argv)
     runs = [("default", argv)] + [(label, [*argv, *over]) for label, over in SWITCHES.items()]
-    simulate(config([*argv, "transient.duration=0.001"]), progress=False)  # compile once (cached afterwards)
-    rows = Parallel(n_jobs=jobs)(delayed(measure)(label, over) for label, over in runs)
+    rows = measure_all(runs, argv, jobs)
     print(f"5 cm blade-loss run-down, one of the paper's choices at a time, overrides {argv or '(default)'}:")
     print(table(rows))
 
