@@ -300,6 +300,7 @@ def _radius_growth(res) -> float:
     return float(r[t > t[-1] - 1.0].max() / r[t < 1.0].max())
 
 
+@pytest.mark.slow  # a second 6 s run (python -m pytest -m slow)
 def test_local_rub_rides_through_where_the_full_rub_grows():
     """Section 8.1: 'an occasional hard local rub against the case may not be destabilizing'. The same
     rotor, speed and nominal unbalance as the 360 deg rub, with the rigid case at 0.5 mm (inside the
@@ -436,7 +437,7 @@ def test_energy_balance_of_the_full_model(rotor):
     np.testing.assert_allclose(change, work, atol=1e-2 * np.abs(change).max())
 
 
-@pytest.mark.parametrize("k, exponent", [(1e9, 1.0), (2e10, 1.5)])
+@pytest.mark.parametrize("k, exponent", [(1e9, 1.0), pytest.param(2e10, 1.5, marks=pytest.mark.slow)])
 def test_energy_balance_with_contact_and_friction(rotor, k, exponent):
     """The same with the rigid case 1 cm from the tips (a linear 1 GN/m or a Hertzian 2e10 N/m^1.5
     penalty: the tips hit it hard, up to 8-10 MN, the contact load enters the blades' geometric stiffness)
@@ -509,6 +510,7 @@ def test_spin_reaction_closes_the_run_down_energy_balance(rotor):
     assert speeds[0] < speeds[1]
 
 
+@pytest.mark.slow  # the step's convergence is also held by tests/test_stepping.py and the convergence table
 def test_halving_the_step_changes_peaks_by_less_than_one_percent():
     """2 cm clearance (the disk is held by the rub): peak contact load and peak disk movement at the
     default step and at half of it agree within 1 %."""
