@@ -18,7 +18,7 @@ from .events import (
     track_peaks,
     update_wear,
 )
-from .rhs import rhs
+from .rhs import rhs, tip_state
 from .structures import Counters
 
 
@@ -56,7 +56,7 @@ def integrate(y, start, nsteps, tableau, kernel, state, rec, guards):
             state.present[removed] = False
         rk_step(t, y, h, tableau, kernel, state, stages, tmp)
         t += h
-        rhs(t, y, tmp, kernel, state)  # the tips' diagnostics at the accepted state
+        tip_state(y, kernel, state)  # the tips' diagnostics at the accepted state
         count = contact_events(t, state, rec.events, count)
         update_wear(kernel, state)
         done = start.steps + step + 1

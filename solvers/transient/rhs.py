@@ -58,3 +58,12 @@ def rhs(t, y, out, kernel, state):
         out[k] = spare[k] + (wd - wdot) * (out[k] - spare[k])
     out[2 * n] = w
     out[2 * n + 1] = wd
+
+
+@njit(cache=True)
+def tip_state(y, kernel, state):
+    """The tips' diagnostics (``state.tips``: forces, lining part, cutting, friction and ploughing torques,
+    deflections) at the state y, as ``rhs`` leaves them, without the equations of motion."""
+    n = kernel.shaft.centre.shape[1] + kernel.blades.count * kernel.blades.modes
+    blade_frames(y[2 * n], kernel.scratch)
+    tip_contacts(y, kernel, state)
