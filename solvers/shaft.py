@@ -73,12 +73,15 @@ def axial_load_stiffness(basis: ShaftBasis, quad: Quadrature) -> np.ndarray:
 
 
 def torque_operator(basis: ShaftBasis, quad: Quadrature) -> np.ndarray:
-    """A[n, m] = int W_n W_m''' dz - W_n'(l) W_m'(l) [1/m^2], per unit torque T (Eqs. 29-30).
+    """A[n, m] = int W_n'' W_m' dz [1/m^2], per unit axial end torque T (Eqs. 20-21, 29-30 corrected).
 
-    An axial torque is not conservative, so it has no potential; its generalized force is
-    the Galerkin projection of the T v_zzz term of Eq. (20) with the paper's end term. The
-    u equation gets +T A V, the v equation -T A U."""
-    w = basis.evaluate(quad.nodes, 0)
-    w3 = basis.evaluate(quad.nodes, 3)
-    end = basis.evaluate(basis.length, 1)[:, 0]
-    return quad.integrate(w, w3) - np.outer(end, end)
+    An axial (fixed-direction) torque is not conservative, so it has no potential; its generalized
+    force is the Galerkin projection of the T v_zzz term of Eq. (20) with the end conditions of a
+    torqued rod, EI w_zz = iT w_z and EI w_zzz - iT w_zz = F at z = l (w = u + iv, F the end force):
+    with the same conditions at the root, where the torque is held (the supports' loads aside), the
+    projection of -iT w_zzz with its end terms is -iT int w' phi'' by parts. The paper's end term
+    -W_n'(l) W_m'(l) alone gives EI w_zz = -iT w_z (docs/paper-notes.md). The u equation gets +T A V,
+    the v equation -T A U."""
+    w1 = basis.evaluate(quad.nodes, 1)
+    w2 = basis.evaluate(quad.nodes, 2)
+    return quad.integrate(w2, w1)

@@ -380,3 +380,43 @@ def test_compiled_kernel_matches_the_matrix_model_with_every_term_on(rotor, feat
     ours, _ = transient.rhs(tm, 0.5, y)
     ref = matrix_rhs(br, y, -decel)
     np.testing.assert_allclose(ours, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max(), err_msg=feature)
+
+
+# ---------------------------------------------------------------------------------------------
+# The torque's end term: a cantilever under an axial end torque and an end force
+# ---------------------------------------------------------------------------------------------
+
+
+def _torqued_cantilever_deflection(ei: float, ell: float, torque: float, force: complex, z_end: float) -> complex:
+    """w(z_end) [m], w = u + iv, of a clamped-free rod (EI [N m^2], length l [m]) under the axial end
+    torque T [N m] (moment T e_z at z = l, fixed in direction) and the lateral end force F [N] (complex):
+    the rod's statics give the bending moment EI w'' = iT w' + (l - z) F at every section, so with
+    k = T/EI the slope p = w' solves p' - ik p = (l - z) F / EI, p(0) = 0 (closed form), and w is its
+    integral (Gauss-Legendre, 400 points)."""
+    k = torque / ei
+    x, weights = np.polynomial.legendre.leggauss(400)
+    z, weights = 0.5 * z_end * (x + 1.0), 0.5 * z_end * weights
+    slope = ((ell - z) * (np.exp(1j * k * z) - 1.0) / (1j * k) + np.exp(1j * k * z) * (z / (1j * k) + 1.0 / k**2)
+             - 1.0 / k**2)
+    return complex(force / ei * np.sum(weights * slope))
+
+
+@pytest.mark.parametrize("kl", [0.8, 2.0])
+def test_a_torqued_cantilever_deflects_as_the_rod_statics_say(rotor, kl):
+    """The torque's end term (shaft.torque_operator): a shaft clamped at z = 0 (a 1e14 N/m bearing on the
+    clamped Legendre basis), an axial end torque T = kl EI / l and an end force; the static deflection at
+    mid-span and at the tip equals the closed form of the torqued rod (to 1e-6). The paper's end term
+    -W_n'(l) W_m'(l) misses it by 80-140 %, the torque's sign flipped by 50-90 %, the operator transposed
+    by 20-50 % at mid-span."""
+    from solvers.params import Bearing
+
+    r = rotor.with_bearings((Bearing(position=0.0, stiffness=np.eye(2) * 1e14),))
+    ell, ei = r.shaft.length, r.shaft.youngs_modulus * r.shaft.second_moment
+    model = assemble_shaft_disk(r, ShaftBasis("legendre", ell, 16), rigid_blades=True)
+    torque, force = kl * ei / ell, np.array([1e5, 3e4])
+    tip = model.station(ell)
+    q = np.linalg.solve(model.matrices(0.0, torque=torque)[2], tip.T @ force)
+    for z in (ell / 2, ell):
+        u, v = model.station(z) @ q
+        exact = _torqued_cantilever_deflection(ei, ell, torque, complex(*force), z)
+        assert abs(u + 1j * v - exact) < 1e-6 * abs(exact), f"z = {z:.3f} m: {u + 1j * v} vs {exact}"

@@ -105,16 +105,25 @@ def test_paper_claims_internal_and_bearing_damping(rotor):
     assert onset[1e4] > 1.5 * onset[0.0]
 
 
-def test_paper_claim_driving_torque_destabilises_more_than_load_torque(rotor):
+def test_an_axial_torque_destabilises_the_undamped_rotor_either_way_and_damping_holds_the_drive(rotor):
+    """An axial end torque is circulatory (no potential): on the undamped rotor at 3000 rpm it makes a mode
+    grow whichever its sign (Ziegler's torqued shaft), more against the spin (T < 0, the fan's load torque)
+    than with it; bearing damping (2e4 N s/m) then holds the driving torque (T > 0) but not the load
+    torque. (Section 8.1 says the opposite of the last point; with the paper's end term of Eq. 29, which
+    the torqued rod's statics refute (tests/test_sign_flips.py), the model agreed with it.)"""
     speed = 100 * np.pi
-    drive, _ = _claims_model(rotor, bearing_c=2e4, torque=1e5)
-    load, _ = _claims_model(rotor, bearing_c=2e4, torque=-1e5)
-    assert stability.min_log_decrement(drive, speed, 8) < stability.min_log_decrement(load, speed, 8)
+
+    def least(torque, c):
+        return stability.min_log_decrement(_claims_model(rotor, bearing_c=c, torque=torque)[0], speed, 8)
+
+    assert least(1e5, 0.0) < 0 and least(-1e5, 0.0) < least(1e5, 0.0)
+    assert least(1e5, 2e4) > 0 > least(-1e5, 2e4)
 
 
 def test_equation_38_parts_have_the_papers_symmetries(rotor):
     """M, K_S, B_1 symmetric; C_G, K_I skew (Eq. 38). B_2 (torque) is not purely skew: its symmetric
-    part is the end term -(3/2) W'(l) W'(l)^T between the planes (docs/paper-notes.md)."""
+    part is 1/2 W'(l) W'(l)^T between the planes, that of the axial end torque (int W_n'' W_m' + its
+    transpose = W_n'(l) W_m'(l) by parts; docs/paper-notes.md)."""
     from dataclasses import replace as rep
 
     from solvers.bases import BladeBasis
@@ -140,5 +149,5 @@ def test_equation_38_parts_have_the_papers_symmetries(rotor):
     ns = 2 * basis.size
     # symmetric part of the u-row / v-column block over the flexible functions (W(0) = W'(0) = 0)
     sym_uv = 0.5 * (b2[0:ns:2, 1:ns:2] + b2[0:ns:2, 1:ns:2].T)[1:, 1:]
-    np.testing.assert_allclose(sym_uv, -1.5 * np.outer(w1, w1)[1:, 1:], rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(sym_uv, 0.5 * np.outer(w1, w1)[1:, 1:], rtol=1e-9, atol=1e-12)
     assert p.F.shape == (model.size, 2)
