@@ -37,12 +37,38 @@ def job_dirs(sweep_dir: Path) -> list[Path]:
     return sorted((p for p in Path(sweep_dir).iterdir() if p.is_dir() and (p / ".hydra").is_dir()), key=_job_number)
 
 
+class UnreadableJobFile(ValueError):
+    """A job's file that is not what tiprub writes (not YAML or JSON, or of the wrong shape): the job is
+    listed as failed with this message, which names the file, and the sweep goes on."""
+
+
+def json_object(path: Path) -> dict[str, Any]:
+    """A JSON object read from ``path``, read as hostile: ``UnreadableJobFile`` naming the file if it is
+    not JSON or not an object (``[]``, ``null``, a number)."""
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise UnreadableJobFile(f"unreadable {path.name}: {' '.join(str(err).split())}") from err
+    if not isinstance(data, dict):
+        kind = "null" if data is None else type(data).__name__
+        raise UnreadableJobFile(f"unreadable {path.name}: a JSON {kind}, not an object")
+    return data
+
+
 def _overrides(job: Path) -> dict[str, Any]:
+    """The job's overrides (Hydra's ``.hydra/overrides.yaml``, a list of key=value strings) by key;
+    ``UnreadableJobFile`` if the file is not such a list."""
     path = job / ".hydra" / "overrides.yaml"
     if not path.exists():
         return {}
+    try:
+        items = yaml.safe_load(path.read_text()) or []
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as err:
+        raise UnreadableJobFile(f"unreadable .hydra/overrides.yaml: {' '.join(str(err).split())}") from err
+    if not isinstance(items, list) or not all(isinstance(item, str) for item in items):
+        raise UnreadableJobFile(".hydra/overrides.yaml: not a list of key=value overrides")
     out = {}
-    for item in yaml.safe_load(path.read_text()) or []:
+    for item in items:
         if "=" in item and not item.startswith("hydra"):
             key, value = item.split("=", 1)
             key = key.lstrip("+~")
@@ -55,24 +81,22 @@ def _overrides(job: Path) -> dict[str, Any]:
 
 def _status(job: Path) -> dict[str, Any]:
     """The job's status: status.json of its transient; without one, job.json says whether it failed,
-    was killed, or finished stages that have no transient (status 'done': nothing to aggregate)."""
+    was killed, or finished stages that have no transient (status 'done': nothing to aggregate). A file
+    that is not what tiprub writes makes the job 'failed', with the file named."""
     path = job / "status.json"
-    if not path.exists():
-        info = job / "job.json"
-        if info.exists():
-            try:
-                state = json.loads(info.read_text())
-            except json.JSONDecodeError:
-                state = {}
-            if state.get("status") in ("running", "failed"):
-                return {"status": "failed", "reason": state.get("reason", "killed: job.json still says running")}
-            if state.get("status") == "done" and "transient" not in state.get("stages", []):
-                return {"status": "done", "reason": f"stages {', '.join(state.get('stages', []))}: no transient"}
-        return {"status": "missing", "reason": "no status.json (job did not finish)"}
     try:
-        return json.loads(path.read_text())
-    except json.JSONDecodeError as err:
-        return {"status": "failed", "reason": f"unreadable status.json: {err}"}
+        if path.exists():
+            return json_object(path)
+        info = job / "job.json"
+        state = json_object(info) if info.exists() else {}
+    except UnreadableJobFile as err:
+        return {"status": "failed", "reason": str(err)}
+    if state.get("status") in ("running", "failed"):
+        return {"status": "failed", "reason": state.get("reason", "killed: job.json still says running")}
+    stages = state.get("stages", [])
+    if state.get("status") == "done" and isinstance(stages, list) and "transient" not in stages:
+        return {"status": "done", "reason": f"stages {', '.join(map(str, stages))}: no transient"}
+    return {"status": "missing", "reason": "no status.json (job did not finish)"}
 
 
 def collect(sweep_dir: Path) -> pd.DataFrame:
@@ -80,10 +104,14 @@ def collect(sweep_dir: Path) -> pd.DataFrame:
     rows = []
     for job in job_dirs(sweep_dir):
         row: dict[str, Any] = {"job": job.name}
-        row.update({f"override.{k}": v for k, v in _overrides(job).items()})
         st = _status(job)
-        row["job_status"] = st.get("status", "missing")
-        row["job_reason"] = st.get("reason", "")
+        try:
+            row.update({f"override.{k}": v for k, v in _overrides(job).items()})
+        except UnreadableJobFile as err:
+            st = {"status": "failed", "reason": str(err)}
+            log.warning("%s: %s; listed as failed", job.name, err)
+        row["job_status"] = str(st.get("status", "missing"))
+        row["job_reason"] = str(st.get("reason", ""))
         summary = job / "summary.parquet"
         if summary.exists():
             try:
@@ -232,8 +260,8 @@ def sweep_provenance(sweep_dir: Path) -> dict[str, Any]:
     hashes = {}
     for job in job_dirs(sweep_dir):
         try:
-            hashes[job.name] = json.loads((job / "job.json").read_text()).get("config_hash", "")
-        except (OSError, json.JSONDecodeError):
+            hashes[job.name] = str(json_object(job / "job.json").get("config_hash", ""))
+        except UnreadableJobFile:
             hashes[job.name] = ""
     multirun = sweep_dir / "multirun.yaml"
     return {"sweep_dir": str(sweep_dir), "config": multirun.read_text() if multirun.exists() else "",
