@@ -119,7 +119,8 @@ ROTOR_RULES: dict[str, Any] = {
 BEARING_RULES: dict[str, Number] = {
     "position": Number("m", ge=0),
     **{f"k{a}": Number("N/m") for a in ("xx", "xy", "yx", "yy")},
-    **{f"c{a}": Number("N s/m") for a in ("xx", "xy", "yx", "yy")},
+    **{f"c{a}": Number("N s/m", ge=0) for a in ("xx", "yy")},  # a direct damping < 0 feeds the whirl
+    **{f"c{a}": Number("N s/m") for a in ("xy", "yx")},
     "bxx": Number("N m/rad", ge=0),
     "byy": Number("N m/rad", ge=0),
     "capacity": Number("N", gt=0),

@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from omegaconf import DictConfig, ListConfig, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
 
 from solvers import transient
 from solvers.rk import Integrator
@@ -250,6 +251,10 @@ def check_relations(cfg: DictConfig, stages: list[str], bearings: dict[str, Any]
     _check(not ("transient" in stages and cfg.model.blades == "rigid"),
            "model.blades = 'rigid': the transient needs the flexible blades (the tips' contact, buckling and "
            "friction act through them); use model.blades=rigid with stage=modal or stage=stability")
+    loss, duration = cfg.transient.loss_time, cfg.transient.duration
+    _check(not ("transient" in stages and loss >= duration),
+           f"transient.loss_time = {loss!r}: must be < transient.duration = {duration!r} [s] (the blade is lost "
+           "during the run)")
     _check(not ("transient" in stages and count < 3),
            f"rotor.blades.count = {count!r}: the transient needs >= 3 blades (its steady initial state is solved in "
            "multi-blade coordinates)")
@@ -277,7 +282,19 @@ def check_step(cfg: DictConfig, stages: list[str]) -> None:
 
 def validate(cfg: DictConfig) -> None:
     """Raise ConfigError on the first broken rule (checked in a fixed order), on a key that no part of
-    tiprub reads, or on a key of an earlier version."""
+    tiprub reads, on a key of an earlier version, or on a config that does not compose into values (a
+    section removed with ``~``, an interpolation that does not resolve), naming the key."""
+    try:
+        OmegaConf.to_container(cfg, resolve=True)
+        check_config(cfg)
+    except OmegaConfBaseException as err:
+        key = getattr(err, "full_key", None) or "the config"
+        reason = " ".join(str(err).splitlines()[0].split())
+        raise ConfigError(f"{key}: {reason}", [key]) from err
+
+
+def check_config(cfg: DictConfig) -> None:
+    """``validate``'s rules, in order, on a config whose values resolve."""
     check_known_keys(cfg)
     for key, rule in JOB_RULES.items():
         rule.check(key, _get(cfg, key))

@@ -69,6 +69,10 @@ BAD = [
     ("+rub.full_circumference=true", "rub.full_circumference", "removed"),
     ("+bearing.b2.kzz=1e6", "bearing.b2.kzz", "unknown key"),
     ("+colour=red", "colour", "unknown key"),
+    ("transient.loss_time=2", "transient.loss_time", "must be < transient.duration = 1.2 [s]"),
+    ("bearing.b2.cxx=-1e4", "bearing.b2.cxx", ">= 0 [N s/m]"),
+    ("~bearing", "bearing", "not in struct"),
+    ("rub.name=${oc.env:TIPRUB_SURELY_UNSET}", "rub.name", "TIPRUB_SURELY_UNSET"),
 ]
 
 
