@@ -12,14 +12,13 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.optimize import brentq
 
-from . import bearings as brg
 from . import full_rub, modal, tracking
 from .blades import BladeForms, clamped_blade_stiffness
 from .contact import lining_stiffness_per_tip
 from .floquet import multipliers
 from .params import Rotor
 from .state_space import state_matrix
-from .system import LinearModel
+from .system import LinearModel, disk_operators
 
 # --------------------------------------------------------------------------------------------
 # Model variants: the terms a stability map varies
@@ -46,12 +45,10 @@ def with_full_rub(model: LinearModel, stiffness: float, friction: float, preload
     if model.tips is None:
         raise ValueError("the 360 deg rub needs a model with its blade tips (rigid blades, or the full set of "
                          "flexible ones)")
-    ring, basis = model.tips, model.basis
-    centre = brg.station_operator(basis, basis.length)
-    slope = np.kron(basis.evaluate(basis.length, 1)[:, 0][None, :], np.eye(2))
-    size = centre.shape[1] + ring.count * ring.modes
-    add = full_rub.fixed_frame_stiffness(ring, full_rub.RubContact(stiffness, friction, preload, complete), centre,
-                                         slope, size, model.rotor_angle)
+    ring, ops = model.tips, disk_operators(model.basis)
+    size = ops.centre.shape[1] + ring.count * ring.modes
+    add = full_rub.fixed_frame_stiffness(ring, full_rub.RubContact(stiffness, friction, preload, complete),
+                                         ops.centre, ops.slope, size, model.rotor_angle)
     if model.to_physical is not None:
         add = model.to_physical.T @ add @ model.to_physical
     return replace(model, stiffness=model.stiffness + add)

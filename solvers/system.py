@@ -327,6 +327,13 @@ class BladedRotor:
         )
 
 
+def disk_operators(basis: ShaftBasis) -> DiskOperators:
+    """The disk centre's and slopes' (2, n_s) operators on the shaft coordinates, at the shaft's end."""
+    ell = basis.length
+    return DiskOperators(centre=brg.station_operator(basis, ell),
+                         slope=np.kron(basis.evaluate(ell, 1)[:, 0][None, :], np.eye(2)))
+
+
 def assemble_bladed_rotor(rotor: Rotor, basis: ShaftBasis, blade_basis: BladeBasis, *, spin_softening: bool = False,
                           shaft_rotary_inertia: bool = True) -> BladedRotor:
     """The linear bladed rotor: the shaft and disk (blades not lumped) and N flexible blades in the
@@ -343,9 +350,7 @@ def assemble_bladed_rotor(rotor: Rotor, basis: ShaftBasis, blade_basis: BladeBas
         The ``BladedRotor``: its ``parts(theta)`` at any rotor angle, its ``linear_model`` frozen or in
         multi-blade coordinates."""
     base = assemble_shaft_disk(rotor, basis, rigid_blades=False, shaft_rotary_inertia=shaft_rotary_inertia)
-    ell = rotor.shaft.length
-    ops = DiskOperators(centre=brg.station_operator(basis, ell),
-                        slope=np.kron(basis.evaluate(ell, 1)[:, 0][None, :], np.eye(2)))
+    ops = disk_operators(basis)
     forms = blade_forms(rotor.blades, blade_basis)
     index = BladeIndex(shaft=2 * basis.size, per_blade=blade_basis.size, count=rotor.blades.count)
     tips = TipRing(count=rotor.blades.count, tip_radius=rotor.blades.tip_radius, stagger=rotor.blades.stagger,
