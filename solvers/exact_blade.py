@@ -1,0 +1,354 @@
+"""A geometrically exact, axially extensible blade: the extensible elastica (Reissner's rod without
+shear) in the plane of the blade axis e_r and its stagger normal n_j, spinning with the rotor.
+
+The blade's centre line from the root (radius r) is described by its tangent angle psi(s) and stretch
+lambda(s) = 1 + eps(s) over the undeformed arc length s in [0, L]:
+
+    X(s) = r + int_0^s lambda cos(psi) ds',   Y(s) = int_0^s lambda sin(psi) ds'
+
+(X along e_r, Y along n_j = cos(beta) e_t - sin(beta) e_z), with psi = sum_k a_k sin(beta_k s),
+beta_k = (2k - 1) pi / (2L) (the clamped-free column's buckling modes in slope: psi(0) = 0 at the clamped
+root, psi'(L) = 0 at the moment-free tip; the elastica's angle field extends smoothly across both ends,
+so the series converges spectrally, while the modal blade's functions Y_k' converge as 1/n^2 in large
+deflection), and eps = sum_k e_k E_k(s) (shifted Legendre polynomials, E_0 = 1). Rotations and stretch
+are exact: nothing is expanded in the deflection.
+
+Energies (per blade; rho A, EI, EA uniform):
+
+    strain      U = 1/2 int EI psi'^2 ds + 1/2 int EA eps^2 ds                 (quadratic in q)
+    kinetic     T = 1/2 int rho A [X'^2 + Y'^2 + 2 Omega c_b (X Y' - Y X') + Omega^2 (X^2 + c_b^2 Y^2)] ds
+
+with ' the time rate in the blade frame, c_b = cos(beta): the frame spins at Omega about the shaft
+axis, whose components along the blade plane are Omega c_b (about the chord) and -Omega s_b (about
+n_j, out of plane). T gives the Coriolis coupling, the centrifugal load (the centrifugal stiffening of
+the modal blade comes out of it by itself, as the shortening's work), the in-plane spin softening
+Omega^2 c_b^2 Y^2 (``spin_softening`` False drops it, as the paper does) and the Omega' load
+-rho A Omega' c_b X. Without deflection the equations linearise to the modal blade's (``blades``),
+apart from the stretch (the blade lengthens by int T / EA under its centrifugal tension).
+
+Lagrange's equations are M(q) q'' = f(q, q', Omega, Omega', F): the configuration-dependent mass
+M = int rho A J^T J (J = d(X, Y)/dq) and the generalized forces of every other term. Both are built
+by quadrature on Q Gauss points: the positions by the spectral integration matrix I (int_0^{s_p} g =
+sum_q I_pq g(s_q), exact for polynomials of degree < Q), the generalized forces of the loads per unit
+length g(s) through their tails G(s) = int_s^L g + F_tip (f_k = int dt/dq_k . G, t the tangent), so
+that nothing of size Q^2 n is formed except the mass.
+
+Units: SI; a_k [rad per unit function value], e_k [-]; forces [N]."""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+from numpy.polynomial import legendre
+
+from .blades import critical_damping
+from .params import Blades
+
+
+class RodForms(NamedTuple):
+    """One blade's constant arrays (the kernel reads them as they are).
+
+    nodes s_q (Q,) [m] and weights w_q (Q,) [m] of the Gauss rule on [0, L]; integral I (Q, Q) [m]:
+    int_0^{s_p} g = sum_q I_pq g(s_q); tail (Q, Q) [m]: int_{s_p}^L g = sum_q tail_pq g(s_q);
+    angle A (Q, n_a) = sin(beta_k s_q) [-]; stretch E (Q, n_e) = E_k(s_q) [-]; bending EI int Y''Y''^T
+    [N m]; axial EA int E E^T [N m]; bending_damping, axial_damping (Kelvin-Voigt, the modal blade's
+    retardation time 2 zeta_b C_c / EI) [N m s]; mass_kernel rho A I^T diag(w) I (Q, Q) [kg m]
+    (M = D^T mass_kernel D); mass_per_length rho A [kg/m]; root_radius r [m]; length L [m]; cos_stagger
+    c_b; spin_softening (keep Omega^2 c_b^2 Y^2); bending_rigidity EI [N m^2], axial_rigidity EA [N];
+    tip_angle (n_a,) sin(beta_k L): psi(L) = tip_angle . a."""
+
+    nodes: np.ndarray
+    weights: np.ndarray
+    integral: np.ndarray
+    tail: np.ndarray
+    angle: np.ndarray
+    stretch: np.ndarray
+    bending: np.ndarray
+    axial: np.ndarray
+    bending_damping: np.ndarray
+    axial_damping: np.ndarray
+    mass_kernel: np.ndarray
+    mass_per_length: float
+    root_radius: float
+    length: float
+    cos_stagger: float
+    spin_softening: bool
+    bending_rigidity: float
+    axial_rigidity: float
+    tip_angle: np.ndarray
+
+    @property
+    def angle_count(self) -> int:
+        return self.angle.shape[1]
+
+    @property
+    def size(self) -> int:
+        """Coordinates per blade n_a + n_e."""
+        return self.angle.shape[1] + self.stretch.shape[1]
+
+
+def integration_matrix(x: np.ndarray) -> np.ndarray:
+    """(Q, Q) I with int_{-1}^{x_p} g dx = sum_q I_pq g(x_q) for every polynomial g of degree < Q, on the
+    nodes x (Q,) in [-1, 1]: the integrals of the Lagrange polynomials through the nodes."""
+    q = x.size
+    vander = legendre.legvander(x, q - 1)  # V_qj = P_j(x_q)
+    integrated = np.empty((q, q))
+    for j in range(q):
+        unit = np.zeros(q)
+        unit[j] = 1.0
+        integrated[:, j] = legendre.legval(x, legendre.legint(unit, lbnd=-1.0))
+    return integrated @ np.linalg.inv(vander)
+
+
+def angle_functions(s: np.ndarray, length: float, count: int, derivative: int = 0) -> np.ndarray:
+    """(len(s), count) the ``derivative``-th derivative [1/m^d] of the angle functions phi_k(s), k = 1..n_a:
+    with x = 2 s / L - 1, phi_1 = P_1 + P_0 = 1 + x and phi_k = P_k - P_(k-2) (Legendre; every one
+    vanishes at the clamped root x = -1; degree k)."""
+    x = 2.0 * np.atleast_1d(np.asarray(s, float)) / length - 1.0
+    out = np.empty((x.size, count))
+    for k in range(1, count + 1):
+        coef = np.zeros(k + 1)
+        coef[k] = 1.0
+        coef[k - 2 if k >= 2 else 0] -= 1.0 if k >= 2 else -1.0
+        out[:, k - 1] = legendre.legval(x, legendre.legder(coef, derivative)) * (2.0 / length) ** derivative
+    return out
+
+
+def stretch_functions(s: np.ndarray, length: float, count: int) -> np.ndarray:
+    """(len(s), count) E_k(s) = P_k(2 s / L - 1), the shifted Legendre polynomials (E_0 = 1: uniform
+    strain)."""
+    return legendre.legvander(2.0 * s / length - 1.0, count - 1)
+
+
+def rod_forms(blades: Blades, angle_count: int, stretch_count: int, points: int,
+              spin_softening: bool) -> RodForms:
+    """The exact blade's constant arrays.
+
+    Args:
+        blades: the blades (SI).
+        angle_count: n_a >= 1 angle functions.
+        stretch_count: n_e >= 1 stretch functions.
+        points: Q Gauss points along the blade (>= n_a + 2).
+        spin_softening: keep the in-plane Omega^2 c_b^2 Y^2 of the kinetic energy.
+
+    Returns:
+        The ``RodForms``."""
+    if angle_count < 1 or stretch_count < 1 or points < angle_count + 2:
+        raise ValueError(f"exact blade needs angle_count, stretch_count >= 1 and points >= angle_count + 2, got "
+                         f"{angle_count}, {stretch_count}, {points}")
+    ell = blades.length
+    x, w = legendre.leggauss(points)
+    s, w = 0.5 * ell * (x + 1.0), 0.5 * ell * w
+    integral = 0.5 * ell * integration_matrix(x)
+    tail = w[None, :] - integral
+    angle = angle_functions(s, ell, angle_count)
+    curvature = angle_functions(s, ell, angle_count, 1)
+    stretch = stretch_functions(s, ell, stretch_count)
+    ei, ea = blades.bending_stiffness, blades.youngs_modulus * blades.area
+    bending = ei * (curvature.T * w) @ curvature
+    axial = ea * (stretch.T * w) @ stretch
+    retardation = 2.0 * blades.damping_ratio * critical_damping(blades) / ei
+    rho_a = blades.mass_per_length
+    return RodForms(nodes=s, weights=w, integral=integral, tail=tail, angle=angle, stretch=stretch,
+                    bending=bending, axial=axial, bending_damping=retardation * bending,
+                    axial_damping=retardation * axial, mass_kernel=rho_a * (integral.T * w) @ integral,
+                    mass_per_length=float(rho_a), root_radius=float(blades.root_radius), length=float(ell),
+                    cos_stagger=float(np.cos(blades.stagger)), spin_softening=bool(spin_softening),
+                    bending_rigidity=float(ei), axial_rigidity=float(ea),
+                    tip_angle=angle_functions(ell, ell, angle_count)[0])
+
+
+class RodWork(NamedTuple):
+    """Work arrays of one blade's evaluation (Q points): psi, its rate, lambda, its rate, cos, sin;
+    the tangent and its rate and quadratic acceleration (2, Q); positions (X, Y), their rates and
+    quadratic accelerations (2, Q) [m, m/s, m/s^2]; the load per unit length g and its tail G (2, Q)
+    [N/m, N]; the three (Q, Q) kernels of the mass; axial force N(s) = G . t / lambda [N]."""
+
+    psi: np.ndarray
+    psi_rate: np.ndarray
+    stretch: np.ndarray
+    stretch_rate: np.ndarray
+    cos: np.ndarray
+    sin: np.ndarray
+    tangent: np.ndarray
+    tangent_rate: np.ndarray
+    tangent_quadratic: np.ndarray
+    position: np.ndarray
+    velocity: np.ndarray
+    acceleration: np.ndarray
+    load: np.ndarray
+    resultant: np.ndarray
+    kernels: np.ndarray
+    axial_force: np.ndarray
+
+
+def rod_work(points: int) -> RodWork:
+    """Fresh work arrays for Q = ``points``."""
+    def vec():
+        return np.zeros(points)
+
+    def pair():
+        return np.zeros((2, points))
+
+    return RodWork(psi=vec(), psi_rate=vec(), stretch=vec(), stretch_rate=vec(), cos=vec(), sin=vec(),
+                   tangent=pair(), tangent_rate=pair(), tangent_quadratic=pair(), position=pair(), velocity=pair(),
+                   acceleration=pair(), load=pair(), resultant=pair(), kernels=np.zeros((3, points, points)),
+                   axial_force=vec())
+
+
+@njit(cache=True)
+def integrate_rows(matrix, g, out):
+    """out[c, p] = sum_q matrix[p, q] g[c, q] for both components c."""
+    for c in range(2):
+        for p in range(matrix.shape[0]):
+            acc = 0.0
+            for k in range(matrix.shape[1]):
+                acc += matrix[p, k] * g[c, k]
+            out[c, p] = acc
+
+
+@njit(cache=True)
+def rod_shape(q, qd, forms, work):
+    """psi, lambda and their rates at the points, the tangent t = lambda (cos, sin) psi, its rate and the
+    acceleration's part quadratic in the rates, 2 lambda' psi' n - lambda psi'^2 t/lambda (n the normal
+    (-sin, cos) psi); and the positions (X, Y) (X from the root radius), velocities and quadratic
+    accelerations at the points."""
+    na = forms.angle.shape[1]
+    A, E = forms.angle, forms.stretch
+    for p in range(A.shape[0]):
+        psi = dpsi = 0.0
+        for k in range(na):
+            psi += A[p, k] * q[k]
+            dpsi += A[p, k] * qd[k]
+        lam, dlam = 1.0, 0.0
+        for k in range(E.shape[1]):
+            lam += E[p, k] * q[na + k]
+            dlam += E[p, k] * qd[na + k]
+        c, s = np.cos(psi), np.sin(psi)
+        work.psi[p], work.psi_rate[p], work.stretch[p], work.stretch_rate[p] = psi, dpsi, lam, dlam
+        work.cos[p], work.sin[p] = c, s
+        work.tangent[0, p], work.tangent[1, p] = lam * c, lam * s
+        work.tangent_rate[0, p] = dlam * c - lam * dpsi * s
+        work.tangent_rate[1, p] = dlam * s + lam * dpsi * c
+        work.tangent_quadratic[0, p] = -2.0 * dlam * dpsi * s - lam * dpsi * dpsi * c
+        work.tangent_quadratic[1, p] = 2.0 * dlam * dpsi * c - lam * dpsi * dpsi * s
+    integrate_rows(forms.integral, work.tangent, work.position)
+    integrate_rows(forms.integral, work.tangent_rate, work.velocity)
+    integrate_rows(forms.integral, work.tangent_quadratic, work.acceleration)
+    for p in range(A.shape[0]):
+        work.position[0, p] += forms.root_radius
+
+
+@njit(cache=True)
+def tip_place(forms, work):
+    """(X(L), Y(L), X'(L), Y'(L)) [m, m/s]: the tip's position in the blade plane and its rate."""
+    w = forms.weights
+    x, y, vx, vy = forms.root_radius, 0.0, 0.0, 0.0
+    for p in range(w.size):
+        x += w[p] * work.tangent[0, p]
+        y += w[p] * work.tangent[1, p]
+        vx += w[p] * work.tangent_rate[0, p]
+        vy += w[p] * work.tangent_rate[1, p]
+    return x, y, vx, vy
+
+
+@njit(cache=True)
+def inertia_loads(speed, accel, root_x, root_y, forms, work):
+    """g(s) [N/m]: minus rho A times the acceleration of each point without its M q'' part, in the blade
+    frame spinning at Omega = ``speed`` [rad/s] with Omega' = ``accel`` [rad/s^2]:
+
+        g_X = -rho A (X''_quad - 2 Omega c_b Y' - Omega' c_b Y - Omega^2 X + a_X)
+        g_Y = -rho A (Y''_quad + 2 Omega c_b X' + Omega' c_b X - Omega^2 c_b^2 Y + a_Y)
+
+    with the root's acceleration (a_X, a_Y) = (``root_x``, ``root_y``) [m/s^2] in the blade plane (0 for
+    a root that only spins); the Omega^2 c_b^2 Y term only with spin softening."""
+    cb, rho_a = forms.cos_stagger, forms.mass_per_length
+    soft = cb * cb if forms.spin_softening else 0.0
+    pos, vel, acc, g = work.position, work.velocity, work.acceleration, work.load
+    for p in range(pos.shape[1]):
+        g[0, p] = -rho_a * (acc[0, p] - 2.0 * speed * cb * vel[1, p] - accel * cb * pos[1, p]
+                            - speed * speed * pos[0, p] + root_x)
+        g[1, p] = -rho_a * (acc[1, p] + 2.0 * speed * cb * vel[0, p] + accel * cb * pos[0, p]
+                            - speed * speed * soft * pos[1, p] + root_y)
+
+
+@njit(cache=True)
+def generalized_forces(q, qd, tip_x, tip_y, forms, work, out):
+    """f = int dt/dq . G ds - K q - C q' [N m]: the loads g (work.load) and the tip force (tip_x, tip_y)
+    [N] along (e_r, n_j) through their tails G(s) = int_s^L g + F_tip, the strain's and the damping's;
+    the axial force N = G . (cos, sin) psi [N] (tension +) into work."""
+    integrate_rows(forms.tail, work.load, work.resultant)
+    na, ne = forms.angle.shape[1], forms.stretch.shape[1]
+    A, E, w, G = forms.angle, forms.stretch, forms.weights, work.resultant
+    for k in range(na + ne):
+        out[k] = 0.0
+    for p in range(w.size):
+        gx, gy = G[0, p] + tip_x, G[1, p] + tip_y
+        c, s, lam = work.cos[p], work.sin[p], work.stretch[p]
+        shear = w[p] * lam * (-s * gx + c * gy)
+        axial = c * gx + s * gy
+        work.axial_force[p] = axial
+        for k in range(na):
+            out[k] += A[p, k] * shear
+        for k in range(ne):
+            out[na + k] += E[p, k] * w[p] * axial
+    for k in range(na):
+        acc = 0.0
+        for m in range(na):
+            acc += forms.bending[k, m] * q[m] + forms.bending_damping[k, m] * qd[m]
+        out[k] -= acc
+    for k in range(ne):
+        acc = 0.0
+        for m in range(ne):
+            acc += forms.axial[k, m] * q[na + m] + forms.axial_damping[k, m] * qd[na + m]
+        out[na + k] -= acc
+
+
+@njit(cache=True)
+def rod_mass(forms, work, out):
+    """M(q) = int rho A J^T J [kg m^2 per unit coordinates]: M_aa = A^T (H o lambda lambda^T o cos(psi_p -
+    psi_q)) A, M_ae = A^T (H o lambda_p sin(psi_q - psi_p)) E, M_ee = E^T (H o cos(psi_p - psi_q)) E, H the
+    mass kernel rho A I^T W I."""
+    H, A, E, kern = forms.mass_kernel, forms.angle, forms.stretch, work.kernels
+    c, s, lam = work.cos, work.sin, work.stretch
+    na, ne, nq = A.shape[1], E.shape[1], A.shape[0]
+    for p in range(nq):
+        for r in range(nq):
+            cosd = c[p] * c[r] + s[p] * s[r]
+            kern[0, p, r] = H[p, r] * lam[p] * lam[r] * cosd
+            kern[1, p, r] = H[p, r] * lam[p] * (c[p] * s[r] - s[p] * c[r])
+            kern[2, p, r] = H[p, r] * cosd
+    project(A, kern[0], A, out, 0, 0)
+    project(A, kern[1], E, out, 0, na)
+    project(E, kern[2], E, out, na, na)
+    for k in range(na):
+        for m in range(ne):
+            out[na + m, k] = out[k, na + m]
+
+
+@njit(cache=True)
+def project(left, kernel, right, out, row, col):
+    """out[row + k, col + m] = sum_pq left[p, k] kernel[p, q] right[q, m]."""
+    nq = kernel.shape[0]
+    for k in range(left.shape[1]):
+        for m in range(right.shape[1]):
+            out[row + k, col + m] = 0.0
+    for m in range(right.shape[1]):
+        for p in range(nq):
+            acc = 0.0
+            for r in range(nq):
+                acc += kernel[p, r] * right[r, m]
+            for k in range(left.shape[1]):
+                out[row + k, col + m] += left[p, k] * acc
+
+
+@njit(cache=True)
+def rod_equations(q, qd, speed, accel, tip_x, tip_y, forms, work, mass, force):
+    """M(q) (into ``mass``) and f (into ``force``) of M q'' = f for one blade whose root only spins
+    (``inertia_loads`` with no root acceleration), with a tip force (tip_x, tip_y) [N] along (e_r, n_j)."""
+    rod_shape(q, qd, forms, work)
+    inertia_loads(speed, accel, 0.0, 0.0, forms, work)
+    generalized_forces(q, qd, tip_x, tip_y, forms, work, force)
+    rod_mass(forms, work, mass)

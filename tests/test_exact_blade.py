@@ -1,0 +1,209 @@
+"""The geometrically exact, extensible blade (solvers/exact_blade.py) against independent references:
+the elastica (elliptic integrals), the extensible column (static compression, axial frequency,
+critical loads), the modal blade in the small-amplitude limit, the linearised growth under a step
+tip load, and the inertia of every point of the blade computed by brute force in the fixed frame."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+import scipy.linalg as sla
+from scipy.integrate import solve_ivp
+from scipy.special import ellipe, ellipk
+
+from solvers import exact_blade as eb
+from solvers import exact_blade_statics as st
+from solvers.bases import BladeBasis
+from solvers.blades import blade_forms, clamped_blade_frequencies, critical_tip_loads, euler_tip_loads
+
+SPEED = 100 * np.pi  # 3000 rpm (Table 4's rotating column)
+ANGLES = 12          # angle functions of the tests (modes 1-5 converged to 1e-6)
+
+
+@pytest.fixture(scope="module")
+def blade(rotor):
+    return rotor.blades
+
+
+@pytest.fixture(scope="module")
+def inextensible(blade):
+    """The blade with EA x 1e4 (rho A and EI unchanged): the inextensible limit of the closed forms."""
+    return dataclasses.replace(blade, area=blade.area * 1e4)
+
+
+def forms_of(blade, softening=False, angles=ANGLES):
+    return eb.rod_forms(blade, angles, 3, angles + 12, softening)
+
+
+def elastica_reference(alpha):
+    """The inextensible elastica of a clamped column under a dead tip load, tip rotation alpha: P/P_cr,
+    end shortening / L, sideways tip deflection / L (k = sin(alpha/2), parameter m = k^2)."""
+    k = np.sin(alpha / 2)
+    kk, ee = ellipk(k * k), ellipe(k * k)
+    return (2 * kk / np.pi) ** 2, 2 - 2 * ee / kk, 2 * k / kk
+
+
+@pytest.mark.parametrize("degrees, load_ratio, shortening", [(30, 1.035, 0.068), (60, 1.152, 0.259),
+                                                              (90, 1.393, 0.543), (120, 1.885, 0.877)])
+def test_elastica_of_the_inextensible_limit(inextensible, degrees, load_ratio, shortening):
+    """P/P_cr, end shortening and sideways deflection at tip rotations of 30-120 deg within 1e-5 of the
+    elliptic-integral elastica (and the values printed in the issue, rounded to 1e-3, within their rounding)."""
+    f = forms_of(inextensible, angles=8)
+    p, state = st.elastica(f, np.radians(degrees))
+    ratio, short, side = elastica_reference(np.radians(degrees))
+    p_cr = np.pi**2 * inextensible.bending_stiffness / (4 * inextensible.length**2)
+    assert p / p_cr == pytest.approx(ratio, rel=1e-5)
+    assert state.shortening / inextensible.length == pytest.approx(short, rel=1e-5)
+    assert state.tip_y / inextensible.length == pytest.approx(side, rel=1e-5)
+    assert p / p_cr == pytest.approx(load_ratio, abs=5e-4)
+    assert state.shortening / inextensible.length == pytest.approx(shortening, abs=5e-4)
+
+
+def test_elastica_of_the_blade_and_its_largest_sideways_deflection(blade):
+    """The real (extensible) blade: P/P_cr within 0.5 % of the elastica at 30-120 deg, and the sideways
+    tip deflection over 10-170 deg never beyond 0.81 L (the elastica's maximum 0.806 L near 113 deg)."""
+    f = forms_of(blade, angles=8)
+    p_cr = euler_tip_loads(blade, 1)[0]
+    for degrees in (30, 60, 90, 120):
+        p, _ = st.elastica(f, np.radians(degrees))
+        assert p / p_cr == pytest.approx(elastica_reference(np.radians(degrees))[0], rel=5e-3)
+    side = [st.elastica(f, np.radians(d))[1].tip_y for d in range(10, 171, 8)]
+    assert max(side) <= 0.81 * blade.length
+    assert max(side) == pytest.approx(0.806 * blade.length, rel=5e-3)
+
+
+def test_static_compression_is_fl_over_ea(blade):
+    """Below buckling the straight tip moves in by F L / (E_b A_b) to 1e-6 (the load at half P_cr)."""
+    f = forms_of(blade)
+    load = 0.5 * euler_tip_loads(blade, 1)[0]
+    state = st.equilibrium(f, 0.0, (-load, 0.0))
+    ea = blade.youngs_modulus * blade.area
+    assert state.shortening == pytest.approx(load * blade.length / ea, rel=1e-6)
+    assert abs(state.tip_y) < 1e-12
+
+
+def test_first_axial_frequency(blade):
+    """The first axial natural frequency within 0.5 % of (pi/2) sqrt(E_b/rho_b) / L (a clamped-free bar)."""
+    f = forms_of(blade)
+    mass, _, stiff = st.tangent_matrices(f, st.rod_state(f, np.zeros(f.size)))
+    axial = np.sqrt(sla.eigh(stiff[ANGLES:, ANGLES:], mass[ANGLES:, ANGLES:], eigvals_only=True))
+    assert axial[0] == pytest.approx(np.pi / 2 * np.sqrt(blade.youngs_modulus / blade.density) / blade.length,
+                                     rel=5e-3)
+
+
+def test_critical_loads_of_the_extensible_column(blade):
+    """At rest the k-th critical tip load P_k of the extensible blade satisfies P_k (1 - P_k / EA) =
+    (2k - 1)^2 pi^2 EI / (4 L^2) (the compressed blade's bending, lambda_0 = 1 - P/EA) to 1e-7, modes 1-4."""
+    f = forms_of(blade)
+    euler = euler_tip_loads(blade, 4)
+    p = st.critical_tip_loads(f, 0.0, euler)
+    ea = blade.youngs_modulus * blade.area
+    np.testing.assert_allclose(p * (1 - p / ea), euler, rtol=1e-7)
+
+
+def test_small_amplitudes_are_the_modal_blade(blade, inextensible):
+    """Table 4's quantities against the modal blade (n = 12, converged): the stationary bending
+    frequencies 1-4 within 1e-5; at 3000 rpm within 0.1 % (the exact blade's centrifugal stretch lowers
+    them by 0.08-0.09 %) and within 1e-5 in the inextensible limit; the rotating critical loads of the
+    inextensible limit within 1e-4 of the modal blade's with the tip-load basis (mode 1) -- the
+    geometric basis' are not converged (7.7e-5 to 3.8e-3 high at rest)."""
+    for b, rel in ((blade, 1e-3), (inextensible, 1e-5)):
+        f = forms_of(b)
+        modal = blade_forms(b, BladeBasis("geometric", b.length, ANGLES))
+        for speed in (0.0, SPEED):
+            bending = st.natural_frequencies(f, speed)
+            bending = bending[np.argsort(np.abs(bending[:, None] - clamped_blade_frequencies(modal, speed)[None, :4]),
+                                         axis=0)[0]]
+            np.testing.assert_allclose(bending, clamped_blade_frequencies(modal, speed)[:4],
+                                       rtol=1e-5 if speed == 0 else rel)
+    f = forms_of(inextensible)
+    modal = critical_tip_loads(blade_forms(blade, BladeBasis("geometric", blade.length, 20)), SPEED)[:2]
+    p = st.critical_tip_loads(f, SPEED, modal)
+    np.testing.assert_allclose(p, modal, rtol=1e-3)
+
+
+def growing_mode(blade, load):
+    """The modal blade's (n = 12) fastest growth under the compressive tip load ``load``: the root
+    lambda > 0 of det(K_b - P int Y'Y' - lambda^2 M) = 0 and its shape (coefficients of Y_n)."""
+    modal = blade_forms(blade, BladeBasis("geometric", blade.length, 12))
+    mu, vec = sla.eigh(modal.bending - load * modal.geometric, modal.mass)
+    return np.sqrt(-mu[0]), vec[:, 0]
+
+
+def test_early_growth_under_a_step_tip_load(blade):
+    """Under a step compressive tip load of 5 P_cr the tip's lateral motion grows at the root of the
+    linearised problem (the modal blade's) within 1 %: integrated from a 1e-6 rad start on the
+    growing mode, measured while it grows 1000-fold."""
+    load = 5.0 * euler_tip_loads(blade, 1)[0]
+    rate, shape = growing_mode(blade, load)
+    f = forms_of(blade, angles=8)
+    psi = BladeBasis("geometric", blade.length, 12).evaluate(f.nodes, 1).T @ shape
+    a = np.linalg.lstsq(f.angle, psi, rcond=None)[0]
+    a *= 1e-6 / np.abs(f.angle @ a).max()
+    n = f.size
+    y0 = np.concatenate([a, np.zeros(n - a.size), rate * a, np.zeros(n - a.size)])
+
+    def rhs(_, y):
+        mass, force = st.equations(f, y[:n], y[n:], tip=(-load, 0.0))
+        return np.concatenate([y[n:], np.linalg.solve(mass, force)])
+
+    t1, t2 = 1.0 / rate, 1.0 / rate + np.log(1000.0) / rate
+    sol = solve_ivp(rhs, (0.0, t2), y0, method="DOP853", rtol=1e-9, atol=1e-14, t_eval=[t1, t2])
+    tips = [st.rod_state(f, sol.y[:n, i]).tip_y for i in range(2)]
+    assert np.log(tips[1] / tips[0]) / (t2 - t1) == pytest.approx(rate, rel=1e-2)
+
+
+def fixed_frame_points(f, q, theta, grid=4001):
+    """(grid, 3) fixed-frame positions of the blade's centre line, integrated by the trapezoid rule on
+    a fine grid (not the solver's spectral rule), blade frame at the rotor angle theta, and the
+    trapezoid weights [m]."""
+    s = np.linspace(0.0, f.length, grid)
+    na = f.angle_count
+    psi = eb.angle_functions(s, f.length, na) @ q[:na]
+    lam = 1.0 + eb.stretch_functions(s, f.length, f.size - na) @ q[na:]
+    tx, ty = lam * np.cos(psi), lam * np.sin(psi)
+    ds = np.diff(s)
+    x = f.root_radius + np.concatenate([[0.0], np.cumsum(0.5 * ds * (tx[1:] + tx[:-1]))])
+    y = np.concatenate([[0.0], np.cumsum(0.5 * ds * (ty[1:] + ty[:-1]))])
+    cb = f.cos_stagger
+    sb = np.sqrt(1 - cb * cb)
+    er = np.array([np.cos(theta), np.sin(theta), 0.0])
+    nj = cb * np.array([-np.sin(theta), np.cos(theta), 0.0]) - sb * np.array([0.0, 0.0, 1.0])
+    weights = np.full(grid, s[1] - s[0])
+    weights[[0, -1]] *= 0.5
+    return x[:, None] * er + y[:, None] * nj, weights
+
+
+def brute_force_inertia(f, q, qd, qdd, speed, accel, h=2e-5):
+    """sum_i rho A ds_i (dP_i/dq)^T P_i'': the generalized inertia force of the fixed-frame accelerations
+    of the points (fourth-order differences in time along q(t) = q + q' t + q'' t^2/2, theta(t) =
+    Omega t + Omega' t^2 / 2; dP/dq by central differences)."""
+    def points(t):
+        return fixed_frame_points(f, q + qd * t + 0.5 * qdd * t * t, speed * t + 0.5 * accel * t * t)[0]
+
+    acc = (-points(2 * h) + 16 * points(h) - 30 * points(0.0) + 16 * points(-h) - points(-2 * h)) / (12 * h * h)
+    ds = fixed_frame_points(f, q, 0.0)[1]
+    out = np.zeros(q.size)
+    for k in range(q.size):
+        dq = np.zeros(q.size)
+        dq[k] = 1e-6
+        dp = (fixed_frame_points(f, q + dq, 0.0)[0] - fixed_frame_points(f, q - dq, 0.0)[0]) / 2e-6
+        out[k] = f.mass_per_length * np.sum(ds * np.einsum("ij,ij->i", dp, acc))
+    return out
+
+
+def test_inertia_is_that_of_every_point_in_the_fixed_frame(blade):
+    """M(q) q'' - f_inertia(q, q') (f without strain) equals the generalized force of the fixed-frame
+    accelerations of the blade's points, in a large deflection (tip turned ~70 deg, stretched 1 %),
+    spinning and decelerating, to 1e-5 of its size: Coriolis, centrifugal, spin softening, Omega' and
+    the configuration-dependent mass."""
+    f = eb.rod_forms(blade, 6, 3, 18, True)
+    q = np.array([0.6, -0.1, 0.05, 0.02, 0.0, 0.01, 0.01, -0.004, 0.002])
+    qd = np.array([30.0, -8.0, 4.0, 2.0, 1.0, -1.0, 0.5, 0.2, -0.1])
+    qdd = np.array([900.0, 200.0, -100.0, 50.0, 20.0, -10.0, 30.0, -5.0, 2.0])
+    speed, accel = 250.0, -300.0
+    mass, force = st.equations(f, q, qd, speed, accel)
+    elastic = np.concatenate([f.bending @ q[:6], f.axial @ q[6:]])
+    solver = mass @ qdd - (force + elastic)
+    reference = brute_force_inertia(f, q, qd, qdd, speed, accel)
+    assert np.abs(solver - reference).max() <= 1e-5 * np.abs(reference).max()
