@@ -40,6 +40,7 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
+import scipy.linalg as sla
 from numba import njit
 from numpy.polynomial import legendre
 
@@ -57,7 +58,9 @@ class RodForms(NamedTuple):
     retardation time 2 zeta_b C_c / EI) [N m s]; mass_kernel rho A I^T diag(w) I (Q, Q) [kg m]
     (M = D^T mass_kernel D); mass_per_length rho A [kg/m]; root_radius r [m]; length L [m]; cos_stagger
     c_b; spin_softening (keep Omega^2 c_b^2 Y^2); bending_rigidity EI [N m^2], axial_rigidity EA [N];
-    tip_angle (n_a,) sin(beta_k L): psi(L) = tip_angle . a."""
+    tip_angle (n_a,): psi(L) = tip_angle . a; angle_basis (n_raw, n_a) and stretch_basis (n_raw_e, n_e): the
+    functions as combinations of the Legendre ``angle_functions`` and ``stretch_functions``
+    (``angle_at``, ``stretch_at``)."""
 
     nodes: np.ndarray
     weights: np.ndarray
@@ -78,6 +81,8 @@ class RodForms(NamedTuple):
     bending_rigidity: float
     axial_rigidity: float
     tip_angle: np.ndarray
+    angle_basis: np.ndarray
+    stretch_basis: np.ndarray
 
     @property
     def angle_count(self) -> int:
@@ -122,30 +127,34 @@ def stretch_functions(s: np.ndarray, length: float, count: int) -> np.ndarray:
     return legendre.legvander(2.0 * s / length - 1.0, count - 1)
 
 
-def rod_forms(blades: Blades, angle_count: int, stretch_count: int, points: int,
-              spin_softening: bool) -> RodForms:
+def rod_forms(blades: Blades, angle_count: int, stretch_count: int, points: int, spin_softening: bool,
+              angle_basis: np.ndarray | None = None, stretch_basis: np.ndarray | None = None) -> RodForms:
     """The exact blade's constant arrays.
 
     Args:
         blades: the blades (SI).
-        angle_count: n_a >= 1 angle functions.
-        stretch_count: n_e >= 1 stretch functions.
-        points: Q Gauss points along the blade (>= n_a + 2).
+        angle_count: n_a >= 1 Legendre angle functions phi_k (``angle_functions``).
+        stretch_count: n_e >= 1 Legendre stretch functions E_k (``stretch_functions``).
+        points: Q Gauss points along the blade (>= 2).
         spin_softening: keep the in-plane Omega^2 c_b^2 Y^2 of the kinetic energy.
+        angle_basis: (n_a, K_a) the angle functions as combinations of the phi_k (None: the phi_k).
+        stretch_basis: (n_e, K_e) the stretch functions as combinations of the E_k (None: the E_k).
 
     Returns:
         The ``RodForms``."""
-    if angle_count < 1 or stretch_count < 1 or points < angle_count + 2:
-        raise ValueError(f"exact blade needs angle_count, stretch_count >= 1 and points >= angle_count + 2, got "
+    if angle_count < 1 or stretch_count < 1 or points < 2:
+        raise ValueError(f"exact blade needs angle_count, stretch_count >= 1 and points >= 2, got "
                          f"{angle_count}, {stretch_count}, {points}")
     ell = blades.length
+    ta = np.eye(angle_count) if angle_basis is None else np.asarray(angle_basis, float)
+    te = np.eye(stretch_count) if stretch_basis is None else np.asarray(stretch_basis, float)
     x, w = legendre.leggauss(points)
     s, w = 0.5 * ell * (x + 1.0), 0.5 * ell * w
     integral = 0.5 * ell * integration_matrix(x)
     tail = w[None, :] - integral
-    angle = angle_functions(s, ell, angle_count)
-    curvature = angle_functions(s, ell, angle_count, 1)
-    stretch = stretch_functions(s, ell, stretch_count)
+    angle = angle_functions(s, ell, angle_count) @ ta
+    curvature = angle_functions(s, ell, angle_count, 1) @ ta
+    stretch = stretch_functions(s, ell, stretch_count) @ te
     ei, ea = blades.bending_stiffness, blades.youngs_modulus * blades.area
     bending = ei * (curvature.T * w) @ curvature
     axial = ea * (stretch.T * w) @ stretch
@@ -157,14 +166,73 @@ def rod_forms(blades: Blades, angle_count: int, stretch_count: int, points: int,
                     mass_per_length=float(rho_a), root_radius=float(blades.root_radius), length=float(ell),
                     cos_stagger=float(np.cos(blades.stagger)), spin_softening=bool(spin_softening),
                     bending_rigidity=float(ei), axial_rigidity=float(ea),
-                    tip_angle=angle_functions(ell, ell, angle_count)[0])
+                    tip_angle=angle_functions(ell, ell, angle_count)[0] @ ta, angle_basis=ta, stretch_basis=te)
+
+
+def angle_at(forms: RodForms, s: np.ndarray) -> np.ndarray:
+    """(len(s), n_a) the blade's angle functions at the arc lengths s [m]."""
+    return angle_functions(s, forms.length, forms.angle_basis.shape[0]) @ forms.angle_basis
+
+
+def stretch_at(forms: RodForms, s: np.ndarray) -> np.ndarray:
+    """(len(s), n_e) the blade's stretch functions at the arc lengths s [m]."""
+    return stretch_functions(np.atleast_1d(s), forms.length, forms.stretch_basis.shape[0]) @ forms.stretch_basis
+
+
+#: Legendre functions of the reference space from which the blade's modes are taken, and its points
+REFERENCE_FUNCTIONS, REFERENCE_POINTS = 20, 32
+
+
+def modal_rod_forms(blades: Blades, bending_modes: int, axial_modes: int, points: int,
+                    spin_softening: bool) -> RodForms:
+    """The exact blade on a reduced basis: the ``bending_modes`` lowest bending modes (in slope) and the
+    ``axial_modes`` lowest axial modes of the blade at rest, computed in the Legendre space of
+    REFERENCE_FUNCTIONS functions, each set with the static shape of a tip load added (residual
+    flexibility): psi = L s - s^2/2 of a tip shear and the uniform strain of a tip thrust. Rotations and
+    stretch stay exact; the basis only leaves out the Legendre space's highest Ritz modes, which set an
+    explicit method's step (8 Legendre angle functions reach 2.0e5 rad/s, 6 modes and the static shape
+    4.3e4 rad/s) and carry nothing the rub excites.
+
+    Args:
+        blades: the blades (SI).
+        bending_modes: K_b >= 1 bending modes (K_b + 1 angle functions).
+        axial_modes: K_e >= 0 axial modes (K_e + 1 stretch functions).
+        points: Q Gauss points along the blade.
+        spin_softening: keep the in-plane spin softening.
+
+    Returns:
+        The ``RodForms`` on this basis."""
+    if bending_modes < 1 or axial_modes < 0 or bending_modes >= REFERENCE_FUNCTIONS:
+        raise ValueError(f"exact blade needs 1 <= bending_modes < {REFERENCE_FUNCTIONS} and axial_modes >= 0, got "
+                         f"{bending_modes}, {axial_modes}")
+    nf = REFERENCE_FUNCTIONS
+    ref = rod_forms(blades, nf, nf, REFERENCE_POINTS, False)
+    mass = ref.mass_kernel  # M = D^T H D; at rest D is (0, phi) for the angles and (E, 0) for the stretch
+    bending = lowest_modes(ref.bending, ref.angle.T @ mass @ ref.angle, bending_modes)
+    axial = lowest_modes(ref.axial, ref.stretch.T @ mass @ ref.stretch, axial_modes)
+    shear = np.linalg.lstsq(ref.angle, ref.length * ref.nodes - 0.5 * ref.nodes**2, rcond=None)[0]
+    thrust = np.zeros(nf)
+    thrust[0] = 1.0
+    return rod_forms(blades, nf, nf, points, spin_softening, orthonormal(np.column_stack([bending, shear])),
+                     orthonormal(np.column_stack([axial, thrust])))
+
+
+def lowest_modes(stiffness: np.ndarray, mass: np.ndarray, count: int) -> np.ndarray:
+    """(n, count) the eigenvectors of the ``count`` lowest eigenvalues of (stiffness, mass)."""
+    return sla.eigh(stiffness, mass)[1][:, :count]
+
+
+def orthonormal(columns: np.ndarray) -> np.ndarray:
+    """An orthonormal basis (QR) of the span of ``columns``."""
+    return np.linalg.qr(columns)[0]
 
 
 class RodWork(NamedTuple):
-    """Work arrays of one blade's evaluation (Q points): psi, its rate, lambda, its rate, cos, sin;
-    the tangent and its rate and quadratic acceleration (2, Q); positions (X, Y), their rates and
-    quadratic accelerations (2, Q) [m, m/s, m/s^2]; the load per unit length g and its tail G (2, Q)
-    [N/m, N]; the three (Q, Q) kernels of the mass; axial force N(s) = G . t / lambda [N]."""
+    """Work arrays of N blades' evaluations (Q points; blade j in row j): psi, its rate, lambda, its
+    rate, cos, sin (N, Q); the tangent and its rate and quadratic acceleration (N, 2, Q); positions
+    (X, Y), their rates and quadratic accelerations (N, 2, Q) [m, m/s, m/s^2]; the load per unit length
+    g and its tail G (N, 2, Q) [N/m, N]; the axial force N(s) = G . (cos, sin) psi (N, Q) [N]; the
+    three (Q, Q) kernels of the mass (shared: one blade at a time)."""
 
     psi: np.ndarray
     psi_rate: np.ndarray
@@ -180,25 +248,25 @@ class RodWork(NamedTuple):
     acceleration: np.ndarray
     load: np.ndarray
     resultant: np.ndarray
-    kernels: np.ndarray
     axial_force: np.ndarray
+    kernels: np.ndarray
 
 
-def rod_work(points: int) -> RodWork:
-    """Fresh work arrays for Q = ``points``."""
+def rod_work(points: int, count: int = 1) -> RodWork:
+    """Fresh work arrays for Q = ``points`` and N = ``count`` blades."""
     def vec():
-        return np.zeros(points)
+        return np.zeros((count, points))
 
     def pair():
-        return np.zeros((2, points))
+        return np.zeros((count, 2, points))
 
     return RodWork(psi=vec(), psi_rate=vec(), stretch=vec(), stretch_rate=vec(), cos=vec(), sin=vec(),
                    tangent=pair(), tangent_rate=pair(), tangent_quadratic=pair(), position=pair(), velocity=pair(),
-                   acceleration=pair(), load=pair(), resultant=pair(), kernels=np.zeros((3, points, points)),
-                   axial_force=vec())
+                   acceleration=pair(), load=pair(), resultant=pair(), axial_force=vec(),
+                   kernels=np.zeros((3, points, points)))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def integrate_rows(matrix, g, out):
     """out[c, p] = sum_q matrix[p, q] g[c, q] for both components c."""
     for c in range(2):
@@ -209,14 +277,15 @@ def integrate_rows(matrix, g, out):
             out[c, p] = acc
 
 
-@njit(cache=True)
-def rod_shape(q, qd, forms, work):
-    """psi, lambda and their rates at the points, the tangent t = lambda (cos, sin) psi, its rate and the
-    acceleration's part quadratic in the rates, 2 lambda' psi' n - lambda psi'^2 t/lambda (n the normal
-    (-sin, cos) psi); and the positions (X, Y) (X from the root radius), velocities and quadratic
-    accelerations at the points."""
+@njit(cache=True, inline='always')
+def rod_shape(j, q, qd, forms, work):
+    """Blade j: psi, lambda and their rates at the points, the tangent t = lambda (cos, sin) psi, its rate
+    and the acceleration's part quadratic in the rates, 2 lambda' psi' n - lambda psi'^2 (cos, sin) psi
+    (n the normal (-sin, cos) psi); and the positions (X, Y) (X from the shaft axis), velocities and
+    quadratic accelerations at the points, for its coordinates q and rates qd (n_a + n_e,)."""
     na = forms.angle.shape[1]
     A, E = forms.angle, forms.stretch
+    tan, rate, quad = work.tangent[j], work.tangent_rate[j], work.tangent_quadratic[j]
     for p in range(A.shape[0]):
         psi = dpsi = 0.0
         for k in range(na):
@@ -227,73 +296,84 @@ def rod_shape(q, qd, forms, work):
             lam += E[p, k] * q[na + k]
             dlam += E[p, k] * qd[na + k]
         c, s = np.cos(psi), np.sin(psi)
-        work.psi[p], work.psi_rate[p], work.stretch[p], work.stretch_rate[p] = psi, dpsi, lam, dlam
-        work.cos[p], work.sin[p] = c, s
-        work.tangent[0, p], work.tangent[1, p] = lam * c, lam * s
-        work.tangent_rate[0, p] = dlam * c - lam * dpsi * s
-        work.tangent_rate[1, p] = dlam * s + lam * dpsi * c
-        work.tangent_quadratic[0, p] = -2.0 * dlam * dpsi * s - lam * dpsi * dpsi * c
-        work.tangent_quadratic[1, p] = 2.0 * dlam * dpsi * c - lam * dpsi * dpsi * s
-    integrate_rows(forms.integral, work.tangent, work.position)
-    integrate_rows(forms.integral, work.tangent_rate, work.velocity)
-    integrate_rows(forms.integral, work.tangent_quadratic, work.acceleration)
+        work.psi[j, p], work.psi_rate[j, p], work.stretch[j, p], work.stretch_rate[j, p] = psi, dpsi, lam, dlam
+        work.cos[j, p], work.sin[j, p] = c, s
+        tan[0, p], tan[1, p] = lam * c, lam * s
+        rate[0, p] = dlam * c - lam * dpsi * s
+        rate[1, p] = dlam * s + lam * dpsi * c
+        quad[0, p] = -2.0 * dlam * dpsi * s - lam * dpsi * dpsi * c
+        quad[1, p] = 2.0 * dlam * dpsi * c - lam * dpsi * dpsi * s
+    integrate_rows(forms.integral, tan, work.position[j])
+    integrate_rows(forms.integral, rate, work.velocity[j])
+    integrate_rows(forms.integral, quad, work.acceleration[j])
     for p in range(A.shape[0]):
-        work.position[0, p] += forms.root_radius
+        work.position[j, 0, p] += forms.root_radius
 
 
-@njit(cache=True)
-def tip_place(forms, work):
-    """(X(L), Y(L), X'(L), Y'(L)) [m, m/s]: the tip's position in the blade plane and its rate."""
+@njit(cache=True, inline='always')
+def tip_place(j, forms, work):
+    """(X(L), Y(L), X'(L), Y'(L)) [m, m/s] of blade j: its tip in the blade plane and its rate."""
     w = forms.weights
     x, y, vx, vy = forms.root_radius, 0.0, 0.0, 0.0
     for p in range(w.size):
-        x += w[p] * work.tangent[0, p]
-        y += w[p] * work.tangent[1, p]
-        vx += w[p] * work.tangent_rate[0, p]
-        vy += w[p] * work.tangent_rate[1, p]
+        x += w[p] * work.tangent[j, 0, p]
+        y += w[p] * work.tangent[j, 1, p]
+        vx += w[p] * work.tangent_rate[j, 0, p]
+        vy += w[p] * work.tangent_rate[j, 1, p]
     return x, y, vx, vy
 
 
-@njit(cache=True)
-def inertia_loads(speed, accel, root_x, root_y, forms, work):
-    """g(s) [N/m]: minus rho A times the acceleration of each point without its M q'' part, in the blade
-    frame spinning at Omega = ``speed`` [rad/s] with Omega' = ``accel`` [rad/s^2]:
+@njit(cache=True, inline='always')
+def inertia_loads(j, speed, accel, forms, work):
+    """g(s) [N/m] of blade j: minus rho A times the acceleration of each point without its M q'' part, in
+    the blade frame spinning at Omega = ``speed`` [rad/s] with Omega' = ``accel`` [rad/s^2], on a root
+    that only spins:
 
-        g_X = -rho A (X''_quad - 2 Omega c_b Y' - Omega' c_b Y - Omega^2 X + a_X)
-        g_Y = -rho A (Y''_quad + 2 Omega c_b X' + Omega' c_b X - Omega^2 c_b^2 Y + a_Y)
+        g_X = -rho A (X''_quad - 2 Omega c_b Y' - Omega' c_b Y - Omega^2 X)
+        g_Y = -rho A (Y''_quad + 2 Omega c_b X' + Omega' c_b X - Omega^2 c_b^2 Y)
 
-    with the root's acceleration (a_X, a_Y) = (``root_x``, ``root_y``) [m/s^2] in the blade plane (0 for
-    a root that only spins); the Omega^2 c_b^2 Y term only with spin softening."""
+    the Omega^2 c_b^2 Y term only with spin softening."""
     cb, rho_a = forms.cos_stagger, forms.mass_per_length
     soft = cb * cb if forms.spin_softening else 0.0
-    pos, vel, acc, g = work.position, work.velocity, work.acceleration, work.load
+    pos, vel, acc, g = work.position[j], work.velocity[j], work.acceleration[j], work.load[j]
     for p in range(pos.shape[1]):
         g[0, p] = -rho_a * (acc[0, p] - 2.0 * speed * cb * vel[1, p] - accel * cb * pos[1, p]
-                            - speed * speed * pos[0, p] + root_x)
+                            - speed * speed * pos[0, p])
         g[1, p] = -rho_a * (acc[1, p] + 2.0 * speed * cb * vel[0, p] + accel * cb * pos[0, p]
-                            - speed * speed * soft * pos[1, p] + root_y)
+                            - speed * speed * soft * pos[1, p])
 
 
-@njit(cache=True)
-def generalized_forces(q, qd, tip_x, tip_y, forms, work, out):
-    """f = int dt/dq . G ds - K q - C q' [N m]: the loads g (work.load) and the tip force (tip_x, tip_y)
-    [N] along (e_r, n_j) through their tails G(s) = int_s^L g + F_tip, the strain's and the damping's;
-    the axial force N = G . (cos, sin) psi [N] (tension +) into work."""
-    integrate_rows(forms.tail, work.load, work.resultant)
+@njit(cache=True, inline='always')
+def tail_projection(j, tail, tip_x, tip_y, forms, work, out):
+    """out_k = int dt/dq_k . (G + F_tip) ds [N m] of blade j for the tail G(s) = int_s^L g (2, Q) [N] of a
+    load per unit length and a tip force (tip_x, tip_y) [N] along (e_r, n_j): the generalized force of
+    the load (virtual work: delta(X, Y)(s) = int_0^s delta t)."""
     na, ne = forms.angle.shape[1], forms.stretch.shape[1]
-    A, E, w, G = forms.angle, forms.stretch, forms.weights, work.resultant
+    A, E, w = forms.angle, forms.stretch, forms.weights
     for k in range(na + ne):
         out[k] = 0.0
     for p in range(w.size):
-        gx, gy = G[0, p] + tip_x, G[1, p] + tip_y
-        c, s, lam = work.cos[p], work.sin[p], work.stretch[p]
+        gx, gy = tail[0, p] + tip_x, tail[1, p] + tip_y
+        c, s, lam = work.cos[j, p], work.sin[j, p], work.stretch[j, p]
         shear = w[p] * lam * (-s * gx + c * gy)
-        axial = c * gx + s * gy
-        work.axial_force[p] = axial
+        axial = w[p] * (c * gx + s * gy)
         for k in range(na):
             out[k] += A[p, k] * shear
         for k in range(ne):
-            out[na + k] += E[p, k] * w[p] * axial
+            out[na + k] += E[p, k] * axial
+
+
+@njit(cache=True, inline='always')
+def generalized_forces(j, q, qd, tip_x, tip_y, forms, work, out):
+    """f = int dt/dq . G ds - K q - C q' [N m] of blade j: the loads g (work.load[j]) and the tip force
+    (tip_x, tip_y) [N] along (e_r, n_j) through their tails G(s) = int_s^L g + F_tip, the strain's and the
+    damping's; the axial force N = G . (cos, sin) psi [N] (tension +) into work."""
+    integrate_rows(forms.tail, work.load[j], work.resultant[j])
+    tail_projection(j, work.resultant[j], tip_x, tip_y, forms, work, out)
+    na, ne = forms.angle.shape[1], forms.stretch.shape[1]
+    G = work.resultant[j]
+    for p in range(forms.weights.size):
+        work.axial_force[j, p] = work.cos[j, p] * (G[0, p] + tip_x) + work.sin[j, p] * (G[1, p] + tip_y)
     for k in range(na):
         acc = 0.0
         for m in range(na):
@@ -306,13 +386,13 @@ def generalized_forces(q, qd, tip_x, tip_y, forms, work, out):
         out[na + k] -= acc
 
 
-@njit(cache=True)
-def rod_mass(forms, work, out):
-    """M(q) = int rho A J^T J [kg m^2 per unit coordinates]: M_aa = A^T (H o lambda lambda^T o cos(psi_p -
+@njit(cache=True, inline='always')
+def rod_mass(j, forms, work, out):
+    """Blade j's M(q) = int rho A J^T J [kg m^2 per unit coordinates]: M_aa = A^T (H o lambda lambda^T o cos(psi_p -
     psi_q)) A, M_ae = A^T (H o lambda_p sin(psi_q - psi_p)) E, M_ee = E^T (H o cos(psi_p - psi_q)) E, H the
     mass kernel rho A I^T W I."""
     H, A, E, kern = forms.mass_kernel, forms.angle, forms.stretch, work.kernels
-    c, s, lam = work.cos, work.sin, work.stretch
+    c, s, lam = work.cos[j], work.sin[j], work.stretch[j]
     na, ne, nq = A.shape[1], E.shape[1], A.shape[0]
     for p in range(nq):
         for r in range(nq):
@@ -328,7 +408,7 @@ def rod_mass(forms, work, out):
             out[na + m, k] = out[k, na + m]
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def project(left, kernel, right, out, row, col):
     """out[row + k, col + m] = sum_pq left[p, k] kernel[p, q] right[q, m]."""
     nq = kernel.shape[0]
@@ -346,9 +426,9 @@ def project(left, kernel, right, out, row, col):
 
 @njit(cache=True)
 def rod_equations(q, qd, speed, accel, tip_x, tip_y, forms, work, mass, force):
-    """M(q) (into ``mass``) and f (into ``force``) of M q'' = f for one blade whose root only spins
-    (``inertia_loads`` with no root acceleration), with a tip force (tip_x, tip_y) [N] along (e_r, n_j)."""
-    rod_shape(q, qd, forms, work)
-    inertia_loads(speed, accel, 0.0, 0.0, forms, work)
-    generalized_forces(q, qd, tip_x, tip_y, forms, work, force)
-    rod_mass(forms, work, mass)
+    """M(q) (into ``mass``) and f (into ``force``) of M q'' = f for one blade (row 0 of ``work``) whose
+    root only spins, with a tip force (tip_x, tip_y) [N] along (e_r, n_j)."""
+    rod_shape(0, q, qd, forms, work)
+    inertia_loads(0, speed, accel, forms, work)
+    generalized_forces(0, q, qd, tip_x, tip_y, forms, work, force)
+    rod_mass(0, forms, work, mass)

@@ -51,8 +51,8 @@ def static_force(forms: RodForms, q: np.ndarray, speed: float = 0.0, tip: tuple[
 def rod_state(forms: RodForms, q: np.ndarray) -> RodState:
     """The tip's place of the configuration q."""
     work = rod_work(forms.nodes.size)
-    rod_shape(np.asarray(q, float), np.zeros(forms.size), forms, work)
-    x, y, _, _ = tip_place(forms, work)
+    rod_shape(0, np.asarray(q, float), np.zeros(forms.size), forms, work)
+    x, y, _, _ = tip_place(0, forms, work)
     psi_tip = float(forms.tip_angle @ np.asarray(q, float)[:forms.angle_count])
     return RodState(q=np.asarray(q, float).copy(), tip_x=float(x), tip_y=float(y), tip_rotation=psi_tip,
                     shortening=float(forms.root_radius + forms.length - x))

@@ -159,8 +159,8 @@ def fixed_frame_points(f, q, theta, grid=4001):
     trapezoid weights [m]."""
     s = np.linspace(0.0, f.length, grid)
     na = f.angle_count
-    psi = eb.angle_functions(s, f.length, na) @ q[:na]
-    lam = 1.0 + eb.stretch_functions(s, f.length, f.size - na) @ q[na:]
+    psi = eb.angle_at(f, s) @ q[:na]
+    lam = 1.0 + eb.stretch_at(f, s) @ q[na:]
     tx, ty = lam * np.cos(psi), lam * np.sin(psi)
     ds = np.diff(s)
     x = f.root_radius + np.concatenate([[0.0], np.cumsum(0.5 * ds * (tx[1:] + tx[:-1]))])
@@ -207,3 +207,168 @@ def test_inertia_is_that_of_every_point_in_the_fixed_frame(blade):
     solver = mass @ qdd - (force + elastic)
     reference = brute_force_inertia(f, q, qd, qdd, speed, accel)
     assert np.abs(solver - reference).max() <= 1e-5 * np.abs(reference).max()
+
+
+def test_default_basis_holds_the_references(blade, inextensible):
+    """The transient's basis (``modal_rod_forms``: 6 bending modes and the tip-shear shape, 1 axial mode
+    and the uniform strain, 12 points): the elastica within 1e-4, FL/EA to 1e-6, the first axial
+    frequency to 1e-6, the stationary bending frequencies 1-4 within 1e-5 of the modal blade's; its
+    fastest mode below 5e4 rad/s (8 Legendre angle functions: 2.0e5)."""
+    f = eb.modal_rod_forms(inextensible, 6, 1, 12, True)
+    for degrees in (30, 60, 90, 120):
+        p, state = st.elastica(f, np.radians(degrees))
+        ratio, short, _ = elastica_reference(np.radians(degrees))
+        assert p / (np.pi**2 * inextensible.bending_stiffness / 4) == pytest.approx(ratio, rel=1e-4)
+        assert state.shortening == pytest.approx(short, rel=1e-4)
+    f = eb.modal_rod_forms(blade, 6, 1, 12, False)
+    load = 0.5 * euler_tip_loads(blade, 1)[0]
+    ea = blade.youngs_modulus * blade.area
+    assert st.equilibrium(f, 0.0, (-load, 0.0)).shortening == pytest.approx(load * blade.length / ea, rel=1e-6)
+    mass, _, stiff = st.tangent_matrices(f, st.rod_state(f, np.zeros(f.size)))
+    lam = np.sqrt(sla.eigh(stiff, mass, eigvals_only=True))
+    first_axial = np.pi / 2 * np.sqrt(blade.youngs_modulus / blade.density) / blade.length
+    assert np.min(np.abs(lam / first_axial - 1)) < 1e-6
+    modal = clamped_blade_frequencies(blade_forms(blade, BladeBasis("geometric", blade.length, 16)), 0.0)[:4]
+    assert np.max(np.min(np.abs(lam[:, None] / modal[None, :] - 1), axis=0)) < 1e-5
+    assert lam.max() < 5e4
+
+
+def _system_frequencies(model, speed, rest=None):
+    """The frequencies [Hz] of the transient kernel linearised (central differences) about the centred
+    rotor spinning at ``speed`` [rad/s], each exact blade at ``rest`` (its centrifugal equilibrium)."""
+    from solvers.transient.build import fresh, new_state
+    from solvers.transient.stepping import jacobian
+
+    kernel = fresh(model)
+    y = np.zeros(2 * model.size + 2)
+    y[-1] = speed
+    if rest is not None:
+        for j in range(model.count):
+            y[model.ns + j * rest.size: model.ns + (j + 1) * rest.size] = rest
+    lam = np.linalg.eigvals(jacobian(kernel, new_state(kernel), y))
+    return np.sort(lam.imag[lam.imag > 1e-6]) / (2 * np.pi)
+
+
+def test_kernel_with_exact_blades_has_the_modal_kernels_system_modes(rotor, disc):
+    """The transient kernel with exact blades on the disk (Kane's equations of every blade point,
+    ``transient.exact``) against the modal kernel (the Lagrangian of ``coupling``), two derivations of
+    the same rotor: the paper's system modes 14.86 / 44.49 Hz at rest within 0.1 % (measured 4e-5), and
+    at 3000 rpm the lowest rotor modes within 0.1 % (the exact blade's centrifugal stretch)."""
+    from pipeline.build import bladed_rotor
+    from solvers import transient
+
+    br = bladed_rotor(rotor, disc)
+    parts = (br, rotor, transient.RubCase(clearance=1.0), transient.SpeedProfile("constant"), transient.Unbalances())
+    modal = transient.build(*parts)
+    rod = eb.modal_rod_forms(rotor.blades, 6, 1, 12, br.spin_softening)
+    exact = transient.build(*parts, rod=rod)
+    for speed in (0.0, SPEED):
+        ours = _system_frequencies(exact, speed, st.equilibrium(rod, speed).q)
+        theirs = _system_frequencies(modal, speed)
+        targets = (14.86, 44.49) if speed == 0.0 else theirs[theirs > 1.0][:3:2]
+        for target in targets:
+            a, b = theirs[np.argmin(np.abs(theirs - target))], ours[np.argmin(np.abs(ours - target))]
+            assert b == pytest.approx(a, rel=1e-3)
+            assert a == pytest.approx(target, rel=1e-3)
+
+
+def _rotation(wx, wy):
+    """exp([omega]x) for omega = (wx, wy, 0) (Rodrigues)."""
+    w = np.array([wx, wy, 0.0])
+    a = np.linalg.norm(w)
+    k = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
+    if a == 0:
+        return np.eye(3)
+    return np.eye(3) + np.sin(a) / a * k + (1 - np.cos(a)) / a**2 * k @ k
+
+
+def _kernel_blocks(model, y, wdot):
+    """The kernel's blocks of blade 0 alone at y: (M, B, A, r, r_d) of M q'' + B d'' = r,
+    B^T q'' + A d'' = r_d (r, r_d with the strain and no tip force), from the compiled stages."""
+    from numba import njit
+
+    from solvers.transient.build import fresh, new_state
+    from solvers.transient.contacts import blade_frames
+    from solvers.transient.exact import rod_contacts, rod_lateral, rod_masses
+
+    @njit
+    def stages(y, out, kernel, state, wdot):
+        n = (y.size - 2) // 2
+        blade_frames(y[2 * n], kernel.scratch)
+        rod_contacts(y, kernel, state)
+        rod_masses(y, kernel, state)
+        rod_lateral(0.0, y, out, wdot, kernel, state)
+
+    kernel = fresh(model)
+    present = np.zeros(model.count, dtype=np.bool_)
+    present[0] = True
+    stages(y, np.zeros_like(y), kernel, new_state(kernel, present=present), wdot)
+    rods = kernel.rods
+    low = np.tril(rods.factor[0])
+    mass, coupling, solved, x = low @ low.T, rods.coupling[0], rods.solved[0], rods.blade_force[0]
+    return mass, coupling, rods.disk_mass + coupling.T @ solved, mass @ x, rods.disk_force + coupling.T @ x
+
+
+def _inertia_pair(model, br, rod, q, qd, qdd, disk, spin):
+    """(kernel, brute force) generalized inertia of blade 0 on all of (c, phi, q) for the disk's
+    (d, d', d'') = ``disk`` and the spin's (theta, Omega, Omega') = ``spin``."""
+    (d, dd, ddd), (theta, speed, accel) = disk, spin
+    nb, ns, n = rod.size, model.ns, model.size
+    op = np.linalg.pinv(np.vstack([model.centre, br.ops.slope]))
+    y = np.zeros(2 * n + 2)
+    y[:ns], y[n:n + ns] = op @ d, op @ dd
+    y[ns:ns + nb], y[n + ns:n + ns + nb] = q, qd
+    y[-2:] = theta, speed
+    mass, coupling, disk_mass, r, rd = _kernel_blocks(model, y, accel)
+    elastic = np.concatenate([rod.bending @ q[:rod.angle_count], rod.axial @ q[rod.angle_count:]])
+    kernel = np.concatenate([coupling.T @ qdd + disk_mass @ ddd - rd, mass @ qdd + coupling @ ddd - (r + elastic)])
+    angle0 = theta + 2 * np.pi / model.count  # blade 0's
+
+    def points(u, t=0.0):
+        """Fixed-frame points at generalized coordinates u = (d, q) and time t along the trajectory."""
+        dt = u[:4] + dd * t + 0.5 * ddd * t * t
+        qt = u[4:] + qd * t + 0.5 * qdd * t * t
+        local, _ = fixed_frame_points(rod, qt, angle0 + speed * t + 0.5 * accel * t * t)
+        return np.array([dt[0], dt[1], 0.0]) + local @ _rotation(-dt[3], dt[2]).T
+
+    u0 = np.concatenate([d, q])
+    h = 2e-5
+    acc = (-points(u0, 2 * h) + 16 * points(u0, h) - 30 * points(u0) + 16 * points(u0, -h)
+           - points(u0, -2 * h)) / (12 * h * h)
+    ds = fixed_frame_points(rod, q, 0.0)[1]
+    reference = np.zeros(u0.size)
+    for k in range(u0.size):
+        du = np.zeros(u0.size)
+        du[k] = 1e-7
+        dp = (points(u0 + du) - points(u0 - du)) / 2e-7
+        reference[k] = rod.mass_per_length * np.sum(ds * np.einsum("ij,ij->i", dp, acc))
+    return kernel, reference
+
+
+def test_kernel_inertia_of_a_deflected_blade_on_a_moving_tilting_disk(rotor, disc):
+    """The kernel's generalized inertia of one strongly deflected blade (tip turned ~45 deg, moving fast)
+    on a disk that translates and tilts (slopes 1e-3) while spinning and decelerating, on all of
+    (c, phi, q), against the fixed-frame accelerations of its points by brute force (P = c +
+    exp([omega]x) rho, omega = (-v', u', 0); trapezoid rule on a fine grid, differences in time). The
+    part even in the disk's motion (the blade's own, ~5e5 N) within 1e-5; the odd part (first order in
+    the disk's motion: translation, tilt and their rates, the tilt-rate Coriolis ~1e-3 of it) within
+    1e-4 of its size: the terms of second order that the kernel drops are even and cancel in it."""
+    from pipeline.build import bladed_rotor
+    from solvers import transient
+
+    br = bladed_rotor(rotor, disc)
+    rod = eb.modal_rod_forms(rotor.blades, 6, 1, 24, True)
+    model = transient.build(br, rotor, transient.RubCase(clearance=1.0), transient.SpeedProfile("constant"),
+                            transient.Unbalances(), rod=rod)
+    rng = np.random.default_rng(7)
+    q = np.linalg.lstsq(rod.angle, 0.8 * rod.nodes / rod.length, rcond=None)[0]
+    q = np.concatenate([q, [0.004, -0.002]])
+    qd, qdd = rng.normal(size=rod.size) * 60.0, rng.normal(size=rod.size) * 300.0
+    disk = rng.normal(size=4) * 1e-3, rng.normal(size=4) * 0.1, rng.normal(size=4) * 10.0
+    spin = (0.4, 250.0, -300.0)
+    plus = _inertia_pair(model, br, rod, q, qd, qdd, disk, spin)
+    minus = _inertia_pair(model, br, rod, q, qd, qdd, tuple(-x for x in disk), spin)
+    even = [(a + b) / 2 for a, b in zip(plus, minus)]
+    odd = [(a - b) / 2 for a, b in zip(plus, minus)]
+    assert np.abs(even[0] - even[1]).max() <= 1e-5 * np.abs(even[1]).max()
+    assert np.abs(odd[0] - odd[1]).max() <= 1e-4 * np.abs(odd[1]).max()

@@ -25,7 +25,16 @@ from ..rk import RK4, RK6, TABLEAUX, Integrator, Tableau
 from .build import TransientModel, build, rotor_polar_inertia
 from .events import EVENT_KINDS
 from .inputs import SPEED_PROFILES, BladeLoss, RubCase, RunOptions, SpeedProfile, Unbalances, lost_blade, unbalances_of
-from .run import TransientFailed, TransientResult, bearing_loads, rhs, run, steady_unbalance_state, step_of
+from .run import (
+    TransientFailed,
+    TransientResult,
+    bearing_loads,
+    exact_initial_state,
+    rhs,
+    run,
+    steady_unbalance_state,
+    step_of,
+)
 from .stepping import StepChoice, StepTooLarge, choose_step
 from .structures import TipDiagnostics
 from .summary import LINEAR_BLADE_LIMIT, Peak, RunSummary, summarise
@@ -34,6 +43,6 @@ __all__ = [
     "BladeLoss", "EVENT_KINDS", "Integrator", "LINEAR_BLADE_LIMIT", "Peak", "RK4", "RK6", "RubCase", "RunOptions",
     "RunSummary", "SPEED_PROFILES", "SpeedProfile", "StepChoice", "StepTooLarge", "TABLEAUX", "Tableau",
     "TipDiagnostics", "TransientFailed", "TransientModel", "TransientResult", "Unbalances", "bearing_loads", "build",
-    "choose_step", "lost_blade", "rhs", "rotor_polar_inertia", "run", "steady_unbalance_state", "step_of",
-    "summarise", "unbalances_of",
+    "choose_step", "exact_initial_state", "lost_blade", "rhs", "rotor_polar_inertia", "run", "steady_unbalance_state",
+    "step_of", "summarise", "unbalances_of",
 ]

@@ -6,8 +6,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..exact_blade import RodForms
 from ..params import Rotor
 from ..system import BladedRotor
+from .exact import rod_arrays
 from .inputs import RubCase, SpeedProfile, Unbalances
 from .structures import (
     BearingArrays,
@@ -25,13 +27,20 @@ from .structures import (
 
 @dataclass(frozen=True)
 class TransientModel:
-    """The compiled kernel's model (``kernel``) with the names of its coordinates and bearings, and the
-    disk and blades' mass M_D + N M_b [kg] (the contact frequency of ``stepping``)."""
+    """The compiled kernel's model (``kernel``) with the names of its coordinates and bearings, the
+    disk and blades' mass M_D + N M_b [kg] (the contact frequency of ``stepping``), and the exact
+    blades' forms (``rod``; None: the modal blades)."""
 
     kernel: Kernel
     names: tuple[str, ...] = ()
     bearing_names: tuple[str, ...] = ()
     lumped_mass: float = 0.0
+    rod: RodForms | None = None
+
+    @property
+    def blade_model(self) -> str:
+        """'exact' or 'modal'."""
+        return "modal" if self.rod is None else "exact"
 
     @property
     def ns(self) -> int:
@@ -84,14 +93,17 @@ def bearing_arrays(br: BladedRotor, rotor: Rotor) -> BearingArrays:
         capacity=np.array([b.capacity for b in rotor.bearings], dtype=float))
 
 
-def blade_arrays(br: BladedRotor, rotor: Rotor) -> BladeArrays:
+def blade_arrays(br: BladedRotor, rotor: Rotor, modes: int | None = None) -> BladeArrays:
+    """The modal blades' arrays; ``modes`` the coordinates per blade of the state (default the modal
+    blade's n; the exact blade's n_a + n_e, whose kernel reads only the rigid-blade numbers here)."""
     f = br.forms
     minv = np.linalg.inv(f.mass)
     schur = np.array([[f.first_moment @ minv @ f.first_moment, f.first_moment @ minv @ f.radius_moment],
                       [f.radius_moment @ minv @ f.first_moment, f.radius_moment @ minv @ f.radius_moment]])
     return BladeArrays(
-        count=int(br.index.count), modes=int(br.index.per_blade), cos_stagger=float(np.cos(f.stagger)),
-        sin_stagger=float(np.sin(f.stagger)), total_mass=float(f.total_mass), radius_first=float(f.radius_first),
+        count=int(br.index.count), modes=int(br.index.per_blade if modes is None else modes),
+        cos_stagger=float(np.cos(f.stagger)), sin_stagger=float(np.sin(f.stagger)), total_mass=float(f.total_mass),
+        radius_first=float(f.radius_first),
         radius_second=float(f.radius_second), spin_softening=bool(br.spin_softening),
         tip_radius=float(rotor.blades.tip_radius), mass=f.mass.copy(), mass_inv=minv,
         first_moment=f.first_moment.copy(), radius_moment=f.radius_moment.copy(), bending=f.bending.copy(),
@@ -154,7 +166,8 @@ def scratch(shaft_size: int, modes: int, count: int) -> Scratch:
                    spare_rate=np.zeros(2 * size + 2))
 
 
-def build(br: BladedRotor, rotor: Rotor, case: RubCase, speed: SpeedProfile, unbalances: Unbalances) -> TransientModel:
+def build(br: BladedRotor, rotor: Rotor, case: RubCase, speed: SpeedProfile, unbalances: Unbalances,
+          rod: RodForms | None = None) -> TransientModel:
     """The transient's model of the bladed rotor ``br`` (fixed frame; see ``system.assemble_bladed_rotor``)
     of ``rotor`` with the rub case, the speed law and the unbalances.
 
@@ -165,15 +178,32 @@ def build(br: BladedRotor, rotor: Rotor, case: RubCase, speed: SpeedProfile, unb
         case: the case, its lining and the contact laws (``RubCase``).
         speed: the spin-speed law (``SpeedProfile``; Eq. 25 for the torque balance).
         unbalances: the residual and the lost blade's unbalance (``Unbalances``, e.g. ``unbalances_of``).
+        rod: the exact blades' forms (``exact_blade.rod_forms``), or None for the modal blades of ``br``.
 
     Returns:
         The kernel's model, to ``run``."""
-    kernel = Kernel(shaft=shaft_arrays(br), bearings=bearing_arrays(br, rotor), blades=blade_arrays(br, rotor),
+    ns, count = br.index.shaft, br.index.count
+    modes = br.index.per_blade if rod is None else rod.size
+    kernel = Kernel(shaft=shaft_arrays(br), bearings=bearing_arrays(br, rotor), blades=blade_arrays(br, rotor, modes),
                     contact=contact_law(case, rotor), speed=speed_law(speed, br, rotor),
-                    unbalance=unbalance_terms(unbalances),
-                    scratch=scratch(br.index.shaft, br.index.per_blade, br.index.count))
-    return TransientModel(kernel=kernel, names=br.names, bearing_names=tuple(b.name for b in rotor.bearings),
-                          lumped_mass=rotor.disk.mass + br.index.count * rotor.blades.mass)
+                    unbalance=unbalance_terms(unbalances), scratch=scratch(ns, modes, count),
+                    rods=rod_arrays(rod, count, disk_operator(br)))
+    names = br.names if rod is None else exact_names(br, rod)
+    return TransientModel(kernel=kernel, names=names, bearing_names=tuple(b.name for b in rotor.bearings),
+                          lumped_mass=rotor.disk.mass + count * rotor.blades.mass, rod=rod)
+
+
+def disk_operator(br: BladedRotor) -> np.ndarray:
+    """S (4, n_s): the disk centre (u, v)(l) [m] and slopes (u', v')(l) [rad] of the shaft coordinates."""
+    return np.vstack([br.ops.centre, br.ops.slope])
+
+
+def exact_names(br: BladedRotor, rod: RodForms) -> tuple[str, ...]:
+    """The coordinates' names with exact blades: the shaft's, then per blade its angle and stretch
+    coefficients ('blade3_a2', 'blade3_e0')."""
+    per_blade = [f"a{k}" for k in range(rod.angle_count)] + [f"e{k}" for k in range(rod.size - rod.angle_count)]
+    return tuple(br.names[:br.index.shaft]) + tuple(f"blade{j + 1}_{c}" for j in range(br.index.count)
+                                                     for c in per_blade)
 
 
 
@@ -191,4 +221,5 @@ def new_state(kernel: Kernel, present: np.ndarray | None = None, alive: np.ndarr
 def fresh(model: TransientModel) -> Kernel:
     """The model's kernel with its own work arrays (two runs never share them)."""
     k = model.kernel
-    return k._replace(scratch=scratch(model.ns, model.modes, model.count))
+    return k._replace(scratch=scratch(model.ns, model.modes, model.count),
+                      rods=rod_arrays(model.rod, model.count, k.rods.operator))

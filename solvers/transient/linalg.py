@@ -20,9 +20,8 @@ def matvec(a, x, out, scale, accumulate):
 
 
 @njit(cache=True)
-def cholesky_solve(a, b, work):
-    """Solve a x = b for a symmetric positive definite ``a`` (its Cholesky factor goes into ``work``);
-    x overwrites b."""
+def cholesky_factor(a, work):
+    """The lower Cholesky factor of a symmetric positive definite ``a`` into ``work`` (a untouched)."""
     n = a.shape[0]
     for i in range(n):
         for j in range(i + 1):
@@ -33,6 +32,12 @@ def cholesky_solve(a, b, work):
                 work[i, i] = np.sqrt(acc)
             else:
                 work[i, j] = acc / work[j, j]
+
+
+@njit(cache=True)
+def cholesky_apply(work, b):
+    """Solve L L^T x = b with the factor L in ``work`` (``cholesky_factor``); x overwrites b."""
+    n = work.shape[0]
     for i in range(n):
         acc = b[i]
         for k in range(i):
@@ -43,6 +48,14 @@ def cholesky_solve(a, b, work):
         for k in range(i + 1, n):
             acc -= work[k, i] * b[k]
         b[i] = acc / work[i, i]
+
+
+@njit(cache=True)
+def cholesky_solve(a, b, work):
+    """Solve a x = b for a symmetric positive definite ``a`` (its Cholesky factor goes into ``work``);
+    x overwrites b."""
+    cholesky_factor(a, work)
+    cholesky_apply(work, b)
 
 
 @njit(cache=True)

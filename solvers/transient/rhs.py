@@ -8,6 +8,7 @@ import numpy as np
 from numba import njit
 
 from .contacts import blade_frames, tip_contacts
+from .exact import rod_contacts, rod_lateral, rod_masses
 from .lateral import disk_acceleration, lateral, unbalance
 from .speed import TORQUE_BALANCE, speed_rate
 
@@ -29,6 +30,23 @@ def unbalance_reaction(t, y, rate, kernel):
     return total
 
 
+@njit(cache=True, inline='always')
+def contacts_of(y, kernel, state):
+    """The tips on the case at y (the modal or the exact blades); the rub torque against the spin [N m]."""
+    if kernel.rods.active:
+        return rod_contacts(y, kernel, state)
+    return tip_contacts(y, kernel, state)
+
+
+@njit(cache=True, inline='always')
+def lateral_of(t, y, out, wdot, kernel, state):
+    """The lateral equations of the modal or the exact blades at the spin rate ``wdot``."""
+    if kernel.rods.active:
+        rod_lateral(t, y, out, wdot, kernel, state)
+    else:
+        lateral(t, y, out, wdot, kernel, state)
+
+
 @njit(cache=True)
 def rhs(t, y, out, kernel, state):
     """dy/dt into ``out``, the tips' diagnostics into ``state.tips``. With ``spin_reaction`` under the
@@ -39,16 +57,18 @@ def rhs(t, y, out, kernel, state):
     n = kernel.shaft.centre.shape[1] + kernel.blades.count * kernel.blades.modes
     w = y[2 * n + 1]
     blade_frames(y[2 * n], kernel.scratch)
-    rub_torque = tip_contacts(y, kernel, state)
+    rub_torque = contacts_of(y, kernel, state)
+    if kernel.rods.active:
+        rod_masses(y, kernel, state)
     wdot = speed_rate(t, w, law, rub_torque)
     held = w <= law.min_speed and wdot == 0.0
     if not law.spin_reaction or law.kind != TORQUE_BALANCE or held:
-        lateral(t, y, out, wdot, kernel, state)
+        lateral_of(t, y, out, wdot, kernel, state)
         return
     spare = kernel.scratch.spare_rate
-    lateral(t, y, spare, wdot, kernel, state)
+    lateral_of(t, y, spare, wdot, kernel, state)
     r0 = unbalance_reaction(t, y, spare, kernel)
-    lateral(t, y, out, wdot + 1.0, kernel, state)
+    lateral_of(t, y, out, wdot + 1.0, kernel, state)
     slope = unbalance_reaction(t, y, out, kernel) - r0
     jp = law.polar_inertia
     wd = (jp * wdot - r0 + wdot * slope) / (jp + slope)
@@ -66,4 +86,4 @@ def tip_state(y, kernel, state):
     deflections) at the state y, as ``rhs`` leaves them, without the equations of motion."""
     n = kernel.shaft.centre.shape[1] + kernel.blades.count * kernel.blades.modes
     blade_frames(y[2 * n], kernel.scratch)
-    tip_contacts(y, kernel, state)
+    contacts_of(y, kernel, state)

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..bases import BladeBasis
 from ..rk import Integrator
 from ..system import BladedRotor
 from .build import TransientModel, fresh, new_state
@@ -275,3 +276,36 @@ def steady_unbalance_state(br: BladedRotor, speed: float, moment: float, phase: 
     y0[:n] = t0 @ p0
     y0[n:2 * n] = t0 @ pd0 + speed * (t1 @ p0)
     return y0
+
+
+def exact_initial_state(model: TransientModel, br: BladedRotor, basis: BladeBasis, y_modal: np.ndarray) -> np.ndarray:
+    """The exact blades' initial state from the modal one (e.g. ``steady_unbalance_state``): the shaft's
+    coordinates and rates as they are; each blade at its centrifugal equilibrium at the state's spin
+    (``exact_blade_statics.equilibrium``) plus its modal deflection eta = sum X_n Y_n carried over as the
+    angle psi = eta' (least squares on the blade's points), and its rate likewise.
+
+    Args:
+        model: the exact-blade transient model (``build(..., rod=...)``).
+        br: the bladed rotor of ``y_modal``.
+        basis: its blade basis Y_n.
+        y_modal: (f, X, f', X', theta, Omega) of the modal blades.
+
+    Returns:
+        (f, q, f', q', theta, Omega) of the exact blades."""
+    from ..exact_blade_statics import equilibrium
+
+    rod, ns, nm, count = model.rod, br.index.shaft, br.index.per_blade, br.index.count
+    n_modal, n = br.index.size, model.size
+    fit = np.linalg.pinv(rod.angle) @ basis.evaluate(rod.nodes, 1).T  # (n_a, n_modal): psi coefficients of Y_n'
+    rest = equilibrium(rod, float(y_modal[-1])).q
+    y = np.zeros(2 * n + 2)
+    y[:ns], y[n:n + ns] = y_modal[:ns], y_modal[n_modal:n_modal + ns]
+    for j in range(count):
+        x = y_modal[ns + j * nm: ns + (j + 1) * nm]
+        xd = y_modal[n_modal + ns + j * nm: n_modal + ns + (j + 1) * nm]
+        base = ns + j * rod.size
+        y[base:base + rod.size] = rest
+        y[base:base + rod.angle_count] += fit @ x
+        y[n + base:n + base + rod.angle_count] = fit @ xd
+    y[-2:] = y_modal[-2:]
+    return y

@@ -10,6 +10,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .exact import RodArrays
 from .inputs import RubCase
 
 
@@ -154,7 +155,8 @@ class Scratch(NamedTuple):
 
 
 class Kernel(NamedTuple):
-    """Everything the compiled right-hand side reads."""
+    """Everything the compiled right-hand side reads; ``rods`` the exact blades (``rods.active``) or a
+    placeholder (the modal blades of ``blades``)."""
 
     shaft: ShaftArrays
     bearings: BearingArrays
@@ -163,6 +165,7 @@ class Kernel(NamedTuple):
     speed: SpeedLaw
     unbalance: UnbalanceTerms
     scratch: Scratch
+    rods: RodArrays
 
 
 class TipDiagnostics(NamedTuple):
