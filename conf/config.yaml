@@ -33,6 +33,12 @@ model:                        # the converged, physically complete model; +exper
   shaft_basis: legendre       # legendre (carries the overhung disk's tip moment) | paper (1 - cos alpha_m z, Eqs. 26-27)
   root_slope: clamped         # clamped (the paper's basis: W'(0) = 0) | free (adds the rigid tilt W = z/l)
   shaft_rotary_inertia: true  # shaft I_d, I_p terms (Rayleigh beam); false = Euler-Bernoulli shaft
+  blade_model: modal          # the transient's blade: modal (blade_modes functions, linear with second-order
+                              # shortening) | exact (geometrically exact, axially extensible: large rotations and
+                              # stretch, the tip on the case exact; ~7x slower, see README)
+  exact_bending_modes: 6      # exact blade: bending modes kept (+ the static shape of a tip shear), >= 1
+  exact_axial_modes: 1        # exact blade: axial modes kept (+ the uniform strain of a tip thrust), >= 0
+  exact_points: 12            # exact blade: Gauss points along the blade (its quadrature), >= 4
 
 modal:
   table2_mass_ratios: [0.0, 0.1, 0.25, 0.5, 0.75, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 15.0, 35.0]

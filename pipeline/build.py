@@ -16,6 +16,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from solvers import transient
 from solvers.bases import BLADE_BASES, ROOT_SLOPES, SHAFT_BASES, BladeBasis, ShaftBasis
+from solvers.exact_blade import BLADE_MODELS, RodForms, modal_rod_forms
 from solvers.params import BLADE_ANGLE_TREATMENTS, Bearing, Blades, Disk, Rotor, Shaft, Unbalance
 from solvers.rk import Integrator
 from solvers.rules import RPM, Choice, Flag, InputError, Number, check, from_mapping, param
@@ -39,7 +40,11 @@ class Discretisation:
     slope, with or without the shaft's rotary inertia; n blade functions Y_1..Y_n (Eq. 13) per blade of
     the ``geometric`` or ``tip_load`` basis; the blades flexible or lumped rigidly into the disk; the
     blade angles frozen (the paper's eigen-analysis) or exact in multi-blade coordinates (``coleman``);
-    the in-plane spin softening on or off."""
+    the in-plane spin softening on or off. ``blade_model`` is the transient's blade: ``modal`` (the n
+    functions above, linear with second-order shortening) or ``exact`` (geometrically exact and axially
+    extensible, ``solvers.exact_blade``: ``exact_bending_modes`` bending modes and ``exact_axial_modes``
+    axial modes with the static shapes of a tip load, on ``exact_points`` points along the blade); the
+    modal and stability stages, linear, use the modal blade either way."""
 
     shaft_modes: int = param(rule=Number("-", ge=1, le=60, integer=True))
     blade_modes: int = param(rule=Number("-", ge=1, le=20, integer=True))
@@ -50,9 +55,20 @@ class Discretisation:
     blade_basis: str = param("geometric", Choice(BLADE_BASES))
     blade_angles: str = param("coleman", Choice(BLADE_ANGLE_TREATMENTS))
     spin_softening: bool = param(True, Flag())
+    blade_model: str = param("modal", Choice(BLADE_MODELS))
+    exact_bending_modes: int = param(6, Number("-", ge=1, le=19, integer=True))
+    exact_axial_modes: int = param(1, Number("-", ge=0, le=19, integer=True))
+    exact_points: int = param(12, Number("-", ge=4, le=64, integer=True))
 
     def __post_init__(self) -> None:
         check(self)
+
+    def rod_forms(self, rotor: Rotor) -> RodForms | None:
+        """The exact blades' forms (``exact_blade.modal_rod_forms``), or None for the modal blade."""
+        if self.blade_model != "exact":
+            return None
+        return modal_rod_forms(rotor.blades, self.exact_bending_modes, self.exact_axial_modes, self.exact_points,
+                               self.spin_softening)
 
     def shaft_basis_for(self, length: float, *, include_translation: bool = True,
                         kind: str | None = None, modes: int | None = None) -> ShaftBasis:
@@ -234,10 +250,14 @@ class TransientSetup:
         return transient.step_of(self.model, self.integrator, self.options.duration, self.rotor.speed, check)
 
     def initial_state(self) -> np.ndarray:
-        """The steady unbalance response at the operating speed, before the blade is lost."""
+        """The steady unbalance response at the operating speed, before the blade is lost (the exact blades
+        at their centrifugal equilibrium with the modal blades' deflection carried over)."""
         ub = self.rotor.unbalance
-        return transient.steady_unbalance_state(self.bladed, self.rotor.speed, self.loss.residual_unbalance,
-                                                ub.phase, ub.axial_offset)
+        y0 = transient.steady_unbalance_state(self.bladed, self.rotor.speed, self.loss.residual_unbalance,
+                                              ub.phase, ub.axial_offset)
+        if self.model.rod is None:
+            return y0
+        return transient.exact_initial_state(self.model, self.bladed, blade_basis_for(self.disc, self.rotor), y0)
 
 
 def transient_setup_from(cfg: DictConfig) -> TransientSetup:
@@ -245,6 +265,7 @@ def transient_setup_from(cfg: DictConfig) -> TransientSetup:
     rotor, disc = rotor_from(cfg), discretisation_from(cfg)
     br = bladed_rotor(rotor, disc)
     case, loss = rub_case_from(cfg), blade_loss_from(cfg)
-    model = transient.build(br, rotor, case, speed_profile_from(cfg), transient.unbalances_of(loss, rotor))
+    model = transient.build(br, rotor, case, speed_profile_from(cfg), transient.unbalances_of(loss, rotor),
+                            rod=disc.rod_forms(rotor))
     return TransientSetup(rotor=rotor, disc=disc, bladed=br, case=case, loss=loss, options=run_options_from(cfg),
                           integrator=integrator_from(cfg), model=model)

@@ -47,6 +47,9 @@ from numpy.polynomial import legendre
 from .blades import critical_damping
 from .params import Blades
 
+#: the transient's blade models: the modal blade (``blades``) and this one
+BLADE_MODELS = ("modal", "exact")
+
 
 class RodForms(NamedTuple):
     """One blade's constant arrays (the kernel reads them as they are).

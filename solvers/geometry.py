@@ -9,6 +9,7 @@ import numpy as np
 
 from .bases import BladeBasis, ShaftBasis
 from .blade_kinematics import blade_angle, blade_points
+from .exact_blade import RodForms, rod_shape, rod_work
 from .params import Rotor
 
 
@@ -47,3 +48,29 @@ def blade_lines(rotor: Rotor, basis: BladeBasis, centre: np.ndarray, slope: np.n
     eta = blade_coords @ basis.evaluate(s, 0)  # (N, points)
     theta_j = blade_angle(theta, np.arange(b.count), b.count)
     return blade_points(centre, slope, b.root_radius + s, eta, theta_j, b.stagger, rotor.shaft.length, scale)
+
+
+def exact_blade_lines(rotor: Rotor, forms: RodForms, centre: np.ndarray, slope: np.ndarray,
+                      blade_coords: np.ndarray, theta: float, scale: float = 1.0) -> np.ndarray:
+    """(N, Q + 1, 3) lines [m] of the exact blades (``exact_blade``): the root and the blade's Gauss
+    points, P = c + R(omega) (X e_r + Y n_j) with the tilt omega = (-v', u', 0) to first order, for the
+    blade coordinates (N, n_a + n_e); the disk's displacements (c, tilt) times ``scale``, the blades'
+    shapes as they are (they are large)."""
+    b = rotor.blades
+    work = rod_work(forms.nodes.size)
+    zeros = np.zeros(forms.size)
+    cb, sb = np.cos(b.stagger), np.sin(b.stagger)
+    out = []
+    for j, th in enumerate(blade_angle(theta, np.arange(b.count), b.count)):
+        rod_shape(0, np.ascontiguousarray(blade_coords[j], dtype=float), zeros, forms, work)
+        x = np.concatenate([[forms.root_radius], work.position[0, 0]])
+        y = np.concatenate([[0.0], work.position[0, 1]])
+        er = np.array([np.cos(th), np.sin(th), 0.0])
+        nj = np.array([-cb * np.sin(th), cb * np.cos(th), -sb])
+        rho = x[:, None] * er + y[:, None] * nj
+        omega = scale * np.array([-slope[1], slope[0], 0.0])
+        p = rho + np.cross(omega, rho)
+        p[:, :2] += scale * centre
+        p[:, 2] += rotor.shaft.length
+        out.append(p)
+    return np.array(out)

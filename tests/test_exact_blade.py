@@ -372,3 +372,46 @@ def test_kernel_inertia_of_a_deflected_blade_on_a_moving_tilting_disk(rotor, dis
     odd = [(a - b) / 2 for a, b in zip(plus, minus)]
     assert np.abs(even[0] - even[1]).max() <= 1e-5 * np.abs(even[1]).max()
     assert np.abs(odd[0] - odd[1]).max() <= 1e-4 * np.abs(odd[1]).max()
+
+
+def test_kernel_tip_contact_is_the_gradient_of_the_case_potential(rotor, disc):
+    """Without friction the kernel's tip load on a deflected blade (tip turned ~30 deg) pressed into the
+    case, on a displaced, tilted disk, is -grad V of the case's potential V = k (|P_L,xy| - R - c)^2 / 2
+    over (c, phi, q), P_L the tip's fixed-frame place computed by brute force (trapezoid rule, exact
+    rotation): within 1e-5 of the largest component; the rub torque is -dV/dtheta."""
+    from pipeline.build import bladed_rotor
+    from solvers import transient
+
+    br = bladed_rotor(rotor, disc)
+    rod = eb.modal_rod_forms(rotor.blades, 6, 1, 24, True)
+    q = np.linalg.lstsq(rod.angle, 0.5 * rod.nodes / rod.length, rcond=None)[0]
+    q = np.concatenate([q, [0.002, -0.001]])
+    angle0 = 0.4 + 2 * np.pi / rotor.blades.count
+    d = np.array([0.09 * np.cos(angle0) + 0.01, 0.09 * np.sin(angle0), 2e-3, -1e-3])
+    stiffness = 1e9
+
+    def tip_place(u, theta=angle0):
+        local, _ = fixed_frame_points(rod, u[4:], theta)
+        return np.array([u[0], u[1], 0.0]) + _rotation(-u[3], u[2]) @ local[-1]
+
+    u0 = np.concatenate([d, q])
+    radius = np.hypot(*tip_place(u0)[:2])
+    clearance = radius - rotor.blades.tip_radius - 0.01  # pressed 1 cm into the case
+
+    def potential(u, theta=angle0):
+        reach = np.hypot(*tip_place(u, theta)[:2]) - rotor.blades.tip_radius - clearance
+        return 0.5 * stiffness * max(reach, 0.0) ** 2
+
+    grad = np.array([(potential(u0 + e) - potential(u0 - e)) / 2e-7 for e in np.eye(u0.size) * 1e-7])
+    models = [transient.build(br, rotor, transient.RubCase(clearance=c, penalty_stiffness=stiffness,
+                                                           friction_static=0.0, friction_dynamic=0.0),
+                              transient.SpeedProfile("constant"), transient.Unbalances(), rod=rod)
+              for c in (clearance, 1.0)]
+    op = np.linalg.pinv(np.vstack([models[0].centre, br.ops.slope]))
+    n, ns = models[0].size, models[0].ns
+    y = np.zeros(2 * n + 2)
+    y[:ns], y[ns:ns + rod.size], y[-2] = op @ d, q, 0.4
+    (mass, coupling, _, r, rd), (_, _, _, r0, rd0) = (_kernel_blocks(m, y, 0.0) for m in models)
+    loads = np.concatenate([rd - rd0, r - r0])
+    np.testing.assert_allclose(loads, -grad, atol=1e-5 * np.abs(grad).max())
+    assert np.abs(grad).max() > 1e6

@@ -13,6 +13,7 @@ model:
   shaft_basis: paper
   shaft_modes: 6
   blade_modes: 4
+  blade_model: modal
   blade_angles: frozen
   spin_softening: false
 speed:

@@ -134,14 +134,15 @@ SUMMARY_UNITS = {
     "speed_at_peak_contact_rpm": "rpm", "max_tip_load": "N", "first_contact_time": "s",
     "first_contact_duration": "s", "blades_beyond_critical_load": "-", "critical_tip_load_rotating": "N",
     "max_tip_deflection": "m", "max_tip_deflection_ratio": "-", "bearings_failed": "-", "unbalance_force": "N",
-    "tip_radius": "m", "time_step": "s", "step_limit": "s",
+    "tip_radius": "m", "time_step": "s", "step_limit": "s", "blade_model": "-",
 }
 
 
 def summary_row(s: transient.RunSummary) -> dict:
     """The summary table's row (speeds in rpm): peaks and the inputs of Figs. 13-15."""
     return {
-        "status": s.status, "clearance": s.clearance, "filler_stiffness": s.filler_stiffness, "rub": s.rub,
+        "status": s.status, "blade_model": s.blade_model, "clearance": s.clearance,
+        "filler_stiffness": s.filler_stiffness, "rub": s.rub,
         "time_end": s.time_end,
         "peak_disk_radial": s.disk_radial.value, "time_at_peak": s.disk_radial.time,
         "speed_at_peak_rpm": s.disk_radial.speed / RPM,

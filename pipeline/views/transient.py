@@ -87,7 +87,10 @@ def log_replay(rec: rr.RecordingStream, res: TransientResult, rotor: Rotor, disc
         cen, sl = geometry.disk_state(shaft_basis, f)
         rec.log("replay/shaft", rr.LineStrips3D([geometry.shaft_line(shaft_basis, f, z)], colors=[[30, 144, 255]]))
         rec.log("replay/disk", rr.LineStrips3D([geometry.disk_rim(rotor, cen, sl)], colors=[[200, 200, 50]]))
-        lines = geometry.blade_lines(rotor, bb, cen, sl, x, float(res.state[fi, -2]))
+        if res.model.rod is None:
+            lines = geometry.blade_lines(rotor, bb, cen, sl, x, float(res.state[fi, -2]))
+        else:
+            lines = geometry.exact_blade_lines(rotor, res.model.rod, cen, sl, x, float(res.state[fi, -2]))
         rec.log("replay/blades", rr.LineStrips3D(list(lines), colors=load_colours(res.tips.force[fi], load_scale)))
         rec.log("orbit/disk", rr.Points2D([c[fi] * 100.0 / rotor.blades.tip_radius], radii=0.05))
 

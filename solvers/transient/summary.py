@@ -57,11 +57,13 @@ class RunSummary:
     tip_radius: float
     peak_bearing_load: dict[str, float]
     peak_bearing_displacement: dict[str, float]
+    blade_model: str = "modal"
 
     @property
     def beyond_linear_blade(self) -> bool:
-        """The tips deflected beyond the range of the modal blade (``LINEAR_BLADE_LIMIT`` L)."""
-        return self.max_tip_deflection_ratio > LINEAR_BLADE_LIMIT
+        """The modal blade's tips deflected beyond its range (``LINEAR_BLADE_LIMIT`` L; the exact blade
+        has no such limit)."""
+        return self.blade_model == "modal" and self.max_tip_deflection_ratio > LINEAR_BLADE_LIMIT
 
 
 def first_peak(peaks: Peaks) -> Peak:
@@ -121,4 +123,5 @@ def summarise(res: TransientResult, case: RubCase, rotor: Rotor, forms: BladeFor
         bearings_failed=int((~res.bearings_alive).sum()),
         unbalance_force=float(rotor.unbalance.moment * rotor.speed**2), tip_radius=float(rotor.blades.tip_radius),
         peak_bearing_load={n: float(p.bearing_load[j]) for j, n in enumerate(names)},
-        peak_bearing_displacement={n: float(p.bearing_displacement[j]) for j, n in enumerate(names)})
+        peak_bearing_displacement={n: float(p.bearing_displacement[j]) for j, n in enumerate(names)},
+        blade_model=res.model.blade_model)
