@@ -28,9 +28,9 @@ CONF = Path(__file__).resolve().parents[1] / "conf"
 CLEARANCES_CM = (0.5, 1.0, 2.0, 4.0, 5.0, 7.0)
 VARIANTS = {
     "default (converged model, linear penalty 1 GN/m)": [],
-    "softer contact 0.3 GN/m": ["rub.penalty_stiffness=3e8"],
-    "softer contact 0.1 GN/m": ["rub.penalty_stiffness=1e8"],
-    "Hertz 1.6e10 N/m^1.5": ["rub.penalty_exponent=1.5", "rub.penalty_stiffness=1.6e10"],
+    "softer contact 0.3 GN/m": ["rub.case_stiffness=3e8"],
+    "softer contact 0.1 GN/m": ["rub.case_stiffness=1e8"],
+    "Hertz 1.6e10 N/m^1.5": ["rub.case_exponent=1.5", "rub.case_stiffness=1.6e10"],
     "anisotropic squeeze film": ["bearing=squeeze_film"],
     "without the spin reaction": ["speed.spin_reaction=false"],
     "constant 3000 rpm": ["speed=constant"],

@@ -38,5 +38,5 @@ def study(name: str, key: str, values: list[str], fixed: list[str]) -> None:
 
 if __name__ == "__main__":
     study("time step (penalty 1e9 N/m)", "integrator.step", ["4e-5", "2e-5", "1e-5", "5e-6"], [])
-    study("penalty stiffness (step 1e-5 s)", "rub.penalty_stiffness", ["3e8", "1e9", "3e9", "1e10"],
+    study("penalty stiffness (step 1e-5 s)", "rub.case_stiffness", ["3e8", "1e9", "3e9", "1e10"],
           ["integrator.step=1e-5"])

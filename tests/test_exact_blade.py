@@ -403,7 +403,7 @@ def test_kernel_tip_contact_is_the_gradient_of_the_case_potential(rotor, disc):
         return 0.5 * stiffness * max(reach, 0.0) ** 2
 
     grad = np.array([(potential(u0 + e) - potential(u0 - e)) / 2e-7 for e in np.eye(u0.size) * 1e-7])
-    models = [transient.build(br, rotor, transient.RubCase(clearance=c, penalty_stiffness=stiffness,
+    models = [transient.build(br, rotor, transient.RubCase(clearance=c, case_stiffness=stiffness,
                                                            friction_static=0.0, friction_dynamic=0.0),
                               transient.SpeedProfile("constant"), transient.Unbalances(), rod=rod)
               for c in (clearance, 1.0)]

@@ -114,10 +114,11 @@ def thin(case: str, table: str, df: pd.DataFrame) -> pd.DataFrame:
 
 #: what c7332dc had and today's defaults replaced (issue 13): the paper's model (conf/experiment/paper.yaml:
 #: shaft basis, mode counts, frozen angles, no spin softening, Eq. 25 without the reaction, the paper's gap)
-#: and the fixed step of 20 us (today: chosen for the model)
+#: and the fixed step of 20 us (today: chosen for the model), and the contact then: a 1 GN/m penalty at the tip
+#: (issue 15: the case's local stiffness, in series with the blade's axial stiffness for the modal blade)
 THEN = {"model.shaft_basis": "paper", "model.shaft_modes": 6, "model.blade_modes": 4, "model.blade_angles": "frozen",
         "model.spin_softening": False, "speed.spin_reaction": False, "rub.tip_position": "paper",
-        "integrator.step": 2e-5}
+        "integrator.step": 2e-5, "rub.case_stiffness": 1e9, "rub.blade_compliance": False}
 #: the bearings then: today's groups fitted on the paper's model
 THEN_BEARINGS = {"damped": "damped_paper", "rolling_element": "rolling_element_paper"}
 #: what an experiment then fixed that it leaves to today's defaults

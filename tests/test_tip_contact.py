@@ -111,7 +111,7 @@ def test_contact_loads_are_the_gradient_of_the_contact_potential(rotor, complete
     a0, _ = transient.rhs(free, 0.0, y)
     assert (tips.force > 0).sum() >= 2, "some tips press the case"
     loads = br.parts(theta).mass @ (a[n:2 * n] - a0[n:2 * n])
-    k, h = tm.kernel.contact.penalty_stiffness, 1e-7
+    k, h = tm.kernel.contact.tip_stiffness, 1e-7
     grad = np.array([(_contact_potential(br, q + h * e, theta, 0.002, k, complete)
                       - _contact_potential(br, q - h * e, theta, 0.002, k, complete)) / (2 * h) for e in np.eye(n)])
     np.testing.assert_allclose(loads, -grad, rtol=1e-5, atol=1e-5 * np.abs(grad).max())

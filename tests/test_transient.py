@@ -450,7 +450,7 @@ def test_energy_balance_with_contact_and_friction(rotor, k, exponent):
     r, br = _damped_small(rotor, blade_modes=2)
     mr, phi, clearance = 10.0, 0.4, 0.01
     unb = transient.Unbalances(loss_moment=mr, loss_angle=phi)
-    case = dict(clearance=clearance, penalty_stiffness=k, penalty_exponent=exponent)
+    case = dict(clearance=clearance, case_stiffness=k, case_exponent=exponent)
     tm = _model(br, r, unbalances=unb, **case)
     free = _model(br, r, unbalances=unb, friction_static=0.0, friction_dynamic=0.0, **case)
     y0 = np.zeros(2 * tm.size + 2)
@@ -458,7 +458,8 @@ def test_energy_balance_with_contact_and_friction(rotor, k, exponent):
     res = _run(tm, y0, 0.04, 2.5e-6, decimate=1)
     loads = res.tips.force.sum(axis=1)
     assert res.status == "ok" and loads.max() > 5e6
-    change, work, friction = _energy_balance(br, tm, res, mr, phi, free, clearance, k, exponent)
+    applied = tm.kernel.contact.tip_stiffness  # the case in series with the blade's axial stiffness (linear law)
+    change, work, friction = _energy_balance(br, tm, res, mr, phi, free, clearance, applied, exponent)
     np.testing.assert_allclose(change, work, atol=1e-4 * np.abs(change).max())
     assert np.abs(friction).max() > 1e-3 * np.abs(change).max()
 

@@ -53,7 +53,7 @@ BAD = [
     ("debug.fault=meteor", "debug.fault", "allowed"),
     ("rotor.blades.count=2.5", "rotor.blades.count", "integer"),
     ("transient.decimate=0", "transient.decimate", ">= 1"),
-    ("rub.penalty_exponent=0.5", "rub.penalty_exponent", ">= 1"),
+    ("rub.case_exponent=0.5", "rub.case_exponent", ">= 1"),
     ("speed.spin_reaction=sometimes", "speed.spin_reaction", "true or false"),
     ("speed.min_speed=-5", "speed.min_speed", ">= 0 [rpm]"),
     ("rub.wear_bins=0", "rub.wear_bins", ">= 1"),
@@ -194,13 +194,13 @@ def test_the_new_keys_work(tmp_path):
     from pipeline.build import integrator_from, rub_case_from, speed_profile_from
 
     cfg = compose_config(["integrator=rk6", "integrator.step=2e-6", "speed=table", "speed.table_speed=[3000,1500]",
-                          "rub=filler_10", "rub.penalty_exponent=1.5", "clearance=7"])
+                          "rub=filler_10", "rub.case_exponent=1.5", "clearance=7"])
     validate(cfg)
     assert integrator_from(cfg).method == "rk6" and integrator_from(cfg).step == 2e-6
     speed = speed_profile_from(cfg)
     assert speed.kind == "table" and speed.table_speed[1] == pytest.approx(1500 * 2 * 3.141592653589793 / 60)
     case = rub_case_from(cfg)
-    assert case.name == "filler_10" and case.filler_stiffness == 1e7 and case.penalty_exponent == 1.5
+    assert case.name == "filler_10" and case.filler_stiffness == 1e7 and case.case_exponent == 1.5
     assert case.clearance == pytest.approx(0.07)
 
 

@@ -20,3 +20,5 @@ speed:
   spin_reaction: false
 rub:
   tip_position: paper
+  case_stiffness: 1.0e9       # the rigid case as a 1 GN/m penalty at the tip (the paper gives none), no series
+  blade_compliance: false     # spring of the blade's axial stiffness

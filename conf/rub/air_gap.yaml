@@ -10,9 +10,13 @@ friction_static: 0.1          # mu_static [-] (Table 1)
 friction_dynamic: 0.01        # mu_dyn [-] (Table 1), <= friction_static
 friction_velocity: 0.1        # tanh regularisation velocity of the Coulomb friction [m/s]
 stribeck_velocity: 1.0        # static-to-dynamic friction decay velocity [m/s]
-penalty_stiffness: 1.0e9      # rigid case: k [N/m^e] of the contact penalty F = k delta^e + c delta'
-penalty_exponent: 1.0         # e: 1 linear, 1.5 Hertzian contact (the paper's concluding remark)
-penalty_damping: 0.0          # c [N s/m] of the contact with the rigid case
+case_stiffness: 1.0e10        # k [N/m^e] of the case at one tip, F = k delta^e + c delta': the indentation stiffness of a
+                              # titanium case under the tip section (Boussinesq flat punch 2aE/(1-nu^2), a = sqrt(A_b/pi):
+                              # 9.8e9 N/m); the case's global deflection left out; larger = towards the rigid case
+case_exponent: 1.0            # e: 1 linear, 1.5 Hertzian contact (the paper's concluding remark)
+case_damping: 0.0             # c [N s/m] of the contact with the case
+blade_compliance: true        # modal blade (inextensible): the case in series with the blade's axial stiffness
+                              # E_b A_b / L (linear law); the exact blade has its own stretch either way
 wear_bins: 360                # circumferential cells of the lining's wear record
 tip_position: complete        # complete: the tip's second-order position on the tilted, displaced disk against
                               # the circular case, with the moments of the contact | paper: the paper's gap c.e_r - 1/2 int eta'^2

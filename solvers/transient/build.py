@@ -111,14 +111,40 @@ def blade_arrays(br: BladedRotor, rotor: Rotor, modes: int | None = None) -> Bla
         schur=schur)
 
 
-def contact_law(case: RubCase, rotor: Rotor) -> ContactLaw:
-    """The rub case's numbers for the kernel (whole numbers stay int, e.g. the wear cells), with the
-    blade chord."""
+def contact_law(case: RubCase, rotor: Rotor, exact: bool = False) -> ContactLaw:
+    """The rub case's numbers for the kernel (whole numbers stay int, e.g. the wear cells; flags bool),
+    with the blade chord and the contact's stiffnesses (``series_stiffness``): at the tip, the case's for
+    the exact blade, the case's in series with the blade's axial stiffness for the modal blade (with
+    ``blade_compliance``); at the disk, the series one for both."""
     def typed(value):
-        return value if isinstance(value, int) and not isinstance(value, bool) else float(value)
+        if isinstance(value, bool):
+            return value
+        return value if isinstance(value, int) else float(value)
 
-    values = {name: typed(getattr(case, name)) for name in ContactLaw._fields if name not in ("chord", "complete_tip")}
-    return ContactLaw(**values, chord=float(rotor.blades.chord), complete_tip=case.tip_position == "complete")
+    derived = ("chord", "complete_tip", "tip_stiffness", "disk_stiffness")
+    values = {name: typed(getattr(case, name)) for name in ContactLaw._fields if name not in derived}
+    series = series_stiffness(case, rotor)
+    return ContactLaw(**values, chord=float(rotor.blades.chord), complete_tip=case.tip_position == "complete",
+                      tip_stiffness=float(case.case_stiffness if exact else series), disk_stiffness=float(series))
+
+
+def series_stiffness(case: RubCase, rotor: Rotor) -> float:
+    """The case's stiffness k [N/m^e] in series with the blade's axial stiffness E_b A_b / L,
+    1 / (1/k + L / (E_b A_b)), for a linear law with ``blade_compliance``; k itself otherwise (a
+    Hertz law, or the compliance switched off).
+
+    Args:
+        case: the rub case (case_stiffness, case_exponent, blade_compliance).
+        rotor: the rotor (its blades' E_b, A_b, L).
+
+    Returns:
+        The stiffness [N/m^e]."""
+    k = case.case_stiffness
+    if not case.blade_compliance or case.case_exponent != 1.0:
+        return float(k)
+    b = rotor.blades
+    axial = b.youngs_modulus * b.area / b.length
+    return float(1.0 / (1.0 / k + 1.0 / axial))
 
 
 def rotor_polar_inertia(br: BladedRotor, rotor: Rotor) -> float:
@@ -185,7 +211,7 @@ def build(br: BladedRotor, rotor: Rotor, case: RubCase, speed: SpeedProfile, unb
     ns, count = br.index.shaft, br.index.count
     modes = br.index.per_blade if rod is None else rod.size
     kernel = Kernel(shaft=shaft_arrays(br), bearings=bearing_arrays(br, rotor), blades=blade_arrays(br, rotor, modes),
-                    contact=contact_law(case, rotor), speed=speed_law(speed, br, rotor),
+                    contact=contact_law(case, rotor, rod is not None), speed=speed_law(speed, br, rotor),
                     unbalance=unbalance_terms(unbalances), scratch=scratch(ns, modes, count),
                     rods=rod_arrays(rod, count, disk_operator(br)))
     names = br.names if rod is None else exact_names(br, rod)

@@ -128,8 +128,8 @@ def tip_forces(speed, kernel, state):
         s.load_cr[j] = s.load_ct[j] = s.load_sr[j] = s.load_st[j] = s.load_eta[j] = 0.0
         if not present[j]:
             continue
-        f_case = penalty_force(reach[j] - law.clearance, rate[j], law.penalty_stiffness, law.penalty_damping,
-                               law.penalty_exponent)
+        f_case = penalty_force(reach[j] - law.clearance, rate[j], law.tip_stiffness, law.case_damping,
+                               law.case_exponent)
         cell = lining_cell(angle[j], law.wear_bins)
         f_fill, cuts = filler_force(reach[j] - law.filler_gap - wear[cell], lining, law.shear_strength, law.chord)
         force[j] = f_case + f_fill

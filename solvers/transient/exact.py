@@ -118,8 +118,8 @@ def case_force(j, px, py, vx, vy, speed, kernel, state):
     reach = radius - blades.tip_radius
     rate = nx * vx + ny * vy
     slide = -ny * vx + nx * vy
-    f_case = penalty_force(reach - law.clearance, rate, law.penalty_stiffness, law.penalty_damping,
-                           law.penalty_exponent)
+    f_case = penalty_force(reach - law.clearance, rate, law.tip_stiffness, law.case_damping,
+                           law.case_exponent)
     cell = lining_cell(kernel.scratch.blade_angle[j], law.wear_bins)
     lining = lining_stiffness_per_tip(law.filler_stiffness, blades.count)
     f_fill, cuts = filler_force(reach - law.filler_gap - state.wear[cell], lining, law.shear_strength, law.chord)

@@ -29,9 +29,15 @@ SPEED_PROFILES = ("constant", "constant_deceleration", "exponential", "table", "
 class RubCase:
     """The rigid case, the lining on it, and the contact and friction laws of a blade tip.
 
-    clearance [m] radial gap from the tip radius R to the rigid case (the config's top-level
-    ``clearance`` [cm]); contact with the case by a penalty F = k delta^e + c delta' (e = 1 linear,
-    1.5 Hertz, the paper's concluding remark); a filler lining of total stiffness K_rub on the case
+    clearance [m] radial gap from the tip radius R to the case (the config's top-level ``clearance``
+    [cm]); contact with the case through its local stiffness at one tip, F = k delta^e + c delta' with
+    k = ``case_stiffness`` (e = ``case_exponent``: 1 linear, 1.5 Hertz, the paper's concluding remark;
+    c = ``case_damping``). The default k = 1e10 N/m is the indentation stiffness of a titanium case
+    under the blade's tip section, Boussinesq's flat punch 2 a E_c / (1 - nu_c^2) with a = sqrt(A_b / pi)
+    = 4.0 cm, E_c = 110 GPa, nu_c = 0.32 (9.8e9 N/m); the case's global deflection (shell, ring) is left
+    out, and a stiffer k tends to the rigid case. The exact blade meets it through its own axial
+    stiffness; the modal blade, inextensible, through k in series with E_b A_b / L (5.85e8 N/m for the
+    paper's blade) when ``blade_compliance`` (linear law only). A filler lining of total stiffness K_rub on the case
     whose surface lies ``filler_gap`` from the tips (negative: interference, every tip in contact, the
     360 deg rub), each tip seeing 2 K_rub / N (``contact.lining_stiffness_per_tip``: K_rub for a full circle,
     Eq. 20); the tip skates on it while 2 K_rub / N < 2 tau c and cuts it (force 2 tau c delta, wear,
@@ -53,9 +59,10 @@ class RubCase:
     friction_dynamic: float = param(0.01, Number("-", ge=0))
     friction_velocity: float = param(0.1, Number("m/s", gt=0))
     stribeck_velocity: float = param(1.0, Number("m/s", gt=0))
-    penalty_stiffness: float = param(1.0e9, Number("N/m^e", gt=0))
-    penalty_exponent: float = param(1.0, Number("-", ge=1, le=2))
-    penalty_damping: float = param(0.0, Number("N s/m", ge=0))
+    case_stiffness: float = param(1.0e10, Number("N/m^e", gt=0))
+    case_exponent: float = param(1.0, Number("-", ge=1, le=2))
+    case_damping: float = param(0.0, Number("N s/m", ge=0))
+    blade_compliance: bool = param(True, Flag())
     wear_bins: int = param(360, Number("-", ge=1, le=100000, integer=True))
     tip_position: str = param("complete", Choice(TIP_POSITIONS))
 

@@ -6,12 +6,14 @@ An explicit Runge-Kutta step h is stable for y' = lambda y while |R(h lambda)| <
 The fastest modes of a run are those of the equations the kernel integrates (per-blade coordinates,
 so no multi-blade frequency shift), at the run's top speed, with every tip pressed on the case: the
 eigenvalues of the Jacobian of ``rhs`` by central differences about the undeflected spinning rotor
-whose tips all touch the case with the contact's tangent stiffness k_t (the penalty's, at the tip load
+whose tips all touch the case with the contact's tangent stiffness k_t (the case's, at the tip load
 REFERENCE_TIP_LOAD for a Hertz law, plus the lining's), without friction. ``limit`` is the largest step
 for which none of them grows by more than GROWTH over the run (``Tableau.stable_step``); the automatic
 step is the round number (ROUND_STEPS) below SAFETY times that limit (a margin for the contact's nonlinearity) and a
 STEPS_PER_CONTACT_PERIOD-th of the period of the disk on the case, 2 pi / omega_c with
-omega_c^2 = k_t N / 2 / (M_D + N M_b), so that the impacts are resolved, not only survived."""
+omega_c^2 = k_s N / 2 / (M_D + N M_b), k_s the tangent of the stiffness the disk meets through a blade
+(the case's in series with the blade's axial stiffness, ``ContactLaw.disk_stiffness``), so that the
+impacts are resolved, not only survived."""
 
 from __future__ import annotations
 
@@ -67,22 +69,23 @@ class StepTooLarge(InputError):
     """A fixed step beyond the method's stability limit for the model."""
 
 
-def tip_stiffness(law: ContactLaw, count: int) -> float:
-    """A tip's contact stiffness on the case [N/m]: the penalty's k, or for a Hertz law F = k delta^e its
-    tangent e k^(1/e) F*^(1 - 1/e) at the tip load F* = REFERENCE_TIP_LOAD, plus the lining's: 2 K_rub / N
-    while the tip skates, 2 tau c once it cuts (Eqs. 20, 23), whichever is the smaller."""
-    e = law.penalty_exponent
-    penalty = e * law.penalty_stiffness ** (1.0 / e) * REFERENCE_TIP_LOAD ** (1.0 - 1.0 / e)
+def contact_tangent(law: ContactLaw, count: int, stiffness: float) -> float:
+    """A tip's tangent contact stiffness [N/m] for a case law of the stiffness k = ``stiffness`` [N/m^e]:
+    k, or for a Hertz law F = k delta^e its tangent e k^(1/e) F*^(1 - 1/e) at the tip load
+    F* = REFERENCE_TIP_LOAD, plus the lining's: 2 K_rub / N while the tip skates, 2 tau c once it cuts
+    (Eqs. 20, 23), whichever is the smaller."""
+    e = law.case_exponent
+    case = e * stiffness ** (1.0 / e) * REFERENCE_TIP_LOAD ** (1.0 - 1.0 / e)
     lining = min(lining_stiffness_per_tip(law.filler_stiffness, count), 2.0 * law.shear_strength * law.chord)
-    return penalty + lining
+    return case + lining
 
 
 def pressed(kernel: Kernel) -> Kernel:
     """The kernel with every tip pressed PRESS into the case by a linear contact of the tangent stiffness,
     no lining and no friction (the system whose Jacobian bounds the step)."""
     law = kernel.contact
-    stiff = tip_stiffness(law, kernel.blades.count)
-    contact = law._replace(clearance=-PRESS, penalty_stiffness=stiff, penalty_exponent=1.0, filler_stiffness=0.0,
+    stiff = contact_tangent(law, kernel.blades.count, law.tip_stiffness)
+    contact = law._replace(clearance=-PRESS, tip_stiffness=stiff, case_exponent=1.0, filler_stiffness=0.0,
                            filler_gap=0.5, friction_static=0.0, friction_dynamic=0.0)
     return kernel._replace(contact=contact)
 
@@ -148,7 +151,8 @@ def step_basis(kernel: Kernel, state: RunState, speed: float, lumped_mass: float
     y = np.zeros(2 * n + 2)
     y[-1] = speed
     lam = eigenvalues(jacobian(pressed(kernel), state, y))
-    omega_c = math.sqrt(0.5 * kernel.blades.count * tip_stiffness(kernel.contact, kernel.blades.count) / lumped_mass)
+    law, count = kernel.contact, kernel.blades.count
+    omega_c = math.sqrt(0.5 * count * contact_tangent(law, count, law.disk_stiffness) / lumped_mass)
     return StepBasis(lam, omega_c)
 
 

@@ -74,10 +74,12 @@ class BladeArrays(NamedTuple):
 
 
 #: the rub case as the kernel reads it: every number of ``RubCase`` under its own name (a field added to the
-#: rub case reaches the kernel as it is), the blade chord c [m] of the cutting and ploughing laws, and
-#: complete_tip (``RubCase.tip_position`` == 'complete')
+#: rub case reaches the kernel as it is), the blade chord c [m] of the cutting and ploughing laws,
+#: complete_tip (``RubCase.tip_position`` == 'complete'), the stiffness the kernel applies at a tip,
+#: tip_stiffness [N/m^e], and the one the disk meets through a blade, disk_stiffness [N/m^e] (the case in
+#: series with the blade's axial stiffness; ``build.contact_law``)
 ContactLaw = namedtuple("ContactLaw", [f.name for f in fields(RubCase) if not isinstance(f.default, str)]
-                        + ["chord", "complete_tip"])
+                        + ["chord", "complete_tip", "tip_stiffness", "disk_stiffness"])
 
 
 class SpeedLaw(NamedTuple):
