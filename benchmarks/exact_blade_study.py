@@ -78,7 +78,8 @@ def clearance_table(rows: list[dict]) -> str:
 
 PARTS = {
     "1": [("modal (default)", []), ("exact", EXACT)],
-    "2": [("exact (base)", EXACT), ("bending modes 12", [*EXACT, "model.exact_bending_modes=12"]),
+    "2": [("exact (base)", EXACT),
+          ("bending modes 12, points 24", [*EXACT, "model.exact_bending_modes=12", "model.exact_points=24"]),
           ("points 24", [*EXACT, "model.exact_points=24"]), ("axial modes 2", [*EXACT, "model.exact_axial_modes=2"]),
           ("step / 2 (1e-5 s)", [*EXACT, "integrator.step=1e-5"]),
           ("case 1e11 N/m", [*EXACT, "rub.case_stiffness=1e11"])],

@@ -63,6 +63,12 @@ class Discretisation:
     def __post_init__(self) -> None:
         check(self)
 
+    def relations(self):
+        return [(self.exact_points >= self.exact_bending_modes + 3,
+                 f"exact_points = {self.exact_points!r}: must be >= exact_bending_modes + 3 = "
+                 f"{self.exact_bending_modes + 3} (the blade's mass needs more points than angle functions)",
+                 ("exact_points", "exact_bending_modes"))]
+
     def rod_forms(self, rotor: Rotor) -> RodForms | None:
         """The exact blades' forms (``exact_blade.modal_rod_forms``), or None for the modal blade."""
         if self.blade_model != "exact":

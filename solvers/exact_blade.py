@@ -205,9 +205,10 @@ def modal_rod_forms(blades: Blades, bending_modes: int, axial_modes: int, points
 
     Returns:
         The ``RodForms`` on this basis."""
-    if bending_modes < 1 or axial_modes < 0 or bending_modes >= REFERENCE_FUNCTIONS:
-        raise ValueError(f"exact blade needs 1 <= bending_modes < {REFERENCE_FUNCTIONS} and axial_modes >= 0, got "
-                         f"{bending_modes}, {axial_modes}")
+    if bending_modes < 1 or axial_modes < 0 or bending_modes >= REFERENCE_FUNCTIONS or points < bending_modes + 3:
+        raise ValueError(f"exact blade needs 1 <= bending_modes < {REFERENCE_FUNCTIONS}, axial_modes >= 0 and "
+                         f"points >= bending_modes + 3 (its mass needs more points than angle functions), got "
+                         f"{bending_modes}, {axial_modes}, {points}")
     nf = REFERENCE_FUNCTIONS
     ref = rod_forms(blades, nf, nf, REFERENCE_POINTS, False)
     mass = ref.mass_kernel  # M = D^T H D; at rest D is (0, phi) for the angles and (E, 0) for the stretch
@@ -428,10 +429,11 @@ def project(left, kernel, right, out, row, col):
 
 
 @njit(cache=True)
-def rod_equations(q, qd, speed, accel, tip_x, tip_y, forms, work, mass, force):
+def rod_equations(q, qd, spin, tip, forms, work, mass, force):
     """M(q) (into ``mass``) and f (into ``force``) of M q'' = f for one blade (row 0 of ``work``) whose
-    root only spins, with a tip force (tip_x, tip_y) [N] along (e_r, n_j)."""
+    root only spins, spin = (Omega [rad/s], Omega' [rad/s^2]), with a tip force tip = (F_r, F_n) [N]
+    along (e_r, n_j)."""
     rod_shape(0, q, qd, forms, work)
-    inertia_loads(0, speed, accel, forms, work)
-    generalized_forces(0, q, qd, tip_x, tip_y, forms, work, force)
+    inertia_loads(0, spin[0], spin[1], forms, work)
+    generalized_forces(0, q, qd, tip[0], tip[1], forms, work, force)
     rod_mass(0, forms, work, mass)

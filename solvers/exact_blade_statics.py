@@ -38,8 +38,8 @@ def equations(forms: RodForms, q: np.ndarray, qd: np.ndarray, speed: float = 0.0
     ``tip`` (along e_r, n_j) [N]."""
     n = forms.size
     mass, force = np.zeros((n, n)), np.zeros(n)
-    rod_equations(np.asarray(q, float), np.asarray(qd, float), float(speed), float(accel), float(tip[0]),
-                  float(tip[1]), forms, rod_work(forms.nodes.size), mass, force)
+    rod_equations(np.asarray(q, float), np.asarray(qd, float), (float(speed), float(accel)),
+                  (float(tip[0]), float(tip[1])), forms, rod_work(forms.nodes.size), mass, force)
     return mass, force
 
 

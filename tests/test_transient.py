@@ -714,3 +714,29 @@ def test_the_last_step_is_stored():
     assert sim.result.steps == 505 and len(sim.result.time) == 52
     assert sim.result.time[-1] == pytest.approx(505 * 2e-5, rel=1e-12)
     assert sim.summary().time_end == sim.result.time[-1]
+
+
+def test_euler_load_events_mark_each_blade_past_its_rotating_euler_load(rotor):
+    """The events table records an euler_load event for each blade the first time in a contact that
+    its load passes the blade's rotating Euler load (the 1 cm hard rub: tips up to several MN, P_cr
+    0.48 MN): exactly the blades whose peak tip load is beyond it, each event inside a contact and
+    its value beyond P_cr."""
+    r, br = _damped_small(rotor, blade_modes=2)
+    unb = transient.Unbalances(loss_moment=10.0, loss_angle=0.4)
+    tm = _model(br, r, unbalances=unb, clearance=0.01)
+    y0 = np.zeros(2 * tm.size + 2)
+    y0[-1] = W0
+    res = _run(tm, y0, 0.04, 2.5e-6, decimate=10)
+    p_cr = tm.kernel.contact.euler_load
+    assert p_cr == pytest.approx(transient.summarise(res, tm_case(tm), r, br.forms).critical_tip_load_rotating)
+    euler = [e for e in res.events if e["kind"] == "euler_load"]
+    assert euler and all(e["value"] > p_cr for e in euler)
+    assert {e["index"] for e in euler} == set(np.flatnonzero(res.peaks.tip_load > p_cr))
+    for e in euler:
+        starts = [s["time"] for s in res.events if s["kind"] == "contact_start" and s["index"] == e["index"]]
+        assert starts and min(starts) <= e["time"]
+
+
+def tm_case(tm):
+    """A RubCase with the model's clearance (for ``summarise``)."""
+    return transient.RubCase(clearance=tm.kernel.contact.clearance)

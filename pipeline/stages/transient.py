@@ -169,7 +169,7 @@ def events_table(res: transient.TransientResult, s: transient.RunSummary) -> pd.
     rows = []
     for e in res.events:
         kind = e["kind"]
-        name = (f"blade {e['index'] + 1}" if kind.startswith("contact") else
+        name = (f"blade {e['index'] + 1}" if kind.startswith("contact") or kind == "euler_load" else
                 res.model.bearing_names[e["index"]] if kind == "bearing_failure" else "disk")
         unit = "N" if kind != "diverged" else "m"
         rows.append({"time": e["time"], "kind": kind, "index": e["index"], "name": name, "value": e["value"],

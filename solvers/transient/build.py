@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..blades import critical_tip_loads
 from ..exact_blade import RodForms
 from ..params import Rotor
 from ..system import BladedRotor
@@ -111,21 +112,23 @@ def blade_arrays(br: BladedRotor, rotor: Rotor, modes: int | None = None) -> Bla
         schur=schur)
 
 
-def contact_law(case: RubCase, rotor: Rotor, exact: bool = False) -> ContactLaw:
+def contact_law(case: RubCase, rotor: Rotor, exact: bool = False, euler_load: float = np.inf) -> ContactLaw:
     """The rub case's numbers for the kernel (whole numbers stay int, e.g. the wear cells; flags bool),
     with the blade chord and the contact's stiffnesses (``series_stiffness``): at the tip, the case's for
     the exact blade, the case's in series with the blade's axial stiffness for the modal blade (with
-    ``blade_compliance``); at the disk, the series one for both."""
+    ``blade_compliance``); at the disk, the series one for both; the rotating Euler load [N] of the
+    euler_load events."""
     def typed(value):
         if isinstance(value, bool):
             return value
         return value if isinstance(value, int) else float(value)
 
-    derived = ("chord", "complete_tip", "tip_stiffness", "disk_stiffness")
+    derived = ("chord", "complete_tip", "tip_stiffness", "disk_stiffness", "euler_load")
     values = {name: typed(getattr(case, name)) for name in ContactLaw._fields if name not in derived}
     series = series_stiffness(case, rotor)
     return ContactLaw(**values, chord=float(rotor.blades.chord), complete_tip=case.tip_position == "complete",
-                      tip_stiffness=float(case.case_stiffness if exact else series), disk_stiffness=float(series))
+                      tip_stiffness=float(case.case_stiffness if exact else series), disk_stiffness=float(series),
+                      euler_load=float(euler_load))
 
 
 def series_stiffness(case: RubCase, rotor: Rotor) -> float:
@@ -211,7 +214,8 @@ def build(br: BladedRotor, rotor: Rotor, case: RubCase, speed: SpeedProfile, unb
     ns, count = br.index.shaft, br.index.count
     modes = br.index.per_blade if rod is None else rod.size
     kernel = Kernel(shaft=shaft_arrays(br), bearings=bearing_arrays(br, rotor), blades=blade_arrays(br, rotor, modes),
-                    contact=contact_law(case, rotor, rod is not None), speed=speed_law(speed, br, rotor),
+                    contact=contact_law(case, rotor, rod is not None, critical_tip_loads(br.forms, rotor.speed)[0]),
+                    speed=speed_law(speed, br, rotor),
                     unbalance=unbalance_terms(unbalances), scratch=scratch(ns, modes, count),
                     rods=rod_arrays(rod, count, disk_operator(br)))
     names = br.names if rod is None else exact_names(br, rod)
@@ -241,7 +245,8 @@ def new_state(kernel: Kernel, present: np.ndarray | None = None, alive: np.ndarr
                     alive=np.ones(kernel.bearings.capacity.size, dtype=np.bool_) if alive is None else alive,
                     wear=np.zeros(kernel.contact.wear_bins) if wear is None else wear,
                     tips=tip_diagnostics(count), in_contact=np.zeros(count, dtype=np.int64),
-                    cut_cell=np.full(count, -1, dtype=np.int64), cut_depth=np.zeros(count))
+                    cut_cell=np.full(count, -1, dtype=np.int64), cut_depth=np.zeros(count),
+                    beyond_euler=np.zeros(count, dtype=np.int64))
 
 
 def fresh(model: TransientModel) -> Kernel:

@@ -9,14 +9,14 @@ from numba import njit
 
 from ..blade_kinematics import lining_cell
 
-CONTACT_START, CONTACT_END, BEARING_FAILURE, DIVERGED = 1, 2, 3, 4
+CONTACT_START, CONTACT_END, BEARING_FAILURE, DIVERGED, EULER_LOAD = 1, 2, 3, 4, 5
 #: why the loop stopped (Counters.status)
 RUNNING, DIVERGING, UNSTABLE = 0, 1, 2
 #: a one-step growth of the disk-centre radius beyond JUMP_FACTOR times, to beyond JUMP_FLOOR [m], is a
 #: numerical blow-up
 JUMP_FACTOR, JUMP_FLOOR = 10.0, 1.0e-3
 EVENT_KINDS = {CONTACT_START: "contact_start", CONTACT_END: "contact_end", BEARING_FAILURE: "bearing_failure",
-               DIVERGED: "diverged"}
+               DIVERGED: "diverged", EULER_LOAD: "euler_load"}
 
 
 @njit(cache=True)
@@ -32,14 +32,22 @@ def add_event(events, count, t, kind, index, value):
 
 
 @njit(cache=True)
-def contact_events(t, state, events, count):
-    """A contact_start or contact_end event for each tip whose contact state changed; the new count."""
+def contact_events(t, state, events, count, euler_load):
+    """A contact_start or contact_end event for each tip whose contact state changed, and an euler_load
+    event the first time in a contact that its load passes the blade's rotating Euler load
+    ``euler_load`` [N] (pulse buckling: the modal blade's geometric stiffness, the exact blade's own
+    shape, take it from there); the new count."""
     force, in_contact = state.tips.force, state.in_contact
     for j in range(force.shape[0]):
         touching = force[j] > 0.0
         if touching != (in_contact[j] > 0):
             count = add_event(events, count, t, CONTACT_START if touching else CONTACT_END, j, force[j])
             in_contact[j] = 1 if touching else 0
+            if not touching:
+                state.beyond_euler[j] = 0
+        if touching and force[j] > euler_load and state.beyond_euler[j] == 0:
+            count = add_event(events, count, t, EULER_LOAD, j, force[j])
+            state.beyond_euler[j] = 1
     return count
 
 

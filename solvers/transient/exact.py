@@ -271,40 +271,29 @@ def add_disk_mass(pos, v, forms, out):
 
 
 @njit(cache=True, inline='always')
-def blade_loads(j, y, base, n, wdot, disk, kernel):
-    """Blade j's right-hand sides at the spin rate ``wdot`` [rad/s^2]: r_j - into ``rods.blade_force[j]``
-    as M_j^-1 r_j - and its load on the disk r_dj - B_j^T M_j^-1 r_j, added to ``rods.disk_force``.
-
-    Per point the known acceleration (tilted frame) a = rho''_k + 2 omega' x rho', rho''_k the spinning
-    blade's without M q'' (``inertia_loads`` in the blade plane, plus its e_t part out of the plane);
-    the blade's load -rho A a . (e_r, n_j) (the spin softening as ``inertia_loads``) and the tip's R^T F;
-    the disk's -(R int rho A a)_xy + F_xy on the centre and -Omega_i . int rho A rho x a + Omega_i .
-    (rho(L) x R^T F) on the slopes."""
-    rods, blades = kernel.rods, kernel.blades
-    forms, work, nb = rods.forms, rods.work, blades.modes
-    w = y[2 * n + 1]
-    cb, sb = blades.cos_stagger, blades.sin_stagger
-    v = blade_vectors(kernel.scratch.cos_angle[j], kernel.scratch.sin_angle[j], cb, sb)
-    w0, w1, wd0, wd1 = -disk.sy, disk.sx, -disk.svy, disk.svx
-    inertia_loads(j, w, wdot, forms, work)
+def point_accelerations(j, w, wdot, wd0, wd1, v, forms, work):
+    """The known acceleration a = rho''_k + 2 omega' x rho' [m/s^2] of blade j's points (tilted frame;
+    rho''_k the spinning blade's without M q'', omega' = (wd0, wd1, 0) the tilt rate), its in-plane
+    load added to work.load[j] (-rho A 2 (omega' x rho') . (e_r, n_j); ``inertia_loads`` gave the rest),
+    and its resultants: (int rho A a, int rho A rho x a) as six numbers [N, N m]."""
+    cb = v[11]
     pos, vel, acc, g = work.position[j], work.velocity[j], work.acceleration[j], work.load[j]
     rho_a, weights = forms.mass_per_length, forms.weights
-    s0 = s1 = s2 = h0 = h1 = h2 = 0.0  # int rho A a, int rho A rho x a
+    s0 = s1 = s2 = h0 = h1 = h2 = 0.0
     for p in range(weights.size):
         x, yy, xd, yd = pos[0, p], pos[1, p], vel[0, p], vel[1, p]
         ar = acc[0, p] - 2.0 * w * cb * yd - w * w * x - wdot * cb * yy
         at = 2.0 * w * xd + wdot * x - w * w * cb * yy
         an = acc[1, p]
         vr, vt = xd - w * cb * yy, w * x
-        d0, d1, d2 = vr * v[0] + vt * v[3] + yd * v[6], vr * v[1] + vt * v[4] + yd * v[7], yd * v[8]
-        c0, c1, c2 = cross(wd0, wd1, 0.0, d0, d1, d2)
+        c0, c1, c2 = cross(wd0, wd1, 0.0, vr * v[0] + vt * v[3] + yd * v[6], vr * v[1] + vt * v[4] + yd * v[7],
+                           yd * v[8])
         a0 = ar * v[0] + at * v[3] + an * v[6] + 2.0 * c0
         a1 = ar * v[1] + at * v[4] + an * v[7] + 2.0 * c1
         a2 = an * v[8] + 2.0 * c2
         g[0, p] -= rho_a * 2.0 * (c0 * v[0] + c1 * v[1])
         g[1, p] -= rho_a * 2.0 * (c0 * v[6] + c1 * v[7] + c2 * v[8])
-        r0, r1, r2 = x * v[0] + yy * v[6], x * v[1] + yy * v[7], yy * v[8]
-        m0, m1, m2 = cross(r0, r1, r2, a0, a1, a2)
+        m0, m1, m2 = cross(x * v[0] + yy * v[6], x * v[1] + yy * v[7], yy * v[8], a0, a1, a2)
         wp = rho_a * weights[p]
         s0 += wp * a0
         s1 += wp * a1
@@ -312,15 +301,32 @@ def blade_loads(j, y, base, n, wdot, disk, kernel):
         h0 += wp * m0
         h1 += wp * m1
         h2 += wp * m2
+    return s0, s1, s2, h0, h1, h2
+
+
+@njit(cache=True, inline='always')
+def blade_loads(j, y, base, n, wdot, disk, kernel):
+    """Blade j's right-hand sides at the spin rate ``wdot`` [rad/s^2]: r_j - into ``rods.blade_force[j]``
+    as M_j^-1 r_j - and its load on the disk r_dj - B_j^T M_j^-1 r_j, added to ``rods.disk_force``.
+
+    The blade's load -rho A a . (e_r, n_j) of its points' known acceleration a (``point_accelerations``;
+    the spin softening as ``inertia_loads``) and the tip's R^T F; the disk's -(R int rho A a)_xy + F_xy on
+    the centre and -Omega_i . int rho A rho x a + Omega_i . (rho(L) x R^T F) on the slopes."""
+    rods, blades = kernel.rods, kernel.blades
+    forms, work, nb = rods.forms, rods.work, blades.modes
+    w = y[2 * n + 1]
+    v = blade_vectors(kernel.scratch.cos_angle[j], kernel.scratch.sin_angle[j], blades.cos_stagger,
+                      blades.sin_stagger)
+    w0, w1 = -disk.sy, disk.sx
+    inertia_loads(j, w, wdot, forms, work)
+    s0, s1, s2, h0, h1, h2 = point_accelerations(j, w, wdot, -disk.svy, disk.svx, v, forms, work)
     f = rods.tip_force[j]
     b0, b1, b2 = body_force(w0, w1, f[0], f[1], f[2])
-    q = y[base:base + nb]
-    qd = y[n + base:n + base + nb]
     out = rods.blade_force[j]
-    integrate_rows(forms.tail, g, work.resultant[j])
+    integrate_rows(forms.tail, work.load[j], work.resultant[j])
     tail_projection(j, work.resultant[j], b0 * v[0] + b1 * v[1] + b2 * v[2], b0 * v[6] + b1 * v[7] + b2 * v[8],
                     forms, work, out)
-    strain_forces(q, qd, forms, out)
+    strain_forces(y[base:base + nb], y[n + base:n + base + nb], forms, out)
     cholesky_apply(rods.factor[j], out)
     t = rods.tip_vector[j]
     mt0, mt1, mt2 = cross(t[0], t[1], t[2], b0, b1, b2)

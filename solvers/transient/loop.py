@@ -57,7 +57,7 @@ def integrate(y, start, nsteps, tableau, kernel, state, rec, guards):
         rk_step(t, y, h, tableau, kernel, state, stages, tmp)
         t += h
         tip_state(y, kernel, state)  # the tips' diagnostics at the accepted state
-        count = contact_events(t, state, rec.events, count)
+        count = contact_events(t, state, rec.events, count, kernel.contact.euler_load)
         update_wear(kernel, state)
         done = start.steps + step + 1
         stop, radius = stop_code(y, kernel, guards, before)

@@ -76,10 +76,11 @@ class BladeArrays(NamedTuple):
 #: the rub case as the kernel reads it: every number of ``RubCase`` under its own name (a field added to the
 #: rub case reaches the kernel as it is), the blade chord c [m] of the cutting and ploughing laws,
 #: complete_tip (``RubCase.tip_position`` == 'complete'), the stiffness the kernel applies at a tip,
-#: tip_stiffness [N/m^e], and the one the disk meets through a blade, disk_stiffness [N/m^e] (the case in
-#: series with the blade's axial stiffness; ``build.contact_law``)
+#: tip_stiffness [N/m^e], the one the disk meets through a blade, disk_stiffness [N/m^e] (the case in
+#: series with the blade's axial stiffness; ``build.contact_law``), and the blade's rotating Euler load at
+#: the operating speed, euler_load [N] (the euler_load events)
 ContactLaw = namedtuple("ContactLaw", [f.name for f in fields(RubCase) if not isinstance(f.default, str)]
-                        + ["chord", "complete_tip", "tip_stiffness", "disk_stiffness"])
+                        + ["chord", "complete_tip", "tip_stiffness", "disk_stiffness", "euler_load"])
 
 
 class SpeedLaw(NamedTuple):
@@ -185,8 +186,9 @@ class TipDiagnostics(NamedTuple):
 
 class RunState(NamedTuple):
     """What changes along a run besides the state vector: present blades, alive bearings, the lining's
-    wear [m] per cell, the tips' diagnostics of the last evaluation, each tip's contact state (0/1), and
-    the cell each tip is cutting (-1: none) with its deepest incursion there [m]."""
+    wear [m] per cell, the tips' diagnostics of the last evaluation, each tip's contact state (0/1), the
+    cell each tip is cutting (-1: none) with its deepest incursion there [m], and whether a tip's load
+    passed the Euler load in its current contact (0/1)."""
 
     present: np.ndarray
     alive: np.ndarray
@@ -195,6 +197,7 @@ class RunState(NamedTuple):
     in_contact: np.ndarray
     cut_cell: np.ndarray
     cut_depth: np.ndarray
+    beyond_euler: np.ndarray
 
 
 class Peaks(NamedTuple):
