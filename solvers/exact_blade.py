@@ -374,10 +374,16 @@ def generalized_forces(j, q, qd, tip_x, tip_y, forms, work, out):
     damping's; the axial force N = G . (cos, sin) psi [N] (tension +) into work."""
     integrate_rows(forms.tail, work.load[j], work.resultant[j])
     tail_projection(j, work.resultant[j], tip_x, tip_y, forms, work, out)
-    na, ne = forms.angle.shape[1], forms.stretch.shape[1]
     G = work.resultant[j]
     for p in range(forms.weights.size):
         work.axial_force[j, p] = work.cos[j, p] * (G[0, p] + tip_x) + work.sin[j, p] * (G[1, p] + tip_y)
+    strain_forces(q, qd, forms, out)
+
+
+@njit(cache=True, inline='always')
+def strain_forces(q, qd, forms, out):
+    """out -= K q + C q' [N m]: the blade's bending and stretch, elastic and Kelvin-Voigt."""
+    na, ne = forms.angle.shape[1], forms.stretch.shape[1]
     for k in range(na):
         acc = 0.0
         for m in range(na):

@@ -46,6 +46,7 @@ from ..exact_blade import (
     integrate_rows,
     rod_mass,
     rod_shape,
+    strain_forces,
     tail_projection,
     tip_place,
 )
@@ -338,22 +339,6 @@ def blade_loads(j, y, base, n, wdot, disk, kernel):
         for k in range(nb):
             acc_i += rods.coupling[j, k, i] * out[k]
         rods.disk_force[i] += disk_load[i] - acc_i
-
-
-@njit(cache=True, inline='always')
-def strain_forces(q, qd, forms, out):
-    """out -= K q + C q' [N m]: the blade's bending and stretch, elastic and Kelvin-Voigt."""
-    na, ne = forms.angle.shape[1], forms.stretch.shape[1]
-    for k in range(na):
-        acc = 0.0
-        for m in range(na):
-            acc += forms.bending[k, m] * q[m] + forms.bending_damping[k, m] * qd[m]
-        out[k] -= acc
-    for k in range(ne):
-        acc = 0.0
-        for m in range(ne):
-            acc += forms.axial[k, m] * q[na + m] + forms.axial_damping[k, m] * qd[na + m]
-        out[na + k] -= acc
 
 
 @njit(cache=True)
