@@ -23,6 +23,7 @@ from omegaconf.errors import OmegaConfBaseException
 from solvers import transient
 from solvers.rk import Integrator
 from solvers.rules import Choice, Flag, InputError, ListOf, Number, from_mapping
+from solvers.transient.run import MAX_STEPS
 
 from .build import BEARING_RULES, ROTOR_RULES, Discretisation, bearing_entries, section, transient_setup_from
 from .settings import DebugSettings, ModalSettings, ParametricSettings, StabilitySettings, TransientDisplay
@@ -269,13 +270,15 @@ def check_relations(cfg: DictConfig, stages: list[str], bearings: dict[str, Any]
 def check_step(cfg: DictConfig, stages: list[str]) -> None:
     """The transient's step (``solvers.transient.stepping``): a fixed integrator.step beyond the method's
     stability limit for the model is refused (unless debug.skip_step_check), and with the step fixed or
-    chosen, the run has 1 to 5e7 steps and no more decimation than steps."""
+    chosen, the run has 1 to ``transient.run.MAX_STEPS`` steps and no more decimation than steps."""
     if "transient" not in stages:
         return
     choice = transient_setup_from(cfg).step(check=not cfg.debug.skip_step_check)
     h, duration = choice.step, cfg.transient.duration
     what = "integrator.step" if not choice.automatic else f"the step chosen for the model ({h:.3g} s)"
-    _check(duration / h <= 5e7, f"transient.duration = {duration!r}: more than 5e7 steps of {what}")
+    _check(duration / h <= MAX_STEPS, f"transient.duration = {duration!r}: more than {MAX_STEPS:.0e} steps of {what} "
+           "(the model's fastest mode needs that step: a stiffer case, rub.case_stiffness, or bearing asks for a "
+           "smaller one)")
     steps = round(duration / h)
     _check(steps >= 1, f"transient.duration = {duration!r}: shorter than half a step ({what} = {h!r} s): a run of "
            "no step")

@@ -100,6 +100,15 @@ def test_bad_value_names_key_and_rule(override, key, rule):
     assert rule in msg, msg
 
 
+def test_a_model_that_asks_for_days_of_steps_is_refused():
+    """The exact blade on a case of 1e15 N/m: the step chosen for it (the tip on the case rings at
+    ~1e7 rad/s) would make a 1.2 s run of more than 2e7 steps; refused up front, naming the duration and
+    the stiffness that asks for it. (The modal blade meets the same case through its own axial
+    stiffness in series, and runs.)"""
+    with pytest.raises(ConfigError, match="transient.duration = 1.2: more than 2e.07 steps.*rub.case_stiffness"):
+        validate(compose_config(["model.blade_model=exact", "rub.case_stiffness=1e15"]))
+
+
 def test_a_run_of_no_step_is_refused():
     """transient.duration below half a step would run no step and end 'ok' with the initial state."""
     with pytest.raises(ConfigError, match="transient.duration = 1e-05: shorter than half a step"):

@@ -10,6 +10,7 @@ import numpy as np
 
 from ..bases import BladeBasis
 from ..rk import Integrator
+from ..rules import InputError
 from ..system import BladedRotor
 from .build import TransientModel, fresh, new_state
 from .events import EVENT_KINDS, RUNNING, UNSTABLE, close_turns, disk_radius, leave_cell, track_peaks
@@ -128,10 +129,25 @@ def recorder(model: TransientModel, rows: int, steps: int) -> Recorder:
                     peaks=new_peaks(model.count, bearings, min(steps + 2, TURN_CAPACITY)))
 
 
+#: the most steps a run may take (a model that asks for more, e.g. a case stiffness of 1e15 N/m, is refused)
+MAX_STEPS = 20_000_000
+
+
+class TooManySteps(InputError):
+    """A run whose step (chosen for the model, or fixed) would take more than MAX_STEPS steps."""
+
+
 def steps_of(options: RunOptions, step: float) -> int:
     """The run's step count round(duration / step) for a ``step`` [s]; ValueError for a run of no step
-    or a decimation beyond the step count (nothing would be recorded but the start)."""
+    or a decimation beyond the step count (nothing would be recorded but the start); TooManySteps for a
+    run of more than MAX_STEPS steps (days of wall time: a model far stiffer than a rotor's)."""
     nsteps = int(round(options.duration / step))
+    if nsteps > MAX_STEPS:
+        raise TooManySteps(
+            f"transient.duration = {options.duration!r} s with a step of {step:.3g} s is {nsteps:.3g} steps, beyond "
+            f"{MAX_STEPS:.0e}: the model's fastest mode needs that step (a stiffer case, rub.case_stiffness, or "
+            f"bearing asks for a smaller one); shorten the run or soften the stiffest part",
+            ["transient.duration", "integrator.step"])
     if nsteps < 1:
         raise ValueError(f"duration = {options.duration!r} s and step = {step!r} s: a run of no step")
     if options.decimate > nsteps:
