@@ -8,6 +8,7 @@ import dataclasses
 import numpy as np
 import pytest
 import scipy.linalg as sla
+from numba import njit
 from scipy.integrate import solve_ivp
 from scipy.special import ellipe, ellipk
 
@@ -15,6 +16,8 @@ from solvers import exact_blade as eb
 from solvers import exact_blade_statics as st
 from solvers.bases import BladeBasis
 from solvers.blades import blade_forms, clamped_blade_frequencies, critical_tip_loads, euler_tip_loads
+from solvers.transient.contacts import blade_frames
+from solvers.transient.exact import rod_contacts, rod_lateral, rod_masses
 
 SPEED = 100 * np.pi  # 3000 rpm (Table 4's rotating column)
 ANGLES = 12          # angle functions of the tests (modes 1-5 converged to 1e-6)
@@ -282,27 +285,25 @@ def _rotation(wx, wy):
     return np.eye(3) + np.sin(a) / a * k + (1 - np.cos(a)) / a**2 * k @ k
 
 
+@njit(cache=True)
+def _stages(y, out, kernel, state, wdot):
+    """The exact kernel's stages at y: the tips, the masses and the lateral equations."""
+    n = (y.size - 2) // 2
+    blade_frames(y[2 * n], kernel.scratch)
+    rod_contacts(y, kernel, state)
+    rod_masses(y, kernel, state)
+    rod_lateral(0.0, y, out, wdot, kernel, state)
+
+
 def _kernel_blocks(model, y, wdot):
     """The kernel's blocks of blade 0 alone at y: (M, B, A, r, r_d) of M q'' + B d'' = r,
     B^T q'' + A d'' = r_d (r, r_d with the strain and no tip force), from the compiled stages."""
-    from numba import njit
-
     from solvers.transient.build import fresh, new_state
-    from solvers.transient.contacts import blade_frames
-    from solvers.transient.exact import rod_contacts, rod_lateral, rod_masses
-
-    @njit
-    def stages(y, out, kernel, state, wdot):
-        n = (y.size - 2) // 2
-        blade_frames(y[2 * n], kernel.scratch)
-        rod_contacts(y, kernel, state)
-        rod_masses(y, kernel, state)
-        rod_lateral(0.0, y, out, wdot, kernel, state)
 
     kernel = fresh(model)
     present = np.zeros(model.count, dtype=np.bool_)
     present[0] = True
-    stages(y, np.zeros_like(y), kernel, new_state(kernel, present=present), wdot)
+    _stages(y, np.zeros_like(y), kernel, new_state(kernel, present=present), wdot)
     rods = kernel.rods
     low = np.tril(rods.factor[0])
     mass, coupling, solved, x = low @ low.T, rods.coupling[0], rods.solved[0], rods.blade_force[0]

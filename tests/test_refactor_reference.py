@@ -18,7 +18,8 @@ Issue 13 then took every peak of a run from every step instead of the stored sam
 peak contact load 5.57 -> 5.93 MN, +6.4 %; the 3-job sweep's peaks by up to 5.7 %; a lining touched from
 t = 0 has its first contact at 0, not after the first step), by design: the samples are still compared,
 the summaries' and the sweep tables' columns derived from extremes (``EXTREMES``) and the events' peak
-rows no more."""
+rows no more. Issue 15 added the events' euler_load rows (a tip's load passing its rotating Euler
+load), left out of the comparison."""
 
 from __future__ import annotations
 
@@ -161,8 +162,8 @@ def test_results_equal_those_before_the_refactor(case, tmp_path):
     out = run_case(data, tmp_path / case)
     for table, ref in data["tables"].items():
         df = thin(case, table, pd.read_parquet(out / f"{table}.parquet"))
-        if table == "events":
-            df = df[~df.kind.str.startswith("peak_")].reset_index(drop=True)
+        if table == "events":  # the peaks (from every step since issue 13) and the euler_load rows (issue 15) aside
+            df = df[~df.kind.str.startswith("peak_") & (df.kind != "euler_load")].reset_index(drop=True)
         ref = without_extremes(table, ref)
         assert len(df) == len(next(iter(ref.values()))), f"{case}/{table}: {len(df)} rows"
         ref = before_first_contact(case, table, ref)
