@@ -416,3 +416,35 @@ def test_kernel_tip_contact_is_the_gradient_of_the_case_potential(rotor, disc):
     loads = np.concatenate([rd - rd0, r - r0])
     np.testing.assert_allclose(loads, -grad, atol=1e-5 * np.abs(grad).max())
     assert np.abs(grad).max() > 1e6
+
+
+def test_modal_blades_case_spring_is_the_exact_blades_static_stiffness_on_the_case(rotor, disc):
+    """The modal blade meets the case through the case's stiffness in series with its axial stiffness
+    (it has no stretch of its own): at rest, with the disk pushed 1 mm into the case towards one tip,
+    the modal kernel's tip force equals the exact blade's, found from its static equilibrium with the
+    tip on a case spring of 1e10 N/m (its stretch carrying the rest), within 1e-6; both are the closed
+    form delta / (1/k + L / (E_b A_b))."""
+    from pipeline.build import bladed_rotor
+    from solvers import transient
+
+    br = bladed_rotor(rotor, disc)
+    k, delta = 1e10, 1e-3
+    model = transient.build(br, rotor, transient.RubCase(clearance=0.0, case_stiffness=k),
+                            transient.SpeedProfile("constant"), transient.Unbalances())
+    theta0 = 2 * np.pi / rotor.blades.count  # blade 0 at the rotor angle 0
+    op = np.linalg.pinv(np.vstack([model.centre, br.ops.slope]))
+    y = np.zeros(2 * model.size + 2)
+    y[:model.ns] = op @ np.array([delta * np.cos(theta0), delta * np.sin(theta0), 0.0, 0.0])
+    modal = transient.rhs(model, 0.0, y)[1].force[0]
+    rod = eb.modal_rod_forms(rotor.blades, 6, 1, 12, False)
+    case = rod.root_radius + rod.length - delta  # the case, in the blade's frame on the fixed root
+
+    def residual(q):
+        push = k * max(st.rod_state(rod, q).tip_x - case, 0.0)
+        return st.static_force(rod, q, 0.0, (-push, 0.0)) / k
+
+    q = st.newton(residual, np.zeros(rod.size))
+    exact = k * (st.rod_state(rod, q).tip_x - case)
+    ea = rotor.blades.youngs_modulus * rotor.blades.area
+    assert modal == pytest.approx(exact, rel=1e-6)
+    assert exact == pytest.approx(delta / (1 / k + rotor.blades.length / ea), rel=1e-6)
