@@ -6,12 +6,13 @@ lambda(s) = 1 + eps(s) over the undeformed arc length s in [0, L]:
 
     X(s) = r + int_0^s lambda cos(psi) ds',   Y(s) = int_0^s lambda sin(psi) ds'
 
-(X along e_r, Y along n_j = cos(beta) e_t - sin(beta) e_z), with psi = sum_k a_k sin(beta_k s),
-beta_k = (2k - 1) pi / (2L) (the clamped-free column's buckling modes in slope: psi(0) = 0 at the clamped
-root, psi'(L) = 0 at the moment-free tip; the elastica's angle field extends smoothly across both ends,
-so the series converges spectrally, while the modal blade's functions Y_k' converge as 1/n^2 in large
-deflection), and eps = sum_k e_k E_k(s) (shifted Legendre polynomials, E_0 = 1). Rotations and stretch
-are exact: nothing is expanded in the deflection.
+(X along e_r, Y along n_j = cos(beta) e_t - sin(beta) e_z), with psi = sum_k a_k phi_k(s)
+(Legendre combinations vanishing at the clamped root, ``angle_functions``; polynomials converge
+spectrally both for the vibration modes and for the elastica, while the modal blade's functions Y_k'
+converge as 1/n^2 in large deflection and the buckling modes sin((2k-1) pi s / 2L) as 1/n^3 in the
+vibration modes) and eps = sum_k e_k E_k(s) (shifted Legendre polynomials, E_0 = 1); the transient uses
+a reduced basis of these (``modal_rod_forms``). Rotations and stretch are exact: nothing is expanded in
+the deflection.
 
 Energies (per blade; rho A, EI, EA uniform):
 
@@ -56,7 +57,8 @@ class RodForms(NamedTuple):
 
     nodes s_q (Q,) [m] and weights w_q (Q,) [m] of the Gauss rule on [0, L]; integral I (Q, Q) [m]:
     int_0^{s_p} g = sum_q I_pq g(s_q); tail (Q, Q) [m]: int_{s_p}^L g = sum_q tail_pq g(s_q);
-    angle A (Q, n_a) = sin(beta_k s_q) [-]; stretch E (Q, n_e) = E_k(s_q) [-]; bending EI int Y''Y''^T
+    angle A (Q, n_a): the angle functions at the points [-]; stretch E (Q, n_e) = E_k(s_q) [-]; bending
+    EI int phi'phi'^T
     [N m]; axial EA int E E^T [N m]; bending_damping, axial_damping (Kelvin-Voigt, the modal blade's
     retardation time 2 zeta_b C_c / EI) [N m s]; mass_kernel rho A I^T diag(w) I (Q, Q) [kg m]
     (M = D^T mass_kernel D); mass_per_length rho A [kg/m]; root_radius r [m]; length L [m]; cos_stagger
