@@ -448,3 +448,173 @@ def test_modal_blades_case_spring_is_the_exact_blades_static_stiffness_on_the_ca
     ea = rotor.blades.youngs_modulus * rotor.blades.area
     assert modal == pytest.approx(exact, rel=1e-6)
     assert exact == pytest.approx(delta / (1 / k + rotor.blades.length / ea), rel=1e-6)
+
+
+def _tilt_rotation(w0, w1):
+    """exp([omega]x) for omega = (w0, w1, 0) arrays (S,), complex allowed: Rodrigues with sin(a)/a and
+    (1 - cos a)/a^2 by their series in a^2 (exact to 1e-20 for tilts below 1e-2), (S, 3, 3)."""
+    a2 = w0 * w0 + w1 * w1
+    first, second = 1 - a2 / 6 + a2 * a2 / 120, 0.5 - a2 / 24 + a2 * a2 / 720
+    zero = np.zeros_like(w0)
+    k = np.stack([np.stack([zero, zero, w1], -1), np.stack([zero, zero, -w0], -1),
+                  np.stack([-w1, w0, zero], -1)], -2)
+    return np.eye(3) + first[:, None, None] * k + second[:, None, None] * (k @ k)
+
+
+def _blade_points(rod, q, theta, disk, grid):
+    """(S, G, 3) fixed-frame points of a blade over S samples: its coordinates q (S, n), frame angle theta
+    (S,) and the disk's (c_x, c_y, phi_x, phi_y) (S, 4) (complex allowed, for the complex step); the
+    centre line by the trapezoid rule on G points, P = c + exp([omega]x) rho, omega = (-phi_y, phi_x, 0)."""
+    s = np.linspace(0.0, rod.length, grid)
+    na = rod.angle_count
+    psi = q[:, :na] @ eb.angle_at(rod, s).T
+    lam = 1.0 + q[:, na:] @ eb.stretch_at(rod, s).T
+    ds = s[1] - s[0]
+
+    def run_integral(g):
+        return np.concatenate([np.zeros((g.shape[0], 1)), np.cumsum(0.5 * ds * (g[:, 1:] + g[:, :-1]), axis=1)], 1)
+
+    x = rod.root_radius + run_integral(lam * np.cos(psi))
+    y = run_integral(lam * np.sin(psi))
+    cb = rod.cos_stagger
+    sb = np.sqrt(1 - cb * cb)
+    er = np.stack([np.cos(theta), np.sin(theta), np.zeros_like(theta)], -1)
+    nj = cb * np.stack([-np.sin(theta), np.cos(theta), np.zeros_like(theta)], -1) + np.array([0.0, 0.0, -sb])
+    rho = x[:, :, None] * er[:, None, :] + y[:, :, None] * nj[:, None, :]
+    turned = rho @ np.swapaxes(_tilt_rotation(-disk[:, 3], disk[:, 2]), 1, 2)
+    centre = np.stack([disk[:, 0], disk[:, 1], np.zeros_like(disk[:, 0])], -1)
+    return centre[:, None, :] + turned
+
+
+class _BladeEnergy:
+    """Brute-force energies of one blade along samples (trapezoid rule on a fine grid, the exact rotation,
+    velocities by the complex step): the kinetic energy's parts T2, T1, T0 (quadratic, linear, free of
+    the coordinate rates), the tip's place and its velocity with and without the spin [J, m, m/s]."""
+
+    def __init__(self, rod, q, qd, theta, speed, disk, disk_rate, grid=1001):
+        h = 1e-30
+        self.rod, self.grid = rod, grid
+        self.place = _blade_points(rod, q, theta, disk, grid).real
+        self.moving = _blade_points(rod, q + 1j * h * qd, theta + 0j, disk + 1j * h * disk_rate, grid).imag / h
+        self.spinning = _blade_points(rod, q + 0j, theta + 1j * h * speed, disk + 0j, grid).imag / h
+        weights = np.full(grid, rod.length / (grid - 1))
+        weights[[0, -1]] *= 0.5
+        self.weights = rod.mass_per_length * weights
+
+    def parts(self):
+        def dot(a, b):
+            return 0.5 * ((a * b).sum(axis=2) @ self.weights)
+
+        return dot(self.moving, self.moving), 2 * dot(self.moving, self.spinning), dot(self.spinning, self.spinning)
+
+
+def _strain_energy(rod, q):
+    """1/2 int EI psi'^2 + 1/2 int EA eps^2 [J] of blade coordinates q (S, n), by the trapezoid rule."""
+    s = np.linspace(0.0, rod.length, 2001)
+    na = rod.angle_count
+    curvature = q[:, :na] @ (eb.angle_functions(s, rod.length, rod.angle_basis.shape[0], 1) @ rod.angle_basis).T
+    strain = q[:, na:] @ eb.stretch_at(rod, s).T
+    density = 0.5 * rod.bending_rigidity * curvature**2 + 0.5 * rod.axial_rigidity * strain**2
+    return np.trapezoid(density, s, axis=1)
+
+
+def _exact_energy_balance(model, br, rod, res, case, unbalance, speed, grid=201, chunk=500):
+    """Along a constant-speed run of the exact kernel: the change of Jacobi's energy function
+    h = T2 - T0 + V (T2, T0 of every blade point by brute force, the shaft's 1/2 f''M_0 f', V the shaft's
+    and bearings' strain, the blades' 1/2 int EI psi'^2 + EA eps^2 and the case's k (d - clearance)_+^2 / 2
+    on the brute-force tip place), and the work of the drive -Omega dL/dtheta, the unbalance force, the
+    shaft's, bearings' and blades' damping and the friction on the tips' velocities of the lateral motion
+    [J]; also the friction's share."""
+    from solvers.blade_kinematics import blade_angle
+    from solvers.contact import friction_coefficient
+
+    n, ns, nb = model.size, model.ns, rod.size
+    state = np.asarray(res.state)
+    f, fd, theta = state[:, :ns], state[:, n:n + ns], state[:, 2 * n]
+    to_disk = np.vstack([br.ops.centre, br.ops.slope])
+    disk, disk_rate = f @ to_disk.T, fd @ to_disk.T
+    damping = np.zeros((nb, nb))
+    na = rod.angle_count
+    damping[:na, :na], damping[na:, na:] = rod.bending_damping, rod.axial_damping
+    base = br.base
+    energy = 0.5 * np.einsum("si,ij,sj->s", fd, base.mass, fd) + 0.5 * np.einsum("si,ij,sj->s", f, base.stiffness, f)
+    power = -np.einsum("si,ij,sj->s", fd, base.damping, fd) - speed * np.einsum("si,ij,sj->s", fd, base.circulatory, f)
+    angle = theta + unbalance["loss_angle"]
+    pull = unbalance["loss_moment"] * speed**2 * np.stack([np.cos(angle), np.sin(angle)], -1)
+    power += np.einsum("si,si->s", pull, disk_rate[:, :2])
+    friction = np.zeros_like(power)
+    radius, delta = model.kernel.blades.tip_radius, 1e-6
+
+    def tip_state(e):
+        """The case's normal force [N], the friction force [N] (fixed frame) and potential [J] at e's tips."""
+        tip, velocity = e.place[:, -1, :2], (e.moving + e.spinning)[:, -1, :2]
+        r = np.linalg.norm(tip, axis=1)
+        normal = tip / r[:, None]
+        push = np.maximum(r - radius - case["clearance"], 0.0)
+        fn = case["case_stiffness"] * push
+        tangent = np.stack([-normal[:, 1], normal[:, 0]], -1)
+        slide = np.einsum("si,si->s", tangent, velocity)
+        mu = np.array([friction_coefficient(v, case["friction_static"], case["friction_dynamic"], 0.1, 1.0)
+                       for v in slide])
+        return -(mu * fn)[:, None] * tangent, 0.5 * case["case_stiffness"] * push**2
+
+    for j in range(model.count):
+        q, qd = state[:, ns + j * nb: ns + (j + 1) * nb], state[:, n + ns + j * nb: n + ns + (j + 1) * nb]
+        th = blade_angle(theta, j, model.count)
+        energy += _strain_energy(rod, q)
+        power -= np.einsum("si,ij,sj->s", qd, damping, qd)
+        for lo in range(0, len(theta), chunk):
+            c = slice(lo, lo + chunk)
+            args = (q[c], qd[c])
+            here = _BladeEnergy(rod, *args, th[c], speed, disk[c], disk_rate[c], grid)
+            t2, _, t0 = here.parts()
+            fric, v_case = tip_state(here)
+            energy[c] += t2 - t0 + v_case
+            lagrangian = []
+            for sign in (1.0, -1.0):
+                e = _BladeEnergy(rod, *args, th[c] + sign * delta, speed, disk[c], disk_rate[c], grid)
+                lagrangian.append(sum(e.parts()) - tip_state(e)[1])
+            power[c] -= speed * (lagrangian[0] - lagrangian[1]) / (2 * delta)
+            work = np.einsum("si,si->s", fric, here.moving[:, -1, :2])
+            power[c] += work
+            friction[c] += work
+
+    def integral(p):
+        return np.concatenate([[0.0], np.cumsum(0.5 * (p[1:] + p[:-1]) * np.diff(res.time))])
+
+    return energy - energy[0], integral(power), integral(friction)
+
+
+def test_exact_kernel_energy_balance_with_case_contact_and_friction(rotor, disc):
+    """A constant-speed run of the exact blades (4 blades, the shaft on damped bearings, internal and
+    blade damping) after a blade loss into the case 4 mm from the tips (1e10 N/m, Coulomb friction mu
+    0.1 / 0.01; the tips hit it at up to 1.7 MN): Jacobi's energy function of every blade point by brute
+    force (trapezoid rule, exact rotation, complex-step velocities; not the kernel's quadrature) changes
+    by the work of the drive, the unbalance, the damping and the friction within 1e-3 of the largest
+    change (measured 2.9e-4); the friction's work is 2.9 % of it. The residual is the kernel's first
+    order in the disk tilt (here up to 0.012 rad): 3.5e-5 at a third of the amplitude, 1.6 % at 10 kg m
+    into 1 cm (0.1 rad); it does not shrink with the step."""
+    from solvers import transient
+    from solvers.bases import ShaftBasis
+    from solvers.system import assemble_bladed_rotor
+
+    r = dataclasses.replace(rotor, blades=dataclasses.replace(rotor.blades, count=4))
+    brs = tuple(dataclasses.replace(b, damping=np.eye(2) * 2e4) if i else b for i, b in enumerate(r.bearings))
+    r = dataclasses.replace(r.with_bearings(brs), shaft=dataclasses.replace(r.shaft, internal_damping_ratio=0.01))
+    br = assemble_bladed_rotor(r, ShaftBasis("paper", r.shaft.length, 2), BladeBasis("geometric", 1.0, 1))
+    rod = eb.modal_rod_forms(r.blades, 4, 1, 12, True)
+    case = dict(clearance=0.004, case_stiffness=1e10, friction_static=0.1, friction_dynamic=0.01)
+    unbalance = dict(loss_moment=4.0, loss_angle=0.4)
+    model = transient.build(br, r, transient.RubCase(**case), transient.SpeedProfile("constant"),
+                            transient.Unbalances(**unbalance), rod=rod)
+    y0 = np.zeros(2 * model.size + 2)
+    rest = st.equilibrium(rod, SPEED).q
+    for j in range(model.count):
+        y0[model.ns + j * rod.size: model.ns + (j + 1) * rod.size] = rest
+    y0[-1] = SPEED
+    res = transient.run(model, y0, transient.RunOptions(duration=0.014, decimate=1, bearing_failure=False),
+                        transient.Integrator(step=4e-6))
+    assert res.status == "ok" and res.tips.force.max() > 1e5
+    change, work, friction = _exact_energy_balance(model, br, rod, res, case, unbalance, SPEED)
+    np.testing.assert_allclose(change, work, atol=1e-3 * np.abs(change).max())
+    assert np.abs(friction).max() > 1e-2 * np.abs(change).max()
