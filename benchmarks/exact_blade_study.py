@@ -33,7 +33,8 @@ def measure(label: str, overrides: list[str]) -> dict:
     wall = time.perf_counter() - t0
     beyond = s.disk_radial.value - s.clearance
     return {"label": label, "status": res.status, "step": res.step.step, "clearance": s.clearance,
-            "movement": s.disk_radial.value, "load": s.contact_load.value, "first": s.first_contact_time,
+            "movement": s.disk_radial.value, "load": s.contact_load.value,
+            "transit": s.transit_contact_load.value, "first": s.first_contact_time,
             "duration": s.first_contact_duration, "deflection": s.max_tip_deflection,
             "euler": s.blades_beyond_critical_load, "stiffness": s.contact_load.value / beyond if beyond > 0 else 0.0,
             "wall": wall, "per_second": wall / float(res.time[-1])}
@@ -51,15 +52,16 @@ def change(row: dict, base: dict, key: str) -> str:
 
 def table(rows: list[dict], relative: bool = True) -> str:
     base = rows[0]
-    out = ["| run | step [us] | movement [cm] | peak load [MN] | first contact [s] | its duration [ms] | "
-           "max tip deflection [m] | blades past Euler | wall [s] | wall per simulated s |",
-           "|---|---|---|---|---|---|---|---|---|---|"]
+    out = ["| run | step [us] | movement [cm] | peak load [MN] | transit-averaged load [MN] | first contact [s] | "
+           "its duration [ms] | max tip deflection [m] | blades past Euler | wall [s] | wall per simulated s |",
+           "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         def c(key: str, row: dict = r) -> str:
             return change(row, base, key) if relative else ""
 
         out.append(f"| {r['label']} | {r['step'] * 1e6:.0f} | {r['movement'] * 100:.2f}{c('movement')} | "
-                   f"{r['load'] / 1e6:.2f}{c('load')} | {r['first']:.4f} | {r['duration'] * 1e3:.2f}{c('duration')} | "
+                   f"{r['load'] / 1e6:.2f}{c('load')} | {r['transit'] / 1e6:.2f}{c('transit')} | "
+                   f"{r['first']:.4f} | {r['duration'] * 1e3:.2f}{c('duration')} | "
                    f"{r['deflection']:.3f} | {r['euler']} | {r['wall']:.0f} | {r['per_second']:.1f} |")
     return "\n".join(out)
 

@@ -135,6 +135,7 @@ def _units_of(df: pd.DataFrame, known: dict[str, str]) -> dict[str, str]:
 
 
 SUMMARY_UNITS = {"clearance": "m", "filler_stiffness": "N/m", "peak_disk_radial": "m", "peak_contact_load": "N",
+                 "peak_transit_contact_load": "N", "time_at_peak_transit_contact": "s",
                  "time_at_peak": "s", "time_end": "s", "speed_at_peak_rpm": "rpm", "time_at_peak_contact": "s",
                  "first_peak_disk_radial": "m", "time_at_first_peak": "s", "speed_at_first_peak_rpm": "rpm",
                  "speed_at_peak_contact_rpm": "rpm", "max_tip_load": "N", "first_contact_time": "s",

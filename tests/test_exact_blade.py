@@ -618,3 +618,40 @@ def test_exact_kernel_energy_balance_with_case_contact_and_friction(rotor, disc)
     change, work, friction = _exact_energy_balance(model, br, rod, res, case, unbalance, SPEED)
     np.testing.assert_allclose(change, work, atol=1e-3 * np.abs(change).max())
     assert np.abs(friction).max() > 1e-2 * np.abs(change).max()
+
+
+def test_transit_averaged_load_is_set_by_the_structure_not_the_case_stiffness(rotor):
+    """8 exact blades, a blade-loss unbalance of 10 kg m into the case 1 cm from the tips: the raw peak
+    contact load more than doubles from a case of 1e10 to 1e11 N/m (measured 4.42 -> 10.69 MN: the impact
+    rises within rho c A / k and excites axial waves the basis cannot carry), while its average over the
+    blade's axial transit time 2 L / c_b moves by under 5 % (3.31 -> 3.35 MN, +1.4 %), and by under 5 %
+    when the step is halved (+0.1 %)."""
+    from solvers import transient
+    from solvers.bases import ShaftBasis
+    from solvers.system import assemble_bladed_rotor
+
+    r = dataclasses.replace(rotor, blades=dataclasses.replace(rotor.blades, count=8))
+    br = assemble_bladed_rotor(r, ShaftBasis("paper", r.shaft.length, 2), BladeBasis("geometric", 1.0, 1))
+    rod = eb.modal_rod_forms(r.blades, 4, 1, 12, True)
+    rest = st.equilibrium(rod, SPEED).q
+
+    def peaks(stiffness, step="auto"):
+        model = transient.build(br, r, transient.RubCase(clearance=0.01, case_stiffness=stiffness),
+                                transient.SpeedProfile("constant"),
+                                transient.Unbalances(loss_moment=10.0, loss_angle=0.4), rod=rod)
+        y0 = np.zeros(2 * model.size + 2)
+        for j in range(model.count):
+            y0[model.ns + j * rod.size: model.ns + (j + 1) * rod.size] = rest
+        y0[-1] = SPEED
+        res = transient.run(model, y0, transient.RunOptions(duration=0.02, decimate=100, bearing_failure=False),
+                            transient.Integrator(step=step))
+        assert res.status == "ok"
+        return res.peaks.contact_load[0], res.peaks.transit_load[0], res.step.step
+
+    raw, transit, step = peaks(1e10)
+    stiff_raw, stiff_transit, _ = peaks(1e11)
+    _, fine_transit, _ = peaks(1e10, step / 2)
+    assert stiff_raw > 2.0 * raw
+    assert stiff_transit == pytest.approx(transit, rel=0.05)
+    assert fine_transit == pytest.approx(transit, rel=0.05)
+    assert transit > 1e6

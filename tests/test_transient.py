@@ -740,3 +740,31 @@ def test_euler_load_events_mark_each_blade_past_its_rotating_euler_load(rotor):
 def tm_case(tm):
     """A RubCase with the model's clearance (for ``summarise``)."""
     return transient.RubCase(clearance=tm.kernel.contact.clearance)
+
+
+def _transit_peak(signal, step, window):
+    """The largest transit average of ``signal`` (sampled every ``step`` [s]) over ``window`` [s], through
+    the loop's own ring (``events.transit_average``)."""
+    from solvers.transient.events import transit_average
+    from solvers.transient.structures import new_peaks
+
+    peaks = new_peaks(1, 1, 4, window / step)
+    return max(transit_average(peaks, float(f)) for f in signal)
+
+
+@pytest.mark.parametrize("pulse", [0.4, 10.0])
+def test_transit_average_of_a_pulse_is_its_closed_form(pulse):
+    """The transit-averaged load of a sin^2 pulse of length T: T / (2 tau) for a pulse shorter than the
+    window tau (its impulse over tau), 1/2 + T / (2 pi tau) sin(pi tau / T) for a longer one (the window
+    centred on its crest); a window of 100.37 steps (its fractional part taken), and the same at 3x the
+    step; a constant load averages to itself."""
+    tau = 1.0
+    for step in (tau / 100.37, 3 * tau / 100.37):
+        length = round(pulse / step) * step  # the pulse on the samples: the trapezoid rule is exact on it
+        exact = (length / (2 * tau) if length < tau else
+                 0.5 + length / (2 * np.pi * tau) * np.sin(np.pi * tau / length))
+        t = np.arange(0.0, length + 3 * tau, step)
+        signal = np.where(t < length, np.sin(np.pi * t / length) ** 2, 0.0)
+        assert _transit_peak(signal, step, tau) == pytest.approx(exact, rel=1e-4 if pulse > tau else 1e-12)
+    assert _transit_peak(np.full(400, 7.5), tau / 100.37, tau) == pytest.approx(7.5, rel=1e-12)
+    assert _transit_peak(np.full(5, 7.5), 2.0 * tau, tau) == 7.5  # a window shorter than the step

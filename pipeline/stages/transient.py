@@ -131,7 +131,8 @@ SUMMARY_UNITS = {
     "status": "-", "clearance": "m", "filler_stiffness": "N/m", "rub": "-", "time_end": "s", "peak_disk_radial": "m",
     "time_at_peak": "s", "speed_at_peak_rpm": "rpm", "first_peak_disk_radial": "m", "time_at_first_peak": "s",
     "speed_at_first_peak_rpm": "rpm", "peak_contact_load": "N", "time_at_peak_contact": "s",
-    "speed_at_peak_contact_rpm": "rpm", "max_tip_load": "N", "first_contact_time": "s",
+    "speed_at_peak_contact_rpm": "rpm", "peak_transit_contact_load": "N", "time_at_peak_transit_contact": "s",
+    "max_tip_load": "N", "first_contact_time": "s",
     "first_contact_duration": "s", "blades_beyond_critical_load": "-", "critical_tip_load_rotating": "N",
     "max_tip_deflection": "m", "max_tip_deflection_ratio": "-", "bearings_failed": "-", "unbalance_force": "N",
     "tip_radius": "m", "time_step": "s", "step_limit": "s", "blade_model": "-",
@@ -150,6 +151,8 @@ def summary_row(s: transient.RunSummary) -> dict:
         "speed_at_first_peak_rpm": s.first_disk_radial.speed / RPM,
         "peak_contact_load": s.contact_load.value, "time_at_peak_contact": s.contact_load.time,
         "speed_at_peak_contact_rpm": s.contact_load.speed / RPM,
+        "peak_transit_contact_load": s.transit_contact_load.value,
+        "time_at_peak_transit_contact": s.transit_contact_load.time,
         "max_tip_load": s.max_tip_load, "first_contact_time": s.first_contact_time,
         "first_contact_duration": s.first_contact_duration,
         "blades_beyond_critical_load": s.blades_beyond_critical_load,
@@ -207,9 +210,9 @@ def finished_status(sim: Simulation, summary: transient.RunSummary, elapsed: flo
     status = {"status": res.status, "reason": res.reason, "simulated_time": round(float(res.time[-1]), 12),
               "steps": int(res.steps), "wall_time": elapsed, "step": res.step.metadata()}
     log.info("transient: %s, %.3f s simulated in %.2f s with a %s step of %.3g s (stability limit %.3g s), peak disk "
-             "radial %.4f m, peak contact %.3f MN", res.status, res.time[-1], elapsed,
-             "chosen" if res.step.automatic else "fixed", res.step.step, res.step.limit, summary.disk_radial.value,
-             summary.contact_load.value / 1e6)
+             "radial %.4f m, peak contact %.3f MN (%.3f MN over the blade's axial transit)", res.status, res.time[-1],
+             elapsed, "chosen" if res.step.automatic else "fixed", res.step.step, res.step.limit,
+             summary.disk_radial.value, summary.contact_load.value / 1e6, summary.transit_contact_load.value / 1e6)
     if summary.beyond_linear_blade:
         status["warnings"] = [f"blade tip deflection {summary.max_tip_deflection_ratio:.2f} L is beyond the range of "
                               f"the linear blade with second-order shortening ({transient.LINEAR_BLADE_LIMIT} L)"]

@@ -117,18 +117,25 @@ def contact_law(case: RubCase, rotor: Rotor, exact: bool = False, euler_load: fl
     with the blade chord and the contact's stiffnesses (``series_stiffness``): at the tip, the case's for
     the exact blade, the case's in series with the blade's axial stiffness for the modal blade (with
     ``blade_compliance``); at the disk, the series one for both; the rotating Euler load [N] of the
-    euler_load events."""
+    euler_load events; the blade's axial transit time 2 L sqrt(rho_b / E_b) [s]."""
     def typed(value):
         if isinstance(value, bool):
             return value
         return value if isinstance(value, int) else float(value)
 
-    derived = ("chord", "complete_tip", "tip_stiffness", "disk_stiffness", "euler_load")
+    derived = ("chord", "complete_tip", "tip_stiffness", "disk_stiffness", "euler_load", "transit_time")
     values = {name: typed(getattr(case, name)) for name in ContactLaw._fields if name not in derived}
     series = series_stiffness(case, rotor)
     return ContactLaw(**values, chord=float(rotor.blades.chord), complete_tip=case.tip_position == "complete",
                       tip_stiffness=float(case.case_stiffness if exact else series), disk_stiffness=float(series),
-                      euler_load=float(euler_load))
+                      euler_load=float(euler_load), transit_time=transit_time(rotor))
+
+
+def transit_time(rotor: Rotor) -> float:
+    """2 L / c_b [s]: the time an axial wave takes from a blade's tip to its root and back, c_b =
+    sqrt(E_b / rho_b) (0.26 ms for the paper's blade)."""
+    b = rotor.blades
+    return float(2.0 * b.length * np.sqrt(b.density / b.youngs_modulus))
 
 
 def series_stiffness(case: RubCase, rotor: Rotor) -> float:

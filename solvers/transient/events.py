@@ -163,6 +163,9 @@ def track_peaks(t, y, kernel, state, peaks):
         peaks.disk_radius[0], peaks.disk_time[0], peaks.disk_speed[0] = radius, t, speed
     if load > peaks.contact_load[0]:
         peaks.contact_load[0], peaks.contact_time[0], peaks.contact_speed[0] = load, t, speed
+    average = transit_average(peaks, load)
+    if average > peaks.transit_load[0]:
+        peaks.transit_load[0], peaks.transit_time[0], peaks.transit_speed[0] = average, t, speed
     if load > 0.0 and np.isnan(peaks.first_contact[0]):
         peaks.first_contact[0] = t
     if load <= 0.0 and not np.isnan(peaks.first_contact[0]) and np.isnan(peaks.first_contact_end[0]):
@@ -172,6 +175,36 @@ def track_peaks(t, y, kernel, state, peaks):
         peaks.turn_candidate[0], peaks.turn_candidate[1], peaks.turn_candidate[2] = radius, t, speed
     else:
         follow_turns(peaks, radius, t, speed)
+
+
+@njit(cache=True)
+def transit_average(peaks, load):
+    """Take this step's total contact load [N] into the ring of the last loads and return their average
+    over the last ``window_span`` steps (the blade's axial transit time 2 L / c_b), the load taken as
+    linear between the steps (trapezoid rule; the window's oldest part a fraction of a step, so that the
+    window is the transit time whatever the step); loads before the start count as zero. A window of
+    less than a step returns the load itself.
+
+    The raw peak of a tip's impact on a stiff case rises within rho c A / k (0.8 us at 1e11 N/m) and is
+    set by the case's stiffness and the axial resolution; its average over one axial transit is the
+    impulse the blade passes on, which neither sets (docs/paper-notes.md, "The exact blade")."""
+    ring, span = peaks.load_window, peaks.window_span[0]
+    size = ring.shape[0]
+    head = (peaks.window_head[0] + 1) % size
+    peaks.window_head[0] = head
+    ring[head] = load
+    if span <= 1e-12:
+        return load
+    m = int(span)
+    frac = span - m
+    total = 0.5 * ring[head] if m >= 1 else 0.0
+    for i in range(1, m):
+        total += ring[(head - i) % size]
+    last, beyond = ring[(head - m) % size], ring[(head - m - 1) % size]
+    if m >= 1:
+        total += 0.5 * last
+    total += 0.5 * frac * (2.0 * last + frac * (beyond - last))
+    return total / span
 
 
 @njit(cache=True)

@@ -120,13 +120,14 @@ def rhs(model: TransientModel, t: float, y: np.ndarray, present: np.ndarray | No
     return out, state.tips
 
 
-def recorder(model: TransientModel, rows: int, steps: int) -> Recorder:
-    """Empty storage for ``rows`` samples of a run of ``steps`` steps."""
+def recorder(model: TransientModel, rows: int, steps: int, step: float = np.inf) -> Recorder:
+    """Empty storage for ``rows`` samples of a run of ``steps`` steps of ``step`` [s]."""
     bearings = model.stations.shape[0]
     return Recorder(time=np.zeros(rows), state=np.zeros((rows, 2 * model.size + 2)),
                     tips=tip_diagnostics(model.count, rows), bearing_load=np.zeros((rows, bearings)),
                     events=np.zeros((EVENT_CAPACITY, 4)),
-                    peaks=new_peaks(model.count, bearings, min(steps + 2, TURN_CAPACITY)))
+                    peaks=new_peaks(model.count, bearings, min(steps + 2, TURN_CAPACITY),
+                                    model.kernel.contact.transit_time / step))
 
 
 #: the most steps a run may take (a model that asks for more, e.g. a case stiffness of 1e15 N/m, is refused)
@@ -226,7 +227,7 @@ def run(model: TransientModel, y0: np.ndarray, options: RunOptions, integrator: 
     guards = Guards(step=choice.step, steps=nsteps, decimate=int(options.decimate),
                     divergence_limit=float(options.divergence_limit),
                     bearing_failure=bool(options.bearing_failure))
-    rec = recorder(model, nsteps // options.decimate + 2, nsteps)
+    rec = recorder(model, nsteps // options.decimate + 2, nsteps, choice.step)
     state = new_state(kernel)
     y = np.array(y0, dtype=float)
     start(model, kernel, state, rec, y)

@@ -77,10 +77,11 @@ class BladeArrays(NamedTuple):
 #: rub case reaches the kernel as it is), the blade chord c [m] of the cutting and ploughing laws,
 #: complete_tip (``RubCase.tip_position`` == 'complete'), the stiffness the kernel applies at a tip,
 #: tip_stiffness [N/m^e], the one the disk meets through a blade, disk_stiffness [N/m^e] (the case in
-#: series with the blade's axial stiffness; ``build.contact_law``), and the blade's rotating Euler load at
-#: the operating speed, euler_load [N] (the euler_load events)
+#: series with the blade's axial stiffness; ``build.contact_law``), the blade's rotating Euler load at
+#: the operating speed, euler_load [N] (the euler_load events), and the blade's axial transit time
+#: 2 L / c_b = 2 L sqrt(rho_b / E_b), transit_time [s] (the window of the transit-averaged contact load)
 ContactLaw = namedtuple("ContactLaw", [f.name for f in fields(RubCase) if not isinstance(f.default, str)]
-                        + ["chord", "complete_tip", "tip_stiffness", "disk_stiffness", "euler_load"])
+                        + ["chord", "complete_tip", "tip_stiffness", "disk_stiffness", "euler_load", "transit_time"])
 
 
 class SpeedLaw(NamedTuple):
@@ -208,7 +209,10 @@ class Peaks(NamedTuple):
     time and the time its total load first fell to zero after it [s] (NaN until then); the turning
     points of the radius (radius, time, spin; ``turn_count`` of them, with the first and the last
     sample), from which the first clear peak is found exactly, and the running state of their search
-    (``turn_direction``: 0 unknown, +1 rising, -1 falling; the candidate extreme)."""
+    (``turn_direction``: 0 unknown, +1 rising, -1 falling; the candidate extreme); the largest total
+    contact load averaged over the blade's axial transit time (``events.transit_average``) with its time
+    and spin, and its running state: the last loads (a ring, newest at ``window_head``) and the window's
+    length in steps ``window_span`` = transit time / step."""
 
     disk_radius: np.ndarray
     disk_time: np.ndarray
@@ -228,10 +232,17 @@ class Peaks(NamedTuple):
     turn_count: np.ndarray
     turn_direction: np.ndarray
     turn_candidate: np.ndarray
+    transit_load: np.ndarray
+    transit_time: np.ndarray
+    transit_speed: np.ndarray
+    load_window: np.ndarray
+    window_head: np.ndarray
+    window_span: np.ndarray
 
 
-def new_peaks(count: int, bearings: int, capacity: int) -> Peaks:
-    """Empty extremes for ``count`` blades, ``bearings`` bearings and ``capacity`` turning points."""
+def new_peaks(count: int, bearings: int, capacity: int, window_span: float = 0.0) -> Peaks:
+    """Empty extremes for ``count`` blades, ``bearings`` bearings and ``capacity`` turning points, the
+    transit average over ``window_span`` steps (transit time / step)."""
     def one(value: float = -np.inf) -> np.ndarray:
         return np.full(1, value)
 
@@ -240,7 +251,9 @@ def new_peaks(count: int, bearings: int, capacity: int) -> Peaks:
                  bearing_load=np.zeros(bearings), bearing_displacement=np.zeros(bearings),
                  first_contact=one(np.nan), first_contact_end=one(np.nan), turn_radius=np.zeros(capacity),
                  turn_time=np.zeros(capacity), turn_speed=np.zeros(capacity), turn_count=np.zeros(1, dtype=np.int64),
-                 turn_direction=np.zeros(1, dtype=np.int64), turn_candidate=np.zeros(3))
+                 turn_direction=np.zeros(1, dtype=np.int64), turn_candidate=np.zeros(3), transit_load=one(),
+                 transit_time=one(0.0), transit_speed=one(0.0), load_window=np.zeros(int(window_span) + 2),
+                 window_head=np.zeros(1, dtype=np.int64), window_span=one(float(window_span)))
 
 
 class Recorder(NamedTuple):

@@ -31,7 +31,9 @@ class Peak:
 class RunSummary:
     """One run's findings: the status; the case (clearance [m], K_rub [N/m], lining name); the last time
     [s]; the peak disk-centre movement [m] and its first clear peak (the free movement after the loss,
-    Fig. 9), the peak total contact load [N]; the largest tip load [N]; the first contact's time and
+    Fig. 9), the peak total contact load [N] and its peak averaged over the blade's axial transit time
+    2 L / c_b (``events.transit_average``: the load the blades pass on, which a case's stiffness and the
+    axial resolution do not set) [N]; the largest tip load [N]; the first contact's time and
     duration [s]; the blades whose load passed the rotating Euler load [N] (pulse buckling); the
     largest tip deflection [m] and its ratio to L; the bearings failed; the unbalance force
     m_r Omega_0^2 [N] and the tip radius R [m] (the normalisations of Figs. 13-15); each bearing's
@@ -45,6 +47,7 @@ class RunSummary:
     disk_radial: Peak
     first_disk_radial: Peak
     contact_load: Peak
+    transit_contact_load: Peak
     max_tip_load: float
     first_contact_time: float
     first_contact_duration: float
@@ -117,6 +120,8 @@ def summarise(res: TransientResult, case: RubCase, rotor: Rotor, forms: BladeFor
         disk_radial=Peak(float(p.disk_radius[0]), float(p.disk_time[0]), float(p.disk_speed[0])),
         first_disk_radial=first_peak(p),
         contact_load=Peak(float(p.contact_load[0]), float(p.contact_time[0]), float(p.contact_speed[0])),
+        transit_contact_load=Peak(max(float(p.transit_load[0]), 0.0), float(p.transit_time[0]),
+                                  float(p.transit_speed[0])),
         max_tip_load=float(p.tip_load.max()), first_contact_time=first, first_contact_duration=duration,
         blades_beyond_critical_load=int((p.tip_load > p_cr).sum()), critical_tip_load_rotating=float(p_cr),
         max_tip_deflection=deflection, max_tip_deflection_ratio=float(deflection / rotor.blades.length),
