@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import logging
-import signal
 import sys
 import time
 from pathlib import Path
@@ -17,6 +16,7 @@ from .context import Job
 from .io.atomic import write_text
 from .provenance import config_hash
 from .schema import ConfigError, check_overrides, validate
+from .signals import Terminated, install
 
 log = logging.getLogger("tiprub")
 
@@ -45,14 +45,6 @@ def refuse_old_keys(argv: list[str]) -> None:
     except ConfigError as err:
         print(f"tiprub: invalid config: {err}", file=sys.stderr)
         sys.exit(2)
-
-
-class Terminated(RuntimeError):
-    """The job received SIGTERM (e.g. a cluster pre-empting the node)."""
-
-
-def _on_sigterm(signum, frame) -> None:
-    raise Terminated("terminated by SIGTERM")
 
 
 def completed(out_dir: Path, cfg: DictConfig) -> bool:
@@ -108,7 +100,7 @@ def main(cfg: DictConfig) -> None:
     hc = HydraConfig.get()
     out_dir = hc.runtime.output_dir
     shared_dir = Path(hc.sweep.dir) / SHARED_DIR if hc.mode.name == "MULTIRUN" else None
-    signal.signal(signal.SIGTERM, _on_sigterm)
+    install()
     try:
         validate(cfg)
     except ConfigError as err:

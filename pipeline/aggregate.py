@@ -152,8 +152,10 @@ def figures(summary: pd.DataFrame) -> dict[str, pd.DataFrame]:
     if ok.empty or not set(cols) <= set(ok.columns):
         empty = pd.DataFrame(columns=["job", "clearance_ratio"])
         return {"fig13": empty, "fig14": empty, "fig15": empty, "effective_stiffness": empty}
-    ok = ok[cols].astype({"clearance": float, "tip_radius": float, "peak_contact_load": float,
-                          "peak_disk_radial": float, "unbalance_force": float, "filler_stiffness": float})
+    transit = "peak_transit_contact_load" in ok.columns  # jobs of older code have only the raw peak
+    numbers = ["clearance", "tip_radius", "peak_contact_load", "peak_disk_radial", "unbalance_force",
+               "filler_stiffness"] + (["peak_transit_contact_load"] if transit else [])
+    ok = ok[cols + numbers[6:]].astype(dict.fromkeys(numbers, float))
     ok["clearance_ratio"] = ok.clearance / ok.tip_radius
     ok["load_ratio"] = ok.peak_contact_load / ok.unbalance_force
     ok["movement_ratio"] = ok.peak_disk_radial / ok.tip_radius
@@ -165,8 +167,13 @@ def figures(summary: pd.DataFrame) -> dict[str, pd.DataFrame]:
     stiff["effective_stiffness"] = np.where((beyond > 0) & (stiff.peak_contact_load > 0),
                                             stiff.peak_contact_load / beyond.where(beyond > 0, np.nan), np.nan)
     stiff["overshoot"] = beyond
-    out["fig14"] = stiff[["job", "job_status", "clearance_ratio", "clearance", "overshoot", "effective_stiffness"]] \
-        .reset_index(drop=True)
+    columns = ["job", "job_status", "clearance_ratio", "clearance", "overshoot", "effective_stiffness"]
+    if transit:  # the same with the load averaged over the blade's axial transit (set by the structure)
+        stiff["effective_stiffness_transit"] = np.where(
+            (beyond > 0) & (stiff.peak_transit_contact_load > 0),
+            stiff.peak_transit_contact_load / beyond.where(beyond > 0, np.nan), np.nan)
+        columns.append("effective_stiffness_transit")
+    out["fig14"] = stiff[columns].reset_index(drop=True)
     out["fig15"] = ok.sort_values(["filler_stiffness", "clearance_ratio"])[
         ["job", "job_status", "filler_stiffness", "clearance_ratio", "load_ratio", "peak_contact_load"]] \
         .reset_index(drop=True)
@@ -298,14 +305,15 @@ def aggregate(sweep_dir: str | Path) -> dict[str, pd.DataFrame]:
     fig_units = {"clearance_ratio": "-", "load_ratio": "-", "movement_ratio": "-", "clearance": "m",
                  "peak_contact_load": "N", "peak_disk_radial": "m", "effective_stiffness": "N/m",
                  "filler_stiffness": "N/m", "stiffness_elastic": "N/m", "stiffness_with_air_gap": "N/m",
-                 "overshoot": "m"}
+                 "overshoot": "m", "effective_stiffness_transit": "N/m"}
     norm = "forces / m_r Omega_0^2 (the unbalance force of the lost blade at the start); lengths / R"
     descriptions = {
         "fig13": "Fig. 13: peak radial contact load and peak disk-centre movement vs clearance / R (no filler); "
                  f"{norm}.",
         "fig14": "Fig. 14: effective stiffness = peak contact load / overshoot, overshoot = peak movement - "
-                 "clearance (no filler). A small overshoot (a graze at the largest clearances) makes the ratio "
-                 "ill-conditioned: read it with the overshoot column.",
+                 "clearance (no filler); effective_stiffness_transit the same with the contact load averaged "
+                 "over the blade's axial transit time 2 L / c_b. A small overshoot (a graze at the largest "
+                 "clearances) makes the ratio ill-conditioned: read it with the overshoot column.",
         "fig15": f"Fig. 15: peak tip-rub load vs clearance / R for each filler stiffness K_rub; {norm}.",
         "effective_stiffness": "Effective blade-segment stiffness: peak contact load / (movement - clearance) "
                                "(elastic) and / movement (with the air-gap travel) (paper: 1749 and 190 MN/m at 5 cm).",

@@ -77,3 +77,33 @@ def test_sigkilled_job_in_a_process_per_job_sweep(tmp_path):
     assert out.returncode == 0, out.stderr[-3000:]
     s = pd.read_parquet(sweep / "sweep_summary.parquet")
     assert list(s.job_status) == ["ok", "ok", "ok", "diverged"]
+
+
+@pytest.mark.parametrize("which", ["SIGTERM", "SIGINT"])
+def test_a_signal_from_outside_during_the_kernel_keeps_the_samples(tmp_path, which):
+    """SIGTERM (a cluster pre-empting the node) or SIGINT (Ctrl-C) sent by another process while the
+    compiled kernel runs: the job stops at the end of that kernel call (raised there, the handler crashed
+    the process inside numba's boxing: a segmentation fault, nothing written) and writes its samples, with
+    status.json 'failed', the signal named, and the simulated time it reached."""
+    import signal
+    import time
+
+    run = tmp_path / "run"
+    args = ["stage=transient", "transient.duration=3", "transient.replay_frames=5", "model.blade_modes=2",
+            f"hydra.run.dir={run}"]
+    errors = tmp_path / "stderr.txt"
+    with errors.open("w") as sink:
+        proc = subprocess.Popen([sys.executable, "-m", "pipeline", *args], cwd=ROOT, stdout=subprocess.DEVNULL,
+                                stderr=sink, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+        deadline = time.time() + 600
+        while time.time() < deadline and proc.poll() is None and errors.read_text().count("s simulated") < 4:
+            time.sleep(0.1)  # the progress bar has moved: the kernel is running
+        proc.send_signal(getattr(signal, which))
+        proc.wait(timeout=300)
+    err = errors.read_text()
+    assert proc.returncode == 1, err[-3000:]
+    status = json.loads((run / "status.json").read_text())
+    assert status["status"] == "failed" and which in status["reason"]
+    samples = pd.read_parquet(run / "timeseries.parquet")
+    assert len(samples) > 10 and 0.0 < status["simulated_time"] < 3.0
+    assert status["simulated_time"] == pytest.approx(samples.time.iloc[-1])

@@ -20,6 +20,7 @@ from solvers import transient
 from solvers.params import Rotor
 from solvers.system import BladedRotor
 
+from .. import signals
 from ..build import RPM, Discretisation, transient_display_from, transient_setup_from
 from ..context import Job
 from ..io.atomic import write_text
@@ -67,10 +68,12 @@ def simulate(cfg: DictConfig, progress: bool = True) -> Simulation:
         bar.refresh()
         if fault_here and t >= float(cfg.debug.fault_at) * total:
             inject_fault(fault)
+        signals.raise_pending()  # a SIGTERM or SIGINT during the last kernel call stops the run here
 
     try:
-        res = transient.run(setup.model, setup.initial_state(), options, setup.integrator, progress=tick,
-                            check_step=not cfg.debug.skip_step_check)
+        with signals.deferred():  # not inside the compiled kernel (``pipeline.signals``)
+            res = transient.run(setup.model, setup.initial_state(), options, setup.integrator, progress=tick,
+                                check_step=not cfg.debug.skip_step_check)
     except transient.TransientFailed as err:
         raise SimulationFailed(Simulation(err.result, setup.rotor, setup.disc, setup.bladed, setup.case), err) from err
     finally:
@@ -95,7 +98,8 @@ def inject_fault(kind: str) -> None:
     if kind == "raise":
         raise RuntimeError("injected fault (debug.fault=raise)")
     os.kill(os.getpid(), signal.SIGTERM if kind == "sigterm" else signal.SIGKILL)
-    time.sleep(5)
+    if kind != "sigterm":
+        time.sleep(5)  # SIGKILL: the process ends here
 
 
 def timeseries_table(res: transient.TransientResult) -> tuple[pd.DataFrame, dict[str, str]]:
