@@ -14,7 +14,8 @@ from omegaconf import DictConfig
 
 from .context import Job
 from .io.atomic import write_text
-from .provenance import config_hash
+from .provenance import config_hash, source_hash
+from .resume import digests, unfinished
 from .schema import ConfigError, check_overrides, validate
 from .signals import Terminated, install
 
@@ -47,20 +48,6 @@ def refuse_old_keys(argv: list[str]) -> None:
         sys.exit(2)
 
 
-def completed(out_dir: Path, cfg: DictConfig) -> bool:
-    """True if ``out_dir`` holds a finished job (status ok or diverged) of the same config hash whose
-    listed outputs all exist (``resume=true`` skips it)."""
-    path = Path(out_dir) / "job.json"
-    if not path.exists():
-        return False
-    try:
-        info = json.loads(path.read_text())
-    except json.JSONDecodeError:
-        return False
-    return (info.get("status") == "done" and info.get("config_hash") == config_hash(cfg)
-            and all((Path(out_dir) / f).exists() for f in info.get("files", [])))
-
-
 def run_job(cfg: DictConfig, out_dir, shared_dir=None) -> Job:
     """Validate, then run the selected stages into ``out_dir`` (also used by tests). The job's
     ``job.json`` says running / done / failed with the config hash and the files written. Jobs given
@@ -73,11 +60,15 @@ def run_job(cfg: DictConfig, out_dir, shared_dir=None) -> Job:
         aggregate(cfg.sweep_dir)
         return Job(cfg=cfg, out_dir=out_dir, written=output_files(Path(cfg.sweep_dir)))
     out_dir = Path(out_dir)
-    if cfg.resume and completed(out_dir, cfg):
-        log.info("resume: %s is complete for config %s, skipped", out_dir, config_hash(cfg)[:12])
-        return Job(cfg=cfg, out_dir=out_dir)
+    if cfg.resume:
+        why = unfinished(out_dir, cfg)
+        if not why:
+            log.info("resume: %s is complete for config %s, skipped", out_dir, config_hash(cfg)[:12])
+            return Job(cfg=cfg, out_dir=out_dir)
+        log.info("resume: %s runs again: %s", out_dir, why)
     job = Job(cfg=cfg, out_dir=out_dir, shared_dir=shared_dir)
-    state = {"status": "running", "config_hash": job.meta["config_hash"], "stages": stages_of(cfg), "files": []}
+    state = {"status": "running", "config_hash": job.meta["config_hash"], "source_hash": source_hash(),
+             "stages": stages_of(cfg), "files": {}}
     write_text(out_dir / "job.json", json.dumps(state, indent=2))
     try:
         for name in stages_of(cfg):
@@ -87,12 +78,17 @@ def run_job(cfg: DictConfig, out_dir, shared_dir=None) -> Job:
             log.info("stage %s: done in %.2f s", name, time.perf_counter() - t0)
     except BaseException as err:
         state.update(status="failed", reason=f"{type(err).__name__}: {err}",
-                     files=sorted({p.name for p in job.written}))  # e.g. a stopped transient's partial tables
+                     files=written_digests(job))  # e.g. a stopped transient's partial tables
         write_text(out_dir / "job.json", json.dumps(state, indent=2))
         raise
-    state.update(status="done", files=sorted({p.name for p in job.written}))
+    state.update(status="done", files=written_digests(job))
     write_text(out_dir / "job.json", json.dumps(state, indent=2))
     return job
+
+
+def written_digests(job: Job) -> dict[str, str]:
+    """{name: SHA-256} of the job's files that exist (what resume checks before it skips the job)."""
+    return digests(p for p in job.written if p.is_file())
 
 
 @hydra.main(version_base="1.3", config_path="../conf", config_name="config")

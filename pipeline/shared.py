@@ -8,12 +8,14 @@ reads; a later job of the same sweep with the same key rewrites them into its ow
 own provenance (and a ``shared_from`` entry naming the job that computed them) instead of computing
 them again. Publishing is atomic (a temporary directory renamed into place; when two parallel jobs
 race, the first rename wins and the tables are identical anyway), and a cache entry is only used
-when its manifest lists files that all exist. Outside a multirun there is no cache."""
+when every file its manifest lists has the SHA-256 it was published with (an entry that does not
+verify is recomputed and replaced). Outside a multirun there is no cache."""
 
 from __future__ import annotations
 
 import hashlib
 import json
+import logging
 import os
 import shutil
 import tempfile
@@ -27,6 +29,9 @@ from .context import Job
 from .io.atomic import umask
 from .io.tables import read_metadata, read_units
 from .provenance import _version, source_hash
+from .resume import digests, file_digest
+
+log = logging.getLogger(__name__)
 
 MANIFEST = "manifest.json"
 
@@ -52,36 +57,63 @@ class SharedStage:
         self.key = section_key(job.cfg, sections)
         self.dir = None if job.shared_dir is None else Path(job.shared_dir) / f"{stage}-{self.key[:16]}"
         self.origin = ""  # the job whose tables load() took
+        self.origin_of: dict[str, Any] = {}
 
     def load(self) -> dict[str, pd.DataFrame] | None:
         """Rewrite the published tables into this job (its provenance, plus ``shared_from``) and
-        return them by name; None when there is no complete entry."""
-        if self.dir is None or not (self.dir / MANIFEST).exists():
-            return None
-        try:
-            manifest = json.loads((self.dir / MANIFEST).read_text())
-        except json.JSONDecodeError:
-            return None
-        paths = [self.dir / f for f in manifest.get("files", [])]
-        if manifest.get("key") != self.key or not paths or not all(p.exists() for p in paths):
+        return them by name; None when there is no entry or it does not verify (``verified``: then the
+        job computes the stage itself and replaces the entry)."""
+        paths = self.verified()
+        if not paths:
             return None
         own = set(self.job.meta) | {"description", "units"}
         frames = {}
         for path in paths:
             meta = read_metadata(path)
             extra: dict[str, Any] = {k: _json_or_text(v) for k, v in meta.items() if k not in own}
-            extra["shared_from"] = manifest["origin"]
+            extra["shared_from"] = self.origin_of
             df = pd.read_parquet(path)
             self.job.table(path.stem, df, units=read_units(path), description=meta.get("description", ""),
                            extra=extra)
             frames[path.stem] = df
-        self.origin = manifest["origin"]["job"]
+        self.origin = self.origin_of["job"]
         return frames
+
+    def verified(self) -> list[Path]:
+        """The entry's tables if its manifest (read as hostile) has this key and every listed file has
+        the SHA-256 it was published with; [] otherwise (logged, naming the file: a truncated table
+        in ``.shared/`` is recomputed, never trusted)."""
+        if self.dir is None or not (self.dir / MANIFEST).exists():
+            return []
+        try:
+            manifest = json.loads((self.dir / MANIFEST).read_text())
+            files, origin = dict(manifest["files"]), dict(manifest["origin"])
+            ok = manifest.get("key") == self.key and files and str(origin["job"])
+        except (OSError, UnicodeDecodeError, ValueError, TypeError, KeyError) as err:
+            log.warning("shared %s: unreadable %s (%s); computing it", self.dir.name, MANIFEST, err)
+            return []
+        if not ok:
+            return []
+        for name, digest in files.items():
+            path = self.dir / str(name)
+            if not path.is_file() or file_digest(path) != digest:
+                log.warning("shared %s: %s is missing or changed since it was published; computing it",
+                            self.dir.name, name)
+                return []
+        self.origin_of = origin
+        return [self.dir / str(name) for name in sorted(files)]
 
     def publish(self, paths: list[Path]) -> None:
         """Copy this job's tables ``paths`` into the cache entry (atomic; the first job wins)."""
-        if self.dir is None or self.dir.exists():
+        if self.dir is None or self.verified():
             return
+        if self.dir.exists():  # an entry that does not verify: set aside, then replaced
+            stale = Path(tempfile.mkdtemp(prefix=f".{self.dir.name}.stale.", dir=self.dir.parent))
+            try:
+                os.rename(self.dir, stale / "entry")
+            except OSError:
+                pass  # another job moved it first
+            shutil.rmtree(stale, ignore_errors=True)
         self.dir.parent.mkdir(parents=True, exist_ok=True)
         tmp = Path(tempfile.mkdtemp(prefix=f".{self.dir.name}.", dir=self.dir.parent))
         try:
@@ -89,7 +121,7 @@ class SharedStage:
                 shutil.copy2(p, tmp / p.name)
             origin = {"job": self.job.out_dir.name, "config_hash": self.job.meta["config_hash"]}
             (tmp / MANIFEST).write_text(json.dumps({"key": self.key, "stage": self.stage, "origin": origin,
-                                                    "files": sorted(p.name for p in paths)}, indent=2))
+                                                    "files": digests(paths)}, indent=2))
             os.chmod(tmp, 0o777 & ~umask())
             os.rename(tmp, self.dir)
         except OSError:

@@ -107,3 +107,43 @@ def test_a_signal_from_outside_during_the_kernel_keeps_the_samples(tmp_path, whi
     samples = pd.read_parquet(run / "timeseries.parquet")
     assert len(samples) > 10 and 0.0 < status["simulated_time"] < 3.0
     assert status["simulated_time"] == pytest.approx(samples.time.iloc[-1])
+
+
+@pytest.fixture(scope="module")
+def finished_job(tmp_path_factory):
+    """A finished fast transient job (in-process) and its config with resume=true."""
+    from pipeline.__main__ import run_job
+    from tests.conftest import compose_config
+
+    job = tmp_path_factory.mktemp("finished") / "0_job"
+    run_job(compose_config(FAST), job)
+    return job, compose_config([*FAST, "resume=true"])
+
+
+@pytest.mark.parametrize("damage", ["timeseries truncated", "summary replaced", "job.json []",
+                                    "status.json []", "code changed"])
+def test_resume_reruns_a_job_whose_files_or_code_do_not_verify(finished_job, tmp_path, monkeypatch, damage):
+    """resume=true skips a job only if job.json (read as hostile) says done for this config and this
+    code and every file it lists still has the SHA-256 it was written with: a truncated table, a
+    foreign table in a job's place, a job.json or status.json of the wrong shape, or an edit of the
+    source make it run again (no traceback); an intact job is skipped."""
+    import shutil
+
+    from pipeline.__main__ import run_job
+
+    source, cfg = finished_job
+    job = tmp_path / "0_job"
+    shutil.copytree(source, job)
+    assert run_job(cfg, job).written == [], "an intact job is skipped"
+    if damage == "timeseries truncated":
+        (job / "timeseries.parquet").write_bytes((job / "timeseries.parquet").read_bytes()[:2000])
+    elif damage == "summary replaced":  # a well-formed table of other content
+        pd.DataFrame({"clearance": ["abc"]}).to_parquet(job / "summary.parquet")
+    elif damage.endswith("[]"):
+        (job / damage.split()[0]).write_text("[]")
+    else:
+        monkeypatch.setattr("pipeline.resume.source_hash", lambda: "edited")
+    again = run_job(cfg, job)
+    assert {p.name for p in again.written} >= {"timeseries.parquet", "summary.parquet", "status.json"}
+    assert len(pd.read_parquet(job / "timeseries.parquet")) > 1
+    assert json.loads((job / "status.json").read_text())["status"] == "ok"

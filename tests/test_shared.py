@@ -76,15 +76,25 @@ def test_a_different_modal_input_is_computed_anew(sweep, tmp_path):
     assert len(list(shared.iterdir())) == 2, "a second entry for the second key"
 
 
-def test_an_incomplete_entry_is_not_used(sweep, tmp_path):
+@pytest.mark.parametrize("damage", ["deleted", "truncated"])
+def test_an_entry_that_does_not_verify_is_computed_and_replaced(sweep, tmp_path, damage):
+    """A table of the entry deleted or cut short (its SHA-256 no longer the published one): the job
+    computes the stage itself and publishes a complete entry in its place."""
     root, _ = sweep
     (entry,) = list((root / ".shared").iterdir())
     broken = tmp_path / ".shared" / entry.name
     shutil.copytree(entry, broken)
-    (broken / "campbell.parquet").unlink()
+    table = broken / "campbell.parquet"
+    if damage == "deleted":
+        table.unlink()
+    else:
+        table.write_bytes(table.read_bytes()[:500])
     run_job(compose_config(FAST_MODAL + ["clearance=4"]), tmp_path / "0_job", tmp_path / ".shared")
     assert "shared_from" not in read_metadata(tmp_path / "0_job" / "campbell.parquet")
-    assert json.loads((broken / MANIFEST).read_text())["files"], "the broken entry is left as it was"
+    manifest = json.loads((broken / MANIFEST).read_text())
+    assert manifest["origin"]["job"] == "0_job", "the entry is replaced by the job that computed it"
+    pd.testing.assert_frame_equal(pd.read_parquet(broken / "campbell.parquet"),
+                                  pd.read_parquet(tmp_path / "0_job" / "campbell.parquet"))
 
 
 def test_an_entry_of_other_code_is_not_used(sweep, tmp_path, monkeypatch):

@@ -247,3 +247,4 @@ def run(job: Job) -> None:
         raise
     finally:
         write_text(job.out_dir / "status.json", json.dumps(status, indent=2))
+        job.written.append(job.out_dir / "status.json")
