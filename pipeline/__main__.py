@@ -10,7 +10,7 @@ from pathlib import Path
 
 import hydra
 from hydra.core.hydra_config import HydraConfig
-from omegaconf import DictConfig
+from omegaconf import DictConfig, OmegaConf
 
 from .context import Job
 from .io.atomic import write_text
@@ -91,6 +91,19 @@ def written_digests(job: Job) -> dict[str, str]:
     return digests(p for p in job.written if p.is_file())
 
 
+#: the Hydra job keys one of which a sweep's job folder must interpolate to be its own
+JOB_KEYS = ("hydra.job.num", "hydra.job.id", "hydra.job.override_dirname")
+
+
+def check_sweep_subdir(subdir) -> None:
+    """Refuse (ConfigError) a sweep whose job folder ``hydra.sweep.subdir`` (as written, before
+    interpolation) names no job key: every job would write into one folder, each over the last."""
+    if not any(key in str(subdir) for key in JOB_KEYS):
+        raise ConfigError(f"hydra.sweep.subdir = {subdir!r}: every job of the sweep would write into the same folder; "
+                          f"make it name the job, e.g. ${{hydra.job.num}}_${{hydra.job.override_dirname}}",
+                          ["hydra.sweep.subdir"])
+
+
 @hydra.main(version_base="1.3", config_path="../conf", config_name="config")
 def main(cfg: DictConfig) -> None:
     hc = HydraConfig.get()
@@ -99,6 +112,8 @@ def main(cfg: DictConfig) -> None:
     install()
     try:
         validate(cfg)
+        if hc.mode.name == "MULTIRUN":
+            check_sweep_subdir(OmegaConf.to_container(hc.sweep, resolve=False).get("subdir"))
     except ConfigError as err:
         log.error("invalid config: %s", err)
         print(f"tiprub: invalid config: {err}", file=sys.stderr)

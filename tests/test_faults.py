@@ -147,3 +147,13 @@ def test_resume_reruns_a_job_whose_files_or_code_do_not_verify(finished_job, tmp
     assert {p.name for p in again.written} >= {"timeseries.parquet", "summary.parquet", "status.json"}
     assert len(pd.read_parquet(job / "timeseries.parquet")) > 1
     assert json.loads((job / "status.json").read_text())["status"] == "ok"
+
+
+def test_a_sweep_whose_jobs_share_one_folder_is_refused_before_any_work(tmp_path):
+    """hydra.sweep.subdir=same: every job would write over the last (job 1 overwrote job 0 and the sweep
+    exited 0); refused with the key named, and no job writes anything."""
+    sweep = tmp_path / "sweep"
+    out = _pipeline(["-m", "clearance=2,5", *FAST, f"hydra.sweep.dir={sweep}", "hydra.sweep.subdir=same"])
+    assert out.returncode == 2
+    assert "hydra.sweep.subdir" in out.stderr
+    assert not list(sweep.rglob("*.parquet")) and not list(sweep.rglob("job.json"))
