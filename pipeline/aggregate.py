@@ -115,10 +115,10 @@ def collect(sweep_dir: Path) -> pd.DataFrame:
         summary = job / "summary.parquet"
         if summary.exists():
             try:
-                s = pd.read_parquet(summary).iloc[0].to_dict()
-                row.update(s)
+                row.update(summary_of(summary))
             except Exception as err:  # a half-written or foreign file is reported, not trusted
                 row["job_status"], row["job_reason"] = "failed", f"unreadable summary.parquet: {err}"
+                log.warning("%s: %s; listed as failed", job.name, row["job_reason"])
         elif row["job_status"] in ("ok", "diverged"):
             row["job_status"], row["job_reason"] = "missing", "no summary.parquet"
         rows.append(row)
@@ -128,6 +128,20 @@ def collect(sweep_dir: Path) -> pd.DataFrame:
             if col.startswith("override."):
                 df[col] = df[col].astype(str)
     return df
+
+
+def summary_of(path: Path) -> dict[str, Any]:
+    """A job's summary row, read as hostile: one row whose numbers (the columns of SUMMARY_UNITS and the
+    bearings' peaks) are numbers; ValueError naming the column otherwise (a foreign table)."""
+    table = pd.read_parquet(path)
+    if len(table) != 1:
+        raise ValueError(f"{len(table)} rows, not one")
+    row = table.iloc[0].to_dict()
+    for key, value in row.items():
+        numeric = key in SUMMARY_UNITS or str(key).startswith(("peak_bearing_load", "peak_bearing_displacement"))
+        if numeric and not (isinstance(value, (int, float, np.number)) and not isinstance(value, (bool, np.bool_))):
+            raise ValueError(f"column {key} holds {value!r}, not a number")
+    return row
 
 
 def _units_of(df: pd.DataFrame, known: dict[str, str]) -> dict[str, str]:

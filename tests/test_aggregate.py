@@ -136,21 +136,27 @@ def test_jobs_without_a_transient_are_done_not_missing(tmp_path):
 
 
 @pytest.mark.parametrize("bad", ["overrides_not_yaml", "overrides_a_dict", "status_list", "status_null",
-                                 "job_json_null", "job_json_list"])
+                                 "job_json_null", "job_json_list", "summary_foreign"])
 def test_a_hostile_job_file_is_named_and_the_sweep_is_still_aggregated(sweep, bad):
     """A job whose .hydra/overrides.yaml is not YAML (or not a list), whose status.json is [] or null, or
-    whose job.json (without status.json) is null or []: the aggregation still writes every table, lists
-    that job as failed with the file named in its reason, and keeps the other jobs as they are."""
+    whose job.json (without status.json) is null or [], or whose summary.parquet is a well-formed table of
+    other content (a text where a number belongs: it crashed the write of sweep_summary, naming no job):
+    the aggregation still writes every table, lists that job as failed with the file named in its
+    reason, and keeps the other jobs as they are."""
     job = sweep / "6_clearance=3"
     _job(sweep, job.name, ["clearance=3"], "ok", (0.03, 0.0, 0.04, 10e6))
     files = {"overrides_not_yaml": (".hydra/overrides.yaml", "- clearance=3\n  : [unclosed"),
              "overrides_a_dict": (".hydra/overrides.yaml", "clearance: 3\n"),
              "status_list": ("status.json", "[]"), "status_null": ("status.json", "null"),
-             "job_json_null": ("job.json", "null"), "job_json_list": ("job.json", "[]")}
+             "job_json_null": ("job.json", "null"), "job_json_list": ("job.json", "[]"),
+             "summary_foreign": ("summary.parquet", None)}
     name, text = files[bad]
     if name == "job.json":
         (job / "status.json").unlink()
-    (job / name).write_text(text)
+    if text is None:
+        pd.DataFrame([{"status": "ok", "clearance": "abc", "peak_contact_load": 1.0}]).to_parquet(job / name)
+    else:
+        (job / name).write_text(text)
     aggregate(sweep)
     s = pd.read_parquet(sweep / "sweep_summary.parquet").set_index("job")
     assert s.job_status[job.name] == "failed"
