@@ -83,6 +83,8 @@ def run_job(cfg: DictConfig, out_dir, shared_dir=None) -> Job:
         raise
     state.update(status="done", files=written_digests(job))
     write_text(out_dir / "job.json", json.dumps(state, indent=2))
+    for left in out_dir.glob(".tmp-*"):  # a killed earlier attempt's half-written file
+        left.unlink(missing_ok=True)
     return job
 
 

@@ -306,8 +306,11 @@ def is_sweep(path: Path) -> bool:
 
 def aggregate(sweep_dir: str | Path) -> dict[str, pd.DataFrame]:
     """Write sweep_summary and the Figs. 13-15 tables (Parquet), stiffness.png and stiffness.rrd into
-    ``sweep_dir``; returns the tables."""
+    ``sweep_dir``; returns the tables. The previous ones are removed first, so that an aggregation that
+    fails leaves none that look current."""
     sweep_dir = Path(sweep_dir)
+    for old in output_files(sweep_dir):
+        old.unlink(missing_ok=True)
     summary = collect(sweep_dir)
     meta = {**sweep_provenance(sweep_dir), "jobs": len(summary),
             "failed_jobs": summary[~summary.job_status.isin(["ok", "done"])].job.tolist() if not summary.empty else []}

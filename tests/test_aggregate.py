@@ -163,3 +163,21 @@ def test_a_hostile_job_file_is_named_and_the_sweep_is_still_aggregated(sweep, ba
     assert name.split("/")[-1] in s.job_reason[job.name]
     assert list(s.job_status.iloc[:4]) == ["ok"] * 4
     assert len(pd.read_parquet(sweep / "fig13.parquet")) == 3
+
+
+def test_an_aggregation_that_fails_leaves_no_tables_that_look_current(sweep, monkeypatch):
+    """The previous tables go before the new ones are made: when the aggregation fails (here the figures
+    raise) no sweep_summary or figure table of the earlier aggregation is left in the sweep."""
+    import pipeline.aggregate as agg
+
+    aggregate(sweep)
+    assert (sweep / "sweep_summary.parquet").exists() and (sweep / "fig13.parquet").exists()
+
+    def broken(summary):
+        raise RuntimeError("figures failed")
+
+    monkeypatch.setattr(agg, "figures", broken)
+    with pytest.raises(RuntimeError):
+        aggregate(sweep)
+    assert not [p.name for p in agg.output_files(sweep) if p.name != "sweep_summary.parquet"]
+    assert pd.read_parquet(sweep / "sweep_summary.parquet").shape[0] == 6, "only the new summary, written first"

@@ -126,7 +126,8 @@ def test_resume_reruns_a_job_whose_files_or_code_do_not_verify(finished_job, tmp
     """resume=true skips a job only if job.json (read as hostile) says done for this config and this
     code and every file it lists still has the SHA-256 it was written with: a truncated table, a
     foreign table in a job's place, a job.json or status.json of the wrong shape, or an edit of the
-    source make it run again (no traceback); an intact job is skipped."""
+    source make it run again (no traceback); an intact job is skipped; the job that completes removes a
+    half-written .tmp-* of a killed attempt."""
     import shutil
 
     from pipeline.__main__ import run_job
@@ -135,6 +136,7 @@ def test_resume_reruns_a_job_whose_files_or_code_do_not_verify(finished_job, tmp
     job = tmp_path / "0_job"
     shutil.copytree(source, job)
     assert run_job(cfg, job).written == [], "an intact job is skipped"
+    (job / ".tmp-transient.rrd.12645").write_bytes(b"half")  # a SIGKILLed attempt's leftover
     if damage == "timeseries truncated":
         (job / "timeseries.parquet").write_bytes((job / "timeseries.parquet").read_bytes()[:2000])
     elif damage == "summary replaced":  # a well-formed table of other content
@@ -147,6 +149,7 @@ def test_resume_reruns_a_job_whose_files_or_code_do_not_verify(finished_job, tmp
     assert {p.name for p in again.written} >= {"timeseries.parquet", "summary.parquet", "status.json"}
     assert len(pd.read_parquet(job / "timeseries.parquet")) > 1
     assert json.loads((job / "status.json").read_text())["status"] == "ok"
+    assert not list(job.glob(".tmp-*")), "the completed job removes leftovers"
 
 
 def test_a_sweep_whose_jobs_share_one_folder_is_refused_before_any_work(tmp_path):

@@ -13,7 +13,10 @@ step is the round number (ROUND_STEPS) below SAFETY times that limit (a margin f
 STEPS_PER_CONTACT_PERIOD-th of the period of the disk on the case, 2 pi / omega_c with
 omega_c^2 = k_s N / 2 / (M_D + N M_b), k_s the tangent of the stiffness the disk meets through a blade
 (the case's in series with the blade's axial stiffness, ``ContactLaw.disk_stiffness``), so that the
-impacts are resolved, not only survived."""
+impacts are resolved, not only survived. With exact blades the tips themselves ring on the case (their
+stretch in series with the case, the pressed kernel's fastest mode, 1.07e5 rad/s on the default
+1e10 N/m case): the step also resolves that mode by STEPS_PER_TIP_PERIOD steps a period (at the
+stability step, 5 a period, the transit-averaged contact load at 5 cm is 6 % low; at 10, 1 %)."""
 
 from __future__ import annotations
 
@@ -34,6 +37,8 @@ from .structures import ContactLaw, Kernel, RunState, SpeedLaw
 REFERENCE_TIP_LOAD = 2.0e7
 #: steps per period of the disk on the case (the contact's resolution)
 STEPS_PER_CONTACT_PERIOD = 50
+#: steps per period of an exact blade's tip ringing on the case (the pressed kernel's fastest mode)
+STEPS_PER_TIP_PERIOD = 10
 #: the fraction of the linear stability limit the automatic step keeps
 SAFETY = 0.5
 #: the largest growth of any mode over a run that the step may cause (1 %)
@@ -138,10 +143,12 @@ def nice_floor(x: float) -> float:
 @dataclass(frozen=True)
 class StepBasis:
     """What a run's step is chosen from: the eigenvalues [1/s] of the pressed kernel's Jacobian at the
-    top speed, and the contact frequency omega_c [rad/s]."""
+    top speed, the contact frequency omega_c [rad/s], and whether the tips ring on the case by
+    themselves (exact blades: the fastest eigenvalue is their contact's)."""
 
     eigenvalues: np.ndarray
     contact_frequency: float
+    tip_contact: bool = False
 
 
 def step_basis(kernel: Kernel, state: RunState, speed: float, lumped_mass: float) -> StepBasis:
@@ -153,12 +160,13 @@ def step_basis(kernel: Kernel, state: RunState, speed: float, lumped_mass: float
     lam = eigenvalues(jacobian(pressed(kernel), state, y))
     law, count = kernel.contact, kernel.blades.count
     omega_c = math.sqrt(0.5 * count * contact_tangent(law, count, law.disk_stiffness) / lumped_mass)
-    return StepBasis(lam, omega_c)
+    return StepBasis(lam, omega_c, bool(kernel.rods.active))
 
 
 def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check: bool = True) -> StepChoice:
     """The step of a run: a fixed step, refused beyond the method's stability limit, or 'auto': the round
-    number below SAFETY x the limit and a STEPS_PER_CONTACT_PERIOD-th of the contact period.
+    number below SAFETY x the limit and a STEPS_PER_CONTACT_PERIOD-th of the contact period (with exact
+    blades also a STEPS_PER_TIP_PERIOD-th of their tips' period on the case).
 
     Args:
         basis: the eigenvalues and contact frequency (``step_basis``).
@@ -171,6 +179,8 @@ def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check
     limit = integrator.tableau.stable_step(basis.eigenvalues, duration, GROWTH)
     contact_step = 2.0 * math.pi / (STEPS_PER_CONTACT_PERIOD * basis.contact_frequency)
     top = float(np.abs(basis.eigenvalues).max())
+    if basis.tip_contact:
+        contact_step = min(contact_step, 2.0 * math.pi / (STEPS_PER_TIP_PERIOD * top))
     if integrator.automatic:
         step = nice_floor(min(SAFETY * limit, contact_step))
         return StepChoice(step, limit, top, basis.contact_frequency, contact_step, True)
