@@ -105,6 +105,10 @@ def bladed_rotor(rotor: Rotor, disc: Discretisation) -> BladedRotor:
 
 
 POS_M = Number("m", gt=0)
+#: the physical range of a structural material's modulus (soft polymers to diamond) and density (foams to
+#: osmium): a value outside it is a unit slip (GPa as Pa), not a rotor
+MODULUS = Number("Pa", ge=1e6, le=1.2e12)
+DENSITY = Number("kg/m^3", ge=10, le=2.3e4)
 
 #: the rotor section's rules (not yet a mirror of solvers.params, see the module docstring)
 ROTOR_RULES: dict[str, Any] = {
@@ -112,8 +116,8 @@ ROTOR_RULES: dict[str, Any] = {
     "rotor.shaft.length": POS_M,
     "rotor.shaft.outer_radius": POS_M,
     "rotor.shaft.inner_radius": Number("m", ge=0),
-    "rotor.shaft.density": Number("kg/m^3", gt=0),
-    "rotor.shaft.youngs_modulus": Number("Pa", gt=0),
+    "rotor.shaft.density": DENSITY,
+    "rotor.shaft.youngs_modulus": MODULUS,
     "rotor.shaft.internal_damping_ratio": Number("-", ge=0, lt=1),
     "rotor.shaft.axial_load": Number("N"),
     "rotor.shaft.torque": Number("N m"),
@@ -126,7 +130,7 @@ ROTOR_RULES: dict[str, Any] = {
     "rotor.blades.mass": Number("kg", gt=0),
     "rotor.blades.area": Number("m^2", gt=0),
     "rotor.blades.second_moment": Number("m^4", gt=0),
-    "rotor.blades.youngs_modulus": Number("Pa", gt=0),
+    "rotor.blades.youngs_modulus": MODULUS,
     "rotor.blades.length": POS_M,
     "rotor.blades.tip_radius": POS_M,
     "rotor.blades.stagger_deg": Number("deg", ge=-90, le=90),

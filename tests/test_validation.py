@@ -27,6 +27,9 @@ BAD = [
     ("clearance=-2", "clearance", ">= 0"),
     ("rotor.shaft.density=nan", "rotor.shaft.density", "finite"),
     ("rotor.shaft.youngs_modulus=inf", "rotor.shaft.youngs_modulus", "finite"),
+    ("rotor.shaft.youngs_modulus=1e-300", "rotor.shaft.youngs_modulus", ">= 1e+06"),  # accepted: 2e-6 Hz modes
+    ("rotor.blades.youngs_modulus=117", "rotor.blades.youngs_modulus", ">= 1e+06"),  # GPa written as Pa
+    ("rotor.shaft.density=7.833", "rotor.shaft.density", ">= 10"),
     ("rotor.blades.count=0", "rotor.blades.count", ">= 1"),
     ("rotor.blades.tip_radius=1.6", "rotor.blades.tip_radius", "R = r + L"),
     ("rub.friction_dynamic=0.2", "rub.friction_dynamic", "<= rub.friction_static"),
