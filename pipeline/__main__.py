@@ -12,6 +12,7 @@ import hydra
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
+from . import blas  # noqa: F401  (first of ours: before numpy loads)
 from .context import Job
 from .io.atomic import write_text
 from .provenance import config_hash, source_hash

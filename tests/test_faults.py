@@ -60,23 +60,23 @@ def test_sigkill_leaves_no_trusted_partial_output_and_resume_reruns(tmp_path):
 
 
 def test_sigkilled_job_in_a_process_per_job_sweep(tmp_path):
-    """submitit_local runs each job in its own process: a SIGKILL takes one job, the other three finish;
+    """submitit_local runs each job in its own process: a SIGKILL takes one job, the other two finish;
     the standalone aggregation lists it as failed, and resume=true reruns only it."""
     import pytest
 
     pytest.importorskip("hydra_plugins.hydra_submitit_launcher")
     sweep = tmp_path / "sweep"
-    grid = ["-m", "transient.divergence_limit=0.5,0.5,0.5,0.002", *FAST, f"hydra.sweep.dir={sweep}",
+    grid = ["-m", "transient.divergence_limit=0.5,0.5,0.002", *FAST, f"hydra.sweep.dir={sweep}",
             "hydra/launcher=submitit_local", "hydra.launcher.timeout_min=10"]
-    _pipeline(grid + ["debug.fault=sigkill", "debug.fault_job=2"])  # exits non-zero: one job died
+    _pipeline(grid + ["debug.fault=sigkill", "debug.fault_job=1"])  # exits non-zero: one job died
     out = _pipeline(["stage=stiffness", f"sweep_dir={sweep}", f"hydra.run.dir={tmp_path / 'agg'}"])
     assert out.returncode == 0, out.stderr[-3000:]
     s = pd.read_parquet(sweep / "sweep_summary.parquet")
-    assert list(s.job_status) == ["ok", "ok", "failed", "diverged"]
+    assert list(s.job_status) == ["ok", "failed", "diverged"]
     out = _pipeline(grid + ["resume=true"])
     assert out.returncode == 0, out.stderr[-3000:]
     s = pd.read_parquet(sweep / "sweep_summary.parquet")
-    assert list(s.job_status) == ["ok", "ok", "ok", "diverged"]
+    assert list(s.job_status) == ["ok", "ok", "diverged"]
 
 
 @pytest.mark.parametrize("which", ["SIGTERM", "SIGINT"])

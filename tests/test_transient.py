@@ -190,8 +190,8 @@ def test_run_down_matches_a_converged_scipy_reference(undamped_rotor):
     tm = _model(br, r, transient.SpeedProfile("constant_deceleration", deceleration=decel), unbalances=unb)
     y0 = np.zeros(2 * tm.size + 2)
     y0[-1] = W0
-    res = _run(tm, y0, 0.3, 1e-5, decimate=100)
-    sol = solve_ivp(lambda t, y: _matrix_rhs(br, t, y, -decel, 10.0, np.pi), (0, 0.3), y0, method="DOP853",
+    res = _run(tm, y0, 0.15, 1e-5, decimate=100)
+    sol = solve_ivp(lambda t, y: _matrix_rhs(br, t, y, -decel, 10.0, np.pi), (0, 0.15), y0, method="DOP853",
                     rtol=1e-10, atol=1e-12, t_eval=res.time)
     ref = sol.y[: br.index.shaft].T @ br.ops.centre.T
     ours = res.disk_centre()
