@@ -50,12 +50,11 @@ def raise_pending() -> None:
 
 @contextmanager
 def deferred() -> Iterator[None]:
-    """Within the block stop signals are noted, not raised (``raise_pending`` raises them); a signal
-    still pending at its end is raised then."""
+    """Within the block stop signals are noted, not raised (``raise_pending`` raises them); one still
+    pending at its end waits for the next ``raise_pending`` (e.g. after a finished run's outputs are
+    written, so that a signal in its last kernel call loses nothing)."""
     _STATE["deferred"] += 1
     try:
         yield
     finally:
         _STATE["deferred"] -= 1
-    if not _STATE["deferred"]:
-        raise_pending()

@@ -59,6 +59,7 @@ def test_sigkill_leaves_no_trusted_partial_output_and_resume_reruns(tmp_path):
     assert (run / "summary.parquet").exists()
 
 
+@pytest.mark.slow  # 40 s: a process per job
 def test_sigkilled_job_in_a_process_per_job_sweep(tmp_path):
     """submitit_local runs each job in its own process: a SIGKILL takes one job, the other two finish;
     the standalone aggregation lists it as failed, and resume=true reruns only it."""

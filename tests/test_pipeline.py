@@ -78,10 +78,16 @@ def test_recording_has_blueprint_and_mode_shapes(modal_job):
     assert any(str(p).startswith("/modes/mode_1/blades") for p in paths)
 
 
+#: a modal stage of few points (the tables' content is not what these tests read)
+QUICK_MODAL = ["stage=modal", "modal.campbell_points=4", "modal.unbalance_points=21",
+               "modal.convergence_mode_counts=[2,4]", "modal.table2_mass_ratios=[0.0,1.0]",
+               "modal.table3_inertia_ratios=[0.0,0.5]", "modal.mode_shape_count=2"]
+
+
 def test_override_changes_results(tmp_path):
     short = tmp_path / "short"
-    run_job(compose_config(["stage=modal", "rotor.shaft.length=3.4"]), short)
-    base = compose_config(["stage=modal"])
+    run_job(compose_config([*QUICK_MODAL, "rotor.shaft.length=3.4"]), short)
+    base = compose_config(QUICK_MODAL)
     run_job(base, tmp_path / "base")
     a = pd.read_parquet(short / "system_modes.parquet").frequency_hz.iloc[0]
     b = pd.read_parquet(tmp_path / "base" / "system_modes.parquet").frequency_hz.iloc[0]

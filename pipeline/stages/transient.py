@@ -241,6 +241,7 @@ def run(job: Job) -> None:
             raise
         elapsed = time.perf_counter() - t0
         status = finished_status(sim, write_outputs(job, sim), elapsed)
+        signals.raise_pending()  # a signal in the run's last kernel call: the outputs are written, then stop
     except Exception as err:  # a failed job writes what it has and a status, then the sweep goes on
         status["reason"] = status["reason"] or f"{type(err).__name__}: {err}"
         log.exception("transient failed")
