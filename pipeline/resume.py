@@ -4,11 +4,11 @@ this code, and whose files are still the ones it wrote (each file's SHA-256 is i
 from __future__ import annotations
 
 import hashlib
-import json
 from pathlib import Path
 
 from omegaconf import DictConfig
 
+from .aggregate import UnreadableJobFile, json_object
 from .provenance import config_hash, source_hash
 
 
@@ -34,11 +34,9 @@ def unfinished(out_dir: Path, cfg: DictConfig) -> str:
     if not path.exists():
         return "no job.json"
     try:
-        info = json.loads(path.read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
-        return f"unreadable job.json ({' '.join(str(err).split())})"
-    if not isinstance(info, dict):
-        return "job.json is not an object"
+        info = json_object(path)
+    except UnreadableJobFile as err:
+        return str(err)
     if info.get("status") != "done":
         return f"status {info.get('status')!r}"
     if info.get("config_hash") != config_hash(cfg):
