@@ -94,6 +94,14 @@ def written_digests(job: Job) -> dict[str, str]:
     return digests(p for p in job.written if p.is_file())
 
 
+def aggregate_sweep(sweep_dir: Path) -> int:
+    """``stage=stiffness``: aggregate a sweep; 1 (the exit status) when a job of it failed, did not
+    finish or is corrupt, as at the end of the sweep itself (pipeline.callbacks)."""
+    from .aggregate import aggregate, verdict
+
+    return verdict(aggregate(sweep_dir)["sweep_summary"], sweep_dir)
+
+
 #: the Hydra job keys one of which a sweep's job folder must interpolate to be its own
 JOB_KEYS = ("hydra.job.num", "hydra.job.id", "hydra.job.override_dirname")
 
@@ -121,6 +129,8 @@ def main(cfg: DictConfig) -> None:
         log.error("invalid config: %s", err)
         print(f"tiprub: invalid config: {err}", file=sys.stderr)
         sys.exit(2)
+    if stages_of(cfg) == ["stiffness"]:
+        sys.exit(aggregate_sweep(Path(cfg.sweep_dir)))
     try:
         job = run_job(cfg, out_dir, shared_dir)
     except (Exception, Terminated):

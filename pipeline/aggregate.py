@@ -18,6 +18,7 @@ import numpy as np
 import pandas as pd
 import yaml
 
+from .grid import in_grid, last_grid
 from .io.atomic import atomic_path
 from .io.tables import write_table
 from .provenance import LIBRARIES, _version, git_commit
@@ -55,18 +56,23 @@ def json_object(path: Path) -> dict[str, Any]:
     return data
 
 
-def _overrides(job: Path) -> dict[str, Any]:
-    """The job's overrides (Hydra's ``.hydra/overrides.yaml``, a list of key=value strings) by key;
-    ``UnreadableJobFile`` if the file is not such a list."""
+def _override_list(job: Path) -> list[str]:
+    """The job's task overrides as Hydra wrote them (``.hydra/overrides.yaml``, a list of key=value
+    strings; [] without the file); ``UnreadableJobFile`` if the file is not such a list."""
     path = job / ".hydra" / "overrides.yaml"
     if not path.exists():
-        return {}
+        return []
     try:
         items = yaml.safe_load(path.read_text()) or []
     except (OSError, UnicodeDecodeError, yaml.YAMLError) as err:
         raise UnreadableJobFile(f"unreadable .hydra/overrides.yaml: {' '.join(str(err).split())}") from err
     if not isinstance(items, list) or not all(isinstance(item, str) for item in items):
         raise UnreadableJobFile(".hydra/overrides.yaml: not a list of key=value overrides")
+    return items
+
+
+def _by_key(items: list[str]) -> dict[str, Any]:
+    """Overrides ``key=value`` by key (the value parsed as YAML where it parses)."""
     out = {}
     for item in items:
         if "=" in item and not item.startswith("hydra"):
@@ -82,7 +88,7 @@ def _overrides(job: Path) -> dict[str, Any]:
 def _status(job: Path) -> dict[str, Any]:
     """The job's status: status.json of its transient; without one, job.json says whether it failed,
     was killed, or finished stages that have no transient (status 'done': nothing to aggregate). A file
-    that is not what tiprub writes makes the job 'failed', with the file named."""
+    that is not what tiprub writes makes the job 'corrupt', with the file named."""
     path = job / "status.json"
     try:
         if path.exists():
@@ -90,7 +96,7 @@ def _status(job: Path) -> dict[str, Any]:
         info = job / "job.json"
         state = json_object(info) if info.exists() else {}
     except UnreadableJobFile as err:
-        return {"status": "failed", "reason": str(err)}
+        return {"status": "corrupt", "reason": str(err)}
     if state.get("status") in ("running", "failed"):
         return {"status": "failed", "reason": state.get("reason", "killed: job.json still says running")}
     stages = state.get("stages", [])
@@ -99,35 +105,70 @@ def _status(job: Path) -> dict[str, Any]:
     return {"status": "missing", "reason": "no status.json (job did not finish)"}
 
 
-def collect(sweep_dir: Path) -> pd.DataFrame:
-    """One row per job: job name, overrides (prefixed 'override.'), job status and the summary."""
-    rows = []
-    for job in job_dirs(sweep_dir):
-        row: dict[str, Any] = {"job": job.name}
-        st = _status(job)
+#: job statuses that make a sweep exit 1 (a diverged job is a result; a stale one is not this grid's)
+BAD_STATUSES = ("failed", "missing", "corrupt")
+
+
+def _row(job: Path, grid) -> dict[str, Any]:
+    """A job's row of sweep_summary: name, overrides (prefixed 'override.'), status, reason, summary."""
+    row: dict[str, Any] = {"job": job.name}
+    st = _status(job)
+    try:
+        items = _override_list(job)
+        row.update({f"override.{k}": v for k, v in _by_key(items).items()})
+        if not in_grid(items, grid):
+            st = {"status": "stale", "reason": "not a job of the sweep's last invocation (its grid is in "
+                                               "multirun.yaml): left over from an earlier grid"}
+    except UnreadableJobFile as err:
+        st = {"status": "corrupt", "reason": str(err)}
+    row["job_status"] = str(st.get("status", "missing"))
+    row["job_reason"] = str(st.get("reason", ""))
+    summary = job / "summary.parquet"
+    if summary.exists() and row["job_status"] not in ("corrupt", "stale"):
         try:
-            row.update({f"override.{k}": v for k, v in _overrides(job).items()})
-        except UnreadableJobFile as err:
-            st = {"status": "failed", "reason": str(err)}
-            log.warning("%s: %s; listed as failed", job.name, err)
-        row["job_status"] = str(st.get("status", "missing"))
-        row["job_reason"] = str(st.get("reason", ""))
-        summary = job / "summary.parquet"
-        if summary.exists():
-            try:
-                row.update(summary_of(summary))
-            except Exception as err:  # a half-written or foreign file is reported, not trusted
-                row["job_status"], row["job_reason"] = "failed", f"unreadable summary.parquet: {err}"
-                log.warning("%s: %s; listed as failed", job.name, row["job_reason"])
-        elif row["job_status"] in ("ok", "diverged"):
-            row["job_status"], row["job_reason"] = "missing", "no summary.parquet"
-        rows.append(row)
-    df = pd.DataFrame(rows)
+            row.update(summary_of(summary))
+        except Exception as err:  # a half-written or foreign file is reported, not trusted
+            row["job_status"], row["job_reason"] = "corrupt", f"unreadable summary.parquet: {err}"
+    elif row["job_status"] in ("ok", "diverged"):
+        row["job_status"], row["job_reason"] = "missing", "no summary.parquet"
+    if row["job_status"] in ("corrupt", "stale"):
+        log.warning("%s: %s; listed as %s", job.name, row["job_reason"], row["job_status"])
+    return row
+
+
+def collect(sweep_dir: Path) -> pd.DataFrame:
+    """One row per job folder (``_row``); a job not of the grid of the sweep's last invocation is listed
+    as 'stale' and left out of the figures."""
+    grid = last_grid(sweep_dir)
+    df = pd.DataFrame([_row(job, grid) for job in job_dirs(sweep_dir)])
     if not df.empty:
         for col in df.columns:
             if col.startswith("override."):
                 df[col] = df[col].astype(str)
     return df
+
+
+def bad_jobs(summary: pd.DataFrame) -> pd.DataFrame:
+    """The rows of jobs that failed, did not finish or whose files are corrupt (the sweep exits 1)."""
+    return summary[summary.job_status.isin(BAD_STATUSES)] if not summary.empty else summary
+
+
+def verdict(summary: pd.DataFrame, sweep_dir: Path) -> int:
+    """Log the jobs that failed, did not finish or are corrupt (errors) and the stale ones (a warning),
+    each with its reason; 1 when there is a bad job (the sweep's exit status), else 0."""
+    if summary.empty:
+        return 0
+    stale = summary[summary.job_status == "stale"]
+    if len(stale):
+        log.warning("%d job folders of %s are not of the sweep's last grid and are left out of the figures: %s",
+                    len(stale), sweep_dir, ", ".join(stale.job))
+    bad = bad_jobs(summary)
+    for job, status, reason in zip(bad.job, bad.job_status, bad.job_reason):
+        log.error("job %s %s: %s", job, status, reason)
+    if len(bad):
+        log.error("%d of %d jobs failed, did not finish or are corrupt; the others' results and the sweep tables "
+                  "are in %s (resume=true reruns only these)", len(bad), len(summary) - len(stale), sweep_dir)
+    return 1 if len(bad) else 0
 
 
 def summary_of(path: Path) -> dict[str, Any]:
@@ -313,7 +354,8 @@ def aggregate(sweep_dir: str | Path) -> dict[str, pd.DataFrame]:
         old.unlink(missing_ok=True)
     summary = collect(sweep_dir)
     meta = {**sweep_provenance(sweep_dir), "jobs": len(summary),
-            "failed_jobs": summary[~summary.job_status.isin(["ok", "done"])].job.tolist() if not summary.empty else []}
+            "failed_jobs": bad_jobs(summary).job.tolist() if not summary.empty else [],
+            "stale_jobs": summary[summary.job_status == "stale"].job.tolist() if not summary.empty else []}
     units = {**SUMMARY_UNITS, **{c: "N" for c in summary.columns if str(c).startswith("peak_bearing_load")}}
     write_table(summary, sweep_dir / "sweep_summary.parquet", units=_units_of(summary, units),
                 description="Every job of the sweep: overrides (override.*), status, and its summary row; failed "
@@ -346,5 +388,6 @@ def aggregate(sweep_dir: str | Path) -> dict[str, pd.DataFrame]:
     except ImportError:
         log.warning("matplotlib is not installed: no stiffness.png")
     _record(figs, sweep_dir / "stiffness.rrd")
-    log.info("aggregated %d jobs of %s (%d not ok)", len(summary), sweep_dir, len(meta["failed_jobs"]))
+    log.info("aggregated %d jobs of %s (%d failed, missing or corrupt; %d stale)", len(summary), sweep_dir,
+             len(meta["failed_jobs"]), len(meta["stale_jobs"]))
     return {"sweep_summary": summary, **figs}

@@ -16,12 +16,13 @@ log = logging.getLogger(__name__)
 class AggregateSweep(Callback):
     """On multirun end, run the stiffness post-processing over the sweep directory. (Hydra skips
     this when a job raised: jobs therefore catch their failures and write a status; the standalone
-    ``python -m pipeline stage=stiffness sweep_dir=...`` does the same work.) Then, when a job failed
-    or did not finish, the sweep exits with status 1 (after every other job ran and the tables are
-    written), so that scripts and schedulers see it; a diverged job is a result, not a failure."""
+    ``python -m pipeline stage=stiffness sweep_dir=...`` does the same work.) Then, when a job failed,
+    did not finish or has a corrupt file, the sweep exits with status 1 (after every other job ran and the
+    tables are written), so that scripts and schedulers see it; a diverged job is a result, not a failure,
+    and a stale job folder (of an earlier grid) is listed, not counted."""
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
-        from .aggregate import aggregate
+        from .aggregate import aggregate, verdict
 
         sweep = Path(config.hydra.sweep.dir)
         if not sweep.is_dir():
@@ -32,12 +33,5 @@ class AggregateSweep(Callback):
             log.exception("aggregation of %s failed (rerun: python -m pipeline stage=stiffness sweep_dir=%s)",
                           sweep, sweep)
             sys.exit(1)
-        if summary.empty:
-            return
-        bad = summary[summary.job_status.isin(["failed", "missing"])]
-        if len(bad):
-            for job, status, reason in zip(bad.job, bad.job_status, bad.job_reason):
-                log.error("job %s %s: %s", job, status, reason)
-            log.error("%d of %d jobs failed; the others' results and the sweep tables are in %s (resume=true "
-                      "reruns only the failed ones)", len(bad), len(summary), sweep)
+        if verdict(summary, sweep):
             sys.exit(1)

@@ -81,11 +81,22 @@ def test_aggregation_is_idempotent(sweep):
 
 
 def test_standalone_stiffness_stage(sweep):
-    out = subprocess.run([sys.executable, "-m", "pipeline", "stage=stiffness", f"sweep_dir={sweep}",
-                          f"hydra.run.dir={sweep.parent / 'agg'}"], cwd=ROOT, capture_output=True, text=True,
-                         timeout=120)
-    assert out.returncode == 0, out.stderr[-2000:]
+    """The standalone aggregation writes the tables and, like the end of a sweep, exits 1 naming the jobs
+    that failed or did not finish; 0 once they are gone."""
+    def stiffness():
+        return subprocess.run([sys.executable, "-m", "pipeline", "stage=stiffness", f"sweep_dir={sweep}",
+                               f"hydra.run.dir={sweep.parent / 'agg'}"], cwd=ROOT, capture_output=True, text=True,
+                              timeout=120)
+
+    out = stiffness()
+    assert out.returncode == 1, out.stderr[-2000:]
+    said = out.stdout + out.stderr
+    assert "job 4_clearance=7 failed" in said and "job 5_clearance=9 missing" in said
     assert (sweep / "fig14.parquet").exists()
+    for name in ("4_clearance=7", "5_clearance=9"):
+        shutil.rmtree(sweep / name)
+    out = stiffness()
+    assert out.returncode == 0, out.stderr[-2000:]
 
 
 FAST = ["stage=transient", "transient.duration=0.04", "integrator.step=4e-5", "transient.replay_frames=5",
@@ -141,7 +152,7 @@ def test_a_hostile_job_file_is_named_and_the_sweep_is_still_aggregated(sweep, ba
     """A job whose .hydra/overrides.yaml is not YAML (or not a list), whose status.json is [] or null, or
     whose job.json (without status.json) is null or [], or whose summary.parquet is a well-formed table of
     other content (a text where a number belongs: it crashed the write of sweep_summary, naming no job):
-    the aggregation still writes every table, lists that job as failed with the file named in its
+    the aggregation still writes every table, lists that job as corrupt with the file named in its
     reason, and keeps the other jobs as they are."""
     job = sweep / "6_clearance=3"
     _job(sweep, job.name, ["clearance=3"], "ok", (0.03, 0.0, 0.04, 10e6))
@@ -159,7 +170,7 @@ def test_a_hostile_job_file_is_named_and_the_sweep_is_still_aggregated(sweep, ba
         (job / name).write_text(text)
     aggregate(sweep)
     s = pd.read_parquet(sweep / "sweep_summary.parquet").set_index("job")
-    assert s.job_status[job.name] == "failed"
+    assert s.job_status[job.name] == "corrupt"
     assert name.split("/")[-1] in s.job_reason[job.name]
     assert list(s.job_status.iloc[:4]) == ["ok"] * 4
     assert len(pd.read_parquet(sweep / "fig13.parquet")) == 3
@@ -181,3 +192,18 @@ def test_an_aggregation_that_fails_leaves_no_tables_that_look_current(sweep, mon
         aggregate(sweep)
     assert not [p.name for p in agg.output_files(sweep) if p.name != "sweep_summary.parquet"]
     assert pd.read_parquet(sweep / "sweep_summary.parquet").shape[0] == 6, "only the new summary, written first"
+
+
+def test_jobs_of_an_earlier_grid_are_stale(sweep):
+    """multirun.yaml holds the grid of the sweep's last invocation: job folders that are not of it (left
+    by an earlier invocation with another grid) are listed as stale, not counted as failed, and left out
+    of the figures; a multirun.yaml that does not say the grid leaves every job current."""
+    (sweep / "multirun.yaml").write_text("hydra:\n  overrides:\n    task:\n    - clearance=2,5\n")
+    s = aggregate(sweep)["sweep_summary"].set_index("job")
+    assert list(s.job_status) == ["ok", "ok", "stale", "stale", "stale", "stale"]
+    assert json.loads(read_metadata(sweep / "sweep_summary.parquet")["failed_jobs"]) == []
+    assert sorted(pd.read_parquet(sweep / "fig13.parquet").job) == ["0_clearance=2", "1_clearance=5"]
+    for text in ("hydra: [unclosed", "hydra: {}\n", "hydra:\n  overrides:\n    task: 3\n"):
+        (sweep / "multirun.yaml").write_text(text)
+        s = aggregate(sweep)["sweep_summary"]
+        assert "stale" not in set(s.job_status), text

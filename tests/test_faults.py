@@ -71,7 +71,7 @@ def test_sigkilled_job_in_a_process_per_job_sweep(tmp_path):
             "hydra/launcher=submitit_local", "hydra.launcher.timeout_min=10"]
     _pipeline(grid + ["debug.fault=sigkill", "debug.fault_job=1"])  # exits non-zero: one job died
     out = _pipeline(["stage=stiffness", f"sweep_dir={sweep}", f"hydra.run.dir={tmp_path / 'agg'}"])
-    assert out.returncode == 0, out.stderr[-3000:]
+    assert out.returncode == 1 and "job 1_" in out.stderr, out.stderr[-3000:]
     s = pd.read_parquet(sweep / "sweep_summary.parquet")
     assert list(s.job_status) == ["ok", "failed", "diverged"]
     out = _pipeline(grid + ["resume=true"])
@@ -161,3 +161,22 @@ def test_a_sweep_whose_jobs_share_one_folder_is_refused_before_any_work(tmp_path
     assert out.returncode == 2
     assert "hydra.sweep.subdir" in out.stderr
     assert not list(sweep.rglob("*.parquet")) and not list(sweep.rglob("job.json"))
+
+
+def test_a_resumed_sweep_with_an_extra_override_lists_the_old_jobs_as_stale(tmp_path):
+    """Resuming a sweep with another grid (here an extra override) writes new job folders beside the old
+    ones; the old ones were aggregated with them (4 jobs listed for a 2-job sweep, the figures built from
+    stale results). Now they are listed as 'stale', left out of the figures, and the sweep exits 0."""
+    sweep = tmp_path / "sweep"
+    grid = ["-m", "clearance=4,8", *FAST[:-1], f"hydra.sweep.dir={sweep}"]
+    assert _pipeline(grid).returncode == 0
+    out = _pipeline(grid + ["rub.friction_dynamic=0.1", "resume=true"])
+    assert out.returncode == 0, out.stderr[-3000:]
+    s = pd.read_parquet(sweep / "sweep_summary.parquet").set_index("job")
+    assert len(s) == 4
+    stale = s[s.job_status == "stale"]
+    assert len(stale) == 2 and all("friction_dynamic" not in job for job in stale.index)
+    assert list(s[s.job_status != "stale"]["override.rub.friction_dynamic"]) == ["0.1", "0.1"]
+    fig13 = pd.read_parquet(sweep / "fig13.parquet")
+    assert sorted(fig13.job) == sorted(s[s.job_status != "stale"].index)
+    assert "not of the sweep's last grid" in out.stdout + out.stderr
