@@ -13,6 +13,7 @@ from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
 from . import blas  # noqa: F401  (first of ours: before numpy loads)
+from .callbacks import aggregate_aborted_sweeps
 from .context import Job
 from .io.atomic import write_text
 from .provenance import config_hash, source_hash
@@ -145,4 +146,7 @@ def main(cfg: DictConfig) -> None:
 
 if __name__ == "__main__":
     refuse_old_keys(sys.argv[1:])
-    main()
+    try:
+        main()
+    finally:
+        aggregate_aborted_sweeps()

@@ -18,7 +18,7 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from .grid import in_grid, last_grid
+from .grid import Grid, last_grid
 from .io.atomic import atomic_path
 from .io.tables import write_table
 from .provenance import LIBRARIES, _version, git_commit
@@ -109,14 +109,16 @@ def _status(job: Path) -> dict[str, Any]:
 BAD_STATUSES = ("failed", "missing", "corrupt")
 
 
-def _row(job: Path, grid) -> dict[str, Any]:
-    """A job's row of sweep_summary: name, overrides (prefixed 'override.'), status, reason, summary."""
+def _row(job: Path, grid: Grid | None, seen: list) -> dict[str, Any]:
+    """A job's row of sweep_summary: name, overrides (prefixed 'override.'), status, reason, summary
+    (its overrides appended to ``seen``)."""
     row: dict[str, Any] = {"job": job.name}
     st = _status(job)
     try:
         items = _override_list(job)
+        seen.append(items)
         row.update({f"override.{k}": v for k, v in _by_key(items).items()})
-        if not in_grid(items, grid):
+        if grid is not None and not grid.contains(items):
             st = {"status": "stale", "reason": "not a job of the sweep's last invocation (its grid is in "
                                                "multirun.yaml): left over from an earlier grid"}
     except UnreadableJobFile as err:
@@ -138,9 +140,14 @@ def _row(job: Path, grid) -> dict[str, Any]:
 
 def collect(sweep_dir: Path) -> pd.DataFrame:
     """One row per job folder (``_row``); a job not of the grid of the sweep's last invocation is listed
-    as 'stale' and left out of the figures."""
-    grid = last_grid(sweep_dir)
-    df = pd.DataFrame([_row(job, grid) for job in job_dirs(sweep_dir)])
+    as 'stale' and left out of the figures, a job of it that has no folder as 'missing'."""
+    grid, seen = last_grid(sweep_dir), []
+    rows = [_row(job, grid, seen) for job in job_dirs(sweep_dir)]
+    for num, items in grid.unstarted(seen) if grid is not None else []:
+        rows.append({"job": f"{num}_(never started)", **{f"override.{k}": v for k, v in _by_key(list(items)).items()},
+                     "job_status": "missing", "job_reason": "no job folder: the sweep stopped before this job "
+                                                            "started (resume=true runs it)"})
+    df = pd.DataFrame(rows)
     if not df.empty:
         for col in df.columns:
             if col.startswith("override."):

@@ -13,6 +13,10 @@ from omegaconf import DictConfig
 log = logging.getLogger(__name__)
 
 
+#: sweeps started in this process that have not reached their end (a launcher raised)
+_unfinished: list[Path] = []
+
+
 class AggregateSweep(Callback):
     """On multirun end, run the stiffness post-processing over the sweep directory. (Hydra skips
     this when a job raised: jobs therefore catch their failures and write a status; the standalone
@@ -21,9 +25,13 @@ class AggregateSweep(Callback):
     tables are written), so that scripts and schedulers see it; a diverged job is a result, not a failure,
     and a stale job folder (of an earlier grid) is listed, not counted."""
 
+    def on_multirun_start(self, config: DictConfig, **kwargs: Any) -> None:
+        _unfinished.append(Path(config.hydra.sweep.dir))
+
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         from .aggregate import aggregate, verdict
 
+        _unfinished.clear()
         sweep = Path(config.hydra.sweep.dir)
         if not sweep.is_dir():
             return
@@ -35,3 +43,22 @@ class AggregateSweep(Callback):
             sys.exit(1)
         if verdict(summary, sweep):
             sys.exit(1)
+
+
+def aggregate_aborted_sweeps() -> None:
+    """After a launcher raised instead of ending the sweep (joblib when one of its workers is killed: it
+    stops every job then running and starts no other), aggregate what the jobs wrote, so that the tables
+    list the jobs killed and never started, and say how to finish the sweep."""
+    from .aggregate import aggregate, verdict
+
+    while _unfinished:
+        sweep = _unfinished.pop()
+        if not sweep.is_dir():
+            continue
+        log.error("the sweep %s stopped before its end; aggregating what its jobs wrote", sweep)
+        try:
+            verdict(aggregate(sweep)["sweep_summary"], sweep)
+        except Exception:  # noqa: BLE001 (the launcher's error is the one to report)
+            log.exception("aggregation of %s failed", sweep)
+        log.error("finish the sweep with the same command and resume=true (hydra.sweep.dir=%s): only the jobs "
+                  "that are not complete run again", sweep)

@@ -80,6 +80,29 @@ def test_sigkilled_job_in_a_process_per_job_sweep(tmp_path):
     assert list(s.job_status) == ["ok", "ok", "diverged"]
 
 
+def test_a_killed_joblib_worker_stops_the_sweep_which_is_aggregated_and_resumable(tmp_path):
+    """Under hydra/launcher=joblib a killed worker (SIGKILL, the out-of-memory killer) makes joblib stop
+    every job then running and start no other (README: this launcher does not keep the other jobs; one
+    process per job, submitit, does). The sweep exits 1 with what its jobs wrote aggregated: the killed
+    jobs as failed, the job that never started as missing; resume=true then finishes exactly those."""
+    pytest.importorskip("hydra_plugins.hydra_joblib_launcher")
+    sweep = tmp_path / "sweep"
+    grid = ["-m", "transient.divergence_limit=0.5,0.4,0.002", *FAST, f"hydra.sweep.dir={sweep}",
+            "hydra/launcher=joblib", "hydra.launcher.n_jobs=2"]
+    out = _pipeline(grid + ["debug.fault=sigkill", "debug.fault_job=1", "debug.fault_at=0.05"])
+    assert out.returncode == 1
+    s = pd.read_parquet(sweep / "sweep_summary.parquet")
+    said = s[["job", "job_status", "job_reason"]]
+    assert len(s) == 3 and s.job_status.iloc[1] == "failed", said  # job 0 may have finished first (then 2 ran)
+    assert s.job_status.iloc[2] == "missing" and "never started" in s.job.iloc[2] or \
+        s.job_status.iloc[2] == "failed" and "killed" in s.job_reason.iloc[2], said
+    assert "resume=true" in out.stdout + out.stderr
+    out = _pipeline(grid + ["resume=true"])
+    assert out.returncode == 0, out.stderr[-3000:]
+    s = pd.read_parquet(sweep / "sweep_summary.parquet")
+    assert list(s.job_status) == ["ok", "ok", "diverged"]
+
+
 @pytest.mark.parametrize("which", ["SIGTERM", "SIGINT"])
 def test_a_signal_from_outside_during_the_kernel_keeps_the_samples(tmp_path, which):
     """SIGTERM (a cluster pre-empting the node) or SIGINT (Ctrl-C) sent by another process while the
