@@ -11,6 +11,8 @@ import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
+from .failures import WriteFailed, write_failed
+
 TMP_PREFIX = ".tmp-"
 
 
@@ -33,8 +35,11 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
     """Yield a temporary path next to ``path``; on success fsync, give it the permissions of a
     normally created file (0666 minus the umask) and rename it into place."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=TMP_PREFIX + path.name + ".", dir=path.parent)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=TMP_PREFIX + path.name + ".", dir=path.parent)
+    except OSError as err:
+        raise write_failed(path, err) from err
     os.close(fd)
     tmp_path = Path(tmp)
     try:
@@ -43,6 +48,9 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
             os.fsync(fh.fileno())
         os.chmod(tmp_path, 0o666 & ~umask())  # mkstemp makes 0600; results are ordinary files
         os.replace(tmp_path, path)
+    except OSError as err:  # no space, no permission: the status says which (pipeline.io.failures)
+        tmp_path.unlink(missing_ok=True)  # first: a full disk gets back the room for the status
+        raise err if isinstance(err, WriteFailed) else write_failed(path, err) from err
     finally:
         if tmp_path.exists():
             tmp_path.unlink()

@@ -11,7 +11,9 @@ from pathlib import Path
 import numpy as np
 import rerun as rr
 
+from ..signals import Terminated
 from .atomic import TMP_PREFIX
+from .failures import WriteFailed, write_failed
 
 
 @contextlib.contextmanager
@@ -21,18 +23,25 @@ def recording(path: str | Path, app_id: str, recording_id: str, blueprint,
     flushed and closed (footer written) and the file renamed into place. ``provenance`` (resolved
     config, hash, versions) goes in the recording's properties as 'provenance'."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f"{TMP_PREFIX}{path.name}.{os.getpid()}")
     rec = rr.RecordingStream(app_id, recording_id=recording_id)
-    rec.save(tmp, default_blueprint=blueprint)
-    if provenance:
-        rec.send_property("provenance", rr.AnyValues(**{k: json.dumps(v) if not isinstance(v, str) else v
-                                                        for k, v in provenance.items()}))
     try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        rec.save(tmp, default_blueprint=blueprint)
+        if provenance:
+            rec.send_property("provenance", rr.AnyValues(**{k: json.dumps(v) if not isinstance(v, str) else v
+                                                            for k, v in provenance.items()}))
         yield rec
         rec.flush()
         rec.disconnect()
         os.replace(tmp, path)
+    except (OSError, RuntimeError) as err:  # Rerun's sink raises RuntimeError, the cause often not in it
+        if isinstance(err, (WriteFailed, Terminated)):
+            raise
+        with contextlib.suppress(Exception):
+            rec.disconnect()
+        tmp.unlink(missing_ok=True)  # first: a full disk gets back the room for the status
+        raise write_failed(path, err) from err
     finally:
         with contextlib.suppress(Exception):
             rec.disconnect()

@@ -24,6 +24,7 @@ from .. import signals
 from ..build import RPM, Discretisation, transient_display_from, transient_setup_from
 from ..context import Job
 from ..io.atomic import write_text
+from ..io.failures import WriteFailed
 from ..views.transient import record
 
 log = logging.getLogger(__name__)
@@ -224,25 +225,31 @@ def finished_status(sim: Simulation, summary: transient.RunSummary, elapsed: flo
     return status
 
 
+def _reached(res: transient.TransientResult) -> dict:
+    """The simulated time, steps and step data that a run reached (status.json)."""
+    return {"simulated_time": round(float(res.time[-1]), 12), "steps": int(res.steps), "step": res.step.metadata()}
+
+
 def run(job: Job) -> None:
     """The blade-loss transient stage. A run stopped by an exception (SIGTERM, a fault) still writes
-    the samples it had and a status 'failed' with the simulated time reached, then re-raises."""
+    the samples it had and a status 'failed' with the simulated time reached, then re-raises; so does a
+    run whose outputs cannot be written (the status says which file and why: no space, no permission)."""
     t0 = time.perf_counter()
     status = {"status": "failed", "reason": "", "simulated_time": 0.0}
     try:
         try:
             sim = simulate(job.cfg, progress=True)
         except SimulationFailed as err:
-            part = err.simulation.result
-            status.update(reason=part.reason, simulated_time=round(float(part.time[-1]), 12), steps=int(part.steps),
-                          step=part.step.metadata())
-            if part.time.size > 1:
+            status.update(_reached(err.simulation.result), reason=err.simulation.result.reason)
+            if err.simulation.result.time.size > 1:
                 write_outputs(job, err.simulation)
             raise
-        elapsed = time.perf_counter() - t0
-        status = finished_status(sim, write_outputs(job, sim), elapsed)
+        status.update(_reached(sim.result))
+        status = finished_status(sim, write_outputs(job, sim), time.perf_counter() - t0)
         signals.raise_pending()  # a signal in the run's last kernel call: the outputs are written, then stop
     except Exception as err:  # a failed job writes what it has and a status, then the sweep goes on
+        if isinstance(err, WriteFailed):  # after the run's own reason, if it has one
+            status["reason"] = "; ".join(filter(None, [status["reason"], str(err)]))
         status["reason"] = status["reason"] or f"{type(err).__name__}: {err}"
         log.exception("transient failed")
         raise
