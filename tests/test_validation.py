@@ -66,6 +66,7 @@ BAD = [
     ("rub.wear_bins=0", "rub.wear_bins", ">= 1"),
     ("stage=[transient,transient]", "stage", "at most once"),
     ("rotor.blades.count=2", "rotor.blades.count", ">= 3 blades"),
+    ("rotor.blades.count=1", "rotor.blades.count", ">= 3 blades"),
     ("modal.unbalance_points=100000000", "modal.unbalance_points", "<= 100000"),
     ("rotor.speed_rpm=1e308", "rotor.speed_rpm", "<= 1e+06"),
     ("transient.loss_time=-1", "transient.loss_time", ">= 0"),
@@ -137,7 +138,11 @@ CLI_BAD = ["rotor.shaft.length=-1.0", "rotor.shaft.density=nan", "rotor.shaft.le
            "model.shaft_basis=chebyshev", "rotor.blades.tip_radius=1.6", "bearing.b2.position=4.0",
            "rub.friction_dynamic=0.2", "integrator.step=0",
            "speed.table_speed=[3000,2000,1000]", "stage=[modal,stiffness]", "+integrator.stepp=1e-5",
-           "rotor.blades.count=2", "modal.unbalance_station=b7"]
+           "rotor.blades.count=2", "modal.unbalance_station=b7",
+           # the values that passed validation and then failed or misled (issue: hostile input), each as typed
+           "rotor.blades.count=1", "rotor.speed_rpm=1e308", "modal.unbalance_points=100000000", "~bearing",
+           "rub.name=${oc.env:TIPRUB_SURELY_UNSET}", "bearing.b2.cxx=-1e4", "transient.loss_time=2",
+           "rotor.shaft.youngs_modulus=1e-300", "stage=[transient,transient]"]
 
 
 @pytest.mark.parametrize("override,key", [(b[0], b[1]) for b in BAD if b[0] in CLI_BAD] + MALFORMED,
