@@ -12,7 +12,7 @@ import hydra
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
-from . import blas  # noqa: F401  (first of ours: before numpy loads)
+from . import blas  # first of ours: before numpy loads
 from .callbacks import aggregate_aborted_sweeps
 from .context import Job
 from .io.atomic import write_text
@@ -72,12 +72,14 @@ def run_job(cfg: DictConfig, out_dir, shared_dir=None) -> Job:
     state = {"status": "running", "config_hash": job.meta["config_hash"], "source_hash": source_hash(),
              "stages": stages_of(cfg), "files": {}}
     write_text(out_dir / "job.json", json.dumps(state, indent=2))
+    log.info("%s", blas.describe())
     try:
-        for name in stages_of(cfg):
-            t0 = time.perf_counter()
-            log.info("stage %s: start", name)
-            stage_runner(name)(job)
-            log.info("stage %s: done in %.2f s", name, time.perf_counter() - t0)
+        with blas.limited():
+            for name in stages_of(cfg):
+                t0 = time.perf_counter()
+                log.info("stage %s: start", name)
+                stage_runner(name)(job)
+                log.info("stage %s: done in %.2f s", name, time.perf_counter() - t0)
     except BaseException as err:
         state.update(status="failed", reason=f"{type(err).__name__}: {err}",
                      files=written_digests(job))  # e.g. a stopped transient's partial tables
@@ -148,5 +150,7 @@ if __name__ == "__main__":
     refuse_old_keys(sys.argv[1:])
     try:
         main()
-    finally:
-        aggregate_aborted_sweeps()
+    except SystemExit as stop:
+        if stop.code not in (0, 2, None):  # 2: a config refused before any work, nothing to aggregate
+            aggregate_aborted_sweeps()
+        raise
