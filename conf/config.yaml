@@ -5,6 +5,7 @@ defaults:
   - rub: air_gap              # the case and its lining, contact and friction laws (conf/rub/)
   - speed: torque_balance     # the spin-speed law of the transient (conf/speed/)
   - integrator: rk4           # the transient's integrator and step (conf/integrator/)
+  - override hydra/help: tiprub  # python -m pipeline --help (conf/hydra/help/tiprub.yaml)
   - _self_
 
 stage: [modal, transient]  # stage(s) to run: modal, stability, transient (a name or a list of names)

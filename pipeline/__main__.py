@@ -15,6 +15,7 @@ from omegaconf import DictConfig, OmegaConf
 from . import blas  # first of ours: before numpy loads
 from .callbacks import aggregate_aborted_sweeps
 from .context import Job
+from .findings import run_table
 from .io.atomic import write_text
 from .provenance import config_hash, source_hash
 from .resume import digests, unfinished
@@ -100,9 +101,12 @@ def written_digests(job: Job) -> dict[str, str]:
 def aggregate_sweep(sweep_dir: Path) -> int:
     """``stage=stiffness``: aggregate a sweep; 1 (the exit status) when a job of it failed, did not
     finish or is corrupt, as at the end of the sweep itself (pipeline.callbacks)."""
-    from .aggregate import aggregate, verdict
+    from .aggregate import aggregate, output_files, verdict
+    from .findings import sweep_table
 
-    return verdict(aggregate(sweep_dir)["sweep_summary"], sweep_dir)
+    summary = aggregate(sweep_dir)["sweep_summary"]
+    log.info("%s", sweep_table(summary, sweep_dir, output_files(sweep_dir)))
+    return verdict(summary, sweep_dir)
 
 
 #: the Hydra job keys one of which a sweep's job folder must interpolate to be its own
@@ -142,8 +146,7 @@ def main(cfg: DictConfig) -> None:
         if hc.mode.name == "MULTIRUN":
             return
         raise
-    where = {p.parent for p in job.written}
-    log.info("wrote %d files to %s", len(job.written), where.pop() if len(where) == 1 else out_dir)
+    log.info("%s", run_table(Path(out_dir), stages_of(cfg), job.written))
 
 
 if __name__ == "__main__":

@@ -29,7 +29,8 @@ class AggregateSweep(Callback):
         _unfinished.append(Path(config.hydra.sweep.dir))
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
-        from .aggregate import aggregate, verdict
+        from .aggregate import aggregate, output_files, verdict
+        from .findings import sweep_table
 
         _unfinished.clear()
         sweep = Path(config.hydra.sweep.dir)
@@ -41,6 +42,7 @@ class AggregateSweep(Callback):
             log.exception("aggregation of %s failed (rerun: python -m pipeline stage=stiffness sweep_dir=%s)",
                           sweep, sweep)
             sys.exit(1)
+        log.info("%s", sweep_table(summary, sweep, output_files(sweep)))
         if verdict(summary, sweep):
             sys.exit(1)
 

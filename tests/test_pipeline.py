@@ -103,6 +103,11 @@ def test_cli_runs_the_default_job(tmp_path):
     assert out.returncode == 0, out.stderr[-2000:]
     assert (run_dir / "modal.rrd").exists() and (run_dir / "table2.parquet").exists()
     assert not list(run_dir.glob(".tmp-*")), "no temporary files left behind"
+    said = out.stdout + out.stderr  # the run ends with what it found, from its own tables
+    summary = pd.read_parquet(run_dir / "summary.parquet").iloc[0]
+    assert f"peak disk-centre movement    {100 * summary.peak_disk_radial:.3g} cm" in said
+    assert f"{summary.peak_contact_load / 1e6:.3g} MN" in said and "critical speeds" in said
+    assert f"files in {run_dir}" in said and "transient.rrd" in said
 
 
 def test_bearing_fit_reaches_the_papers_modes(tmp_path):
@@ -162,6 +167,11 @@ def test_sweep_over_clearance_runs_every_job(tmp_path):
     assert "shared_from" not in read_metadata(sweep / jobs[0] / "campbell.parquet")
     assert jobs[0] in read_metadata(sweep / jobs[1] / "campbell.parquet")["shared_from"]
     assert (sweep / jobs[1] / "modal.rrd").exists()
+    said = out.stdout + out.stderr  # the sweep ends with a line per job and the tables it wrote
+    table = said[said.index("sweep results:"):]
+    assert "clearance" in table.splitlines()[1] and "peak movement [cm]" in table.splitlines()[1]
+    assert [line.split()[:3] for line in table.splitlines()[2:4]] == [["0", "2", "ok"], ["1", "12", "ok"]]
+    assert "fig13.parquet" in table and "sweep_summary.parquet" in table
 
 
 def test_stability_stage_writes_maps_and_boundaries(tmp_path):
@@ -229,3 +239,36 @@ def test_rounding_noise_is_not_reported_as_an_unstable_branch():
                          "speed_rpm": [0.0, 1000.0, 2000.0] * 2,
                          "log_decrement": [-2e-14, 1e-13, -3e-12, 0.1, -0.05, -0.06]})
     assert unstable_branches(camp) == ["backward 1 from 1000 rpm (least delta -0.06)"]
+
+
+def test_help_lists_the_stages_groups_experiments_and_launchers():
+    """--help is a page to start from (it was Hydra's 250-line config dump): the stages, every config group
+    with its options, +experiment=, every shipped launcher, and where the whole config is."""
+    import subprocess
+    import sys
+
+    from tests.conftest import ROOT
+
+    out = subprocess.run([sys.executable, "-m", "pipeline", "--help"], cwd=ROOT, capture_output=True, text=True,
+                         timeout=60)
+    assert out.returncode == 0, out.stderr
+    text = out.stdout
+    for word in ("modal", "stability", "transient", "stiffness", "+experiment=", "--cfg job", "clearance [cm]",
+                 "joblib", "submitit_local", "basic"):
+        assert word in text, word
+    for group in ("rotor", "bearing", "rub", "speed", "integrator", "experiment", "hydra/launcher"):
+        folder = ROOT / "conf" / group
+        for option in sorted(folder.glob("*.yaml")):
+            assert option.stem in text, f"{group}={option.stem}"
+    assert len(text.splitlines()) < 60
+
+
+def test_the_ending_table_leaves_out_a_table_it_cannot_read(tmp_path):
+    """The findings are read back from the files (as hostile): a truncated summary.parquet leaves its
+    lines out, the folder and its files are still said."""
+    from pipeline.findings import run_table
+
+    (tmp_path / "summary.parquet").write_bytes(b"PAR1 truncated")
+    (tmp_path / "critical_speeds.parquet").write_text("not parquet")
+    text = run_table(tmp_path, ["modal", "transient"], [tmp_path / "summary.parquet"])
+    assert text.splitlines() == ["results:", f"1 files in {tmp_path}: summary.parquet"]
