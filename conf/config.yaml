@@ -95,6 +95,8 @@ transient:
   duration: 1.2               # simulated time after the blade loss [s]
   decimate: 10                # keep every k-th step in the outputs
   replay_frames: 600          # frames of the 3D replay in transient.rrd
+  replay_magnification: 5.0   # the shaft's and disk's displacement x this in the replay's main view (true scale
+                              # beside it; the blades' own deflections at true scale in both), 1..1000
   loss_time: 0.0              # blade-loss instant [s]
   loss_angle: 180.0           # fixed-frame angle of the lost blade's unbalance at the loss [deg] (Fig. 12: 9 o'clock)
   remove_blade: false         # true: remove the lost blade's mass and stiffness instead of adding m_r

@@ -237,7 +237,7 @@ def figures(summary: pd.DataFrame) -> dict[str, pd.DataFrame]:
         columns.append("effective_stiffness_transit")
     out["fig14"] = stiff[columns].reset_index(drop=True)
     out["fig15"] = ok.sort_values(["filler_stiffness", "clearance_ratio"])[
-        ["job", "job_status", "filler_stiffness", "clearance_ratio", "load_ratio", "peak_contact_load"]] \
+        ["job", "job_status", "filler_stiffness", "clearance_ratio", "clearance", "load_ratio", "peak_contact_load"]] \
         .reset_index(drop=True)
     eff = air.copy()
     eff["stiffness_elastic"] = eff.peak_contact_load / (eff.peak_disk_radial - eff.clearance).where(
@@ -295,7 +295,9 @@ def _plot(figs: dict[str, pd.DataFrame], path: Path) -> None:
     plt.close(fig)
 
 
-def _record(figs: dict[str, pd.DataFrame], path: Path) -> None:
+def _record(figs: dict[str, pd.DataFrame], path: Path, provenance: dict[str, Any]) -> None:
+    """stiffness.rrd: the figures' series against the clearance [um] (a sequence timeline: Rerun's
+    timelines are integers or times), with the sweep's provenance."""
     import rerun as rr
     import rerun.blueprint as rrb
 
@@ -303,7 +305,7 @@ def _record(figs: dict[str, pd.DataFrame], path: Path) -> None:
 
     bp = rrb.Blueprint(rrb.Horizontal(*[rrb.TimeSeriesView(origin=f"/{k}", name=k) for k in ("fig13", "fig14",
                                                                                              "fig15")]))
-    with recording(path, "tiprub", "stiffness", bp) as rec:
+    with recording(path, "tiprub", "stiffness", bp, provenance) as rec:
         for name, cols in (("fig13", ("load_ratio", "movement_ratio")), ("fig14", ("effective_stiffness",)),
                            ("fig15", ("load_ratio",))):
             df = figs[name]
@@ -311,9 +313,9 @@ def _record(figs: dict[str, pd.DataFrame], path: Path) -> None:
                 continue
             groups = df.groupby("filler_stiffness") if name == "fig15" else [("all", df)]
             for key, g in groups:
-                seq = np.round(g.clearance_ratio.to_numpy() * 1e4).astype(np.int64)
+                seq = np.round(g.clearance.to_numpy() * 1e6).astype(np.int64)
                 for col in cols:
-                    index = rr.TimeColumn("clearance_ratio_x1e4", sequence=seq)
+                    index = rr.TimeColumn("clearance_um", sequence=seq)
                     rec.send_columns(f"{name}/{col}/{key}", indexes=[index],
                                      columns=rr.Scalars.columns(scalars=g[col].to_numpy(dtype=float)))
 
@@ -394,7 +396,7 @@ def aggregate(sweep_dir: str | Path) -> dict[str, pd.DataFrame]:
         _plot(figs, sweep_dir / "stiffness.png")
     except ImportError:
         log.warning("matplotlib is not installed: no stiffness.png")
-    _record(figs, sweep_dir / "stiffness.rrd")
+    _record(figs, sweep_dir / "stiffness.rrd", meta)
     log.info("aggregated %d jobs of %s (%d failed, missing or corrupt; %d stale)", len(summary), sweep_dir,
              len(meta["failed_jobs"]), len(meta["stale_jobs"]))
     return {"sweep_summary": summary, **figs}

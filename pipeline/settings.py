@@ -120,9 +120,12 @@ class StabilitySettings:
 
 @dataclass(frozen=True)
 class TransientDisplay:
-    """What the transient stage shows besides its tables: frames of the 3D replay in transient.rrd."""
+    """What the transient stage shows besides its tables: frames of the 3D replay in transient.rrd and the
+    magnification of the shaft's displacement in its main view."""
 
     replay_frames: int = param(rule=Number("-", ge=2, le=100000, integer=True))
+    #: the shaft's and disk's displacement times this in the replay's main view (true scale beside it)
+    replay_magnification: float = param(rule=Number("-", ge=1, le=1000))
 
     def __post_init__(self) -> None:
         check(self)

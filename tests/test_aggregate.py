@@ -70,6 +70,14 @@ def test_aggregation_of_a_hand_built_sweep(sweep):
     assert eff.stiffness_with_air_gap["1_clearance=5"] == pytest.approx(30e6 / 0.06)
     assert (sweep / "stiffness.png").stat().st_size > 1000 and (sweep / "stiffness.rrd").exists()
     assert stiffness_peak(out["fig14"]) == pytest.approx(0.05 / R, rel=0.5)
+    from rerun.chunk import RrdReader  # the sweep's recording: its provenance, the clearance as its timeline
+
+    chunks = RrdReader(str(sweep / "stiffness.rrd")).stream().to_chunks()
+    provenance = [c.to_record_batch().to_pandas() for c in chunks if str(c.entity_path) == "/__properties/provenance"]
+    assert provenance and "job_config_hashes" in provenance[0].columns[1:].str.cat()
+    series = pd.concat([c.to_record_batch().to_pandas() for c in chunks
+                        if str(c.entity_path) == "/fig13/load_ratio/all"])
+    assert sorted(series.clearance_um) == [20000, 50000, 120000]
 
 
 def test_aggregation_is_idempotent(sweep):

@@ -272,3 +272,40 @@ def test_the_ending_table_leaves_out_a_table_it_cannot_read(tmp_path):
     (tmp_path / "critical_speeds.parquet").write_text("not parquet")
     text = run_table(tmp_path, ["modal", "transient"], [tmp_path / "summary.parquet"])
     assert text.splitlines() == ["results:", f"1 files in {tmp_path}: summary.parquet"]
+
+
+def test_transient_recording_has_events_named_series_provenance_and_a_magnified_replay(tmp_path):
+    """transient.rrd read back with Rerun's own reader: the events on the timeline as a log (the blade
+    loss, each blade's first contact, buckling) at the events table's times, a tip-load series per blade
+    by its number, the provenance, the blueprint, and the replay twice: the shaft's displacement
+    magnified by transient.replay_magnification, and at true scale."""
+    from rerun.chunk import RrdReader
+
+    run_job(compose_config(TRANSIENT_FAST + ["clearance=2", "transient.replay_frames=6",
+                                             "transient.replay_magnification=4"]), tmp_path)
+    reader = RrdReader(str(tmp_path / "transient.rrd"))
+    assert len(reader.blueprints()) >= 1
+    chunks = reader.stream().to_chunks()
+    by_path: dict[str, list] = {}
+    for chunk in chunks:
+        by_path.setdefault(str(chunk.entity_path), []).append(chunk.to_record_batch().to_pandas())
+    assert {f"/series/blades/{j:02d}/tip_load" for j in range(1, 29)} <= set(by_path)
+    assert "/__properties/provenance" in by_path
+    log = pd.concat(by_path["/events"])
+    text = [t[0] for t in log["TextLog:text"]]
+    events = pd.read_parquet(tmp_path / "events.parquet")
+    assert len(text) == len(events) and "disk: blade lost (10 kg m)" in text
+    first = events[events.kind == "contact_start"].iloc[0]
+    assert f"{first['name']}: contact starts ({first.value:.4g} N)" in text
+    logged = log.time.dt.total_seconds().to_numpy()
+    np.testing.assert_allclose(np.sort(logged), np.sort(events.time.to_numpy()), atol=1e-9)
+    assert any("Euler load" in t for t in text), "2 cm: the tips buckle"
+
+    def rim_centres(origin):
+        rims = pd.concat(by_path[f"{origin}/disk"]).sort_values("time")
+        column = next(c for c in rims.columns if c.endswith("strips"))
+        return np.array([np.asarray(list(s[0]))[:-1, :2].mean(axis=0) for s in rims[column]])
+
+    true, magnified = rim_centres("/replay_true_scale"), rim_centres("/replay")
+    assert np.abs(true).max() > 1e-3, "the disk moves"
+    np.testing.assert_allclose(magnified, 4.0 * true, rtol=1e-4, atol=1e-6)  # Rerun stores float32

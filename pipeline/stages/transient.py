@@ -173,8 +173,16 @@ EVENT_UNITS = {"time": "s", "kind": "-", "index": "-", "name": "-", "value": "-"
 
 
 def events_table(res: transient.TransientResult, s: transient.RunSummary) -> pd.DataFrame:
-    """The run's events (contacts by blade, bearing failures, divergence) and its two peaks."""
+    """The run's events (the blade loss, contacts by blade, bearing failures, divergence) and its two peaks."""
+    unb = res.model.kernel.unbalance
+    lost = int(unb.removed_blade)
     rows = []
+    if lost >= 0:  # the blade's own coordinates leave the model
+        rows.append({"time": float(unb.loss_time), "kind": "blade_loss", "index": lost, "name": f"blade {lost + 1}",
+                     "value": np.nan, "unit": "-"})
+    elif unb.loss_moment > 0:  # the lost blade as the unbalance it leaves
+        rows.append({"time": float(unb.loss_time), "kind": "blade_loss", "index": -1, "name": "disk",
+                     "value": float(unb.loss_moment), "unit": "kg m"})
     for e in res.events:
         kind = e["kind"]
         name = (f"blade {e['index'] + 1}" if kind.startswith("contact") or kind == "euler_load" else
@@ -195,7 +203,8 @@ def write_outputs(job: Job, sim: Simulation) -> transient.RunSummary:
     ts, units = timeseries_table(res)
     job.table("timeseries", ts, units, "Blade-loss transient: disk centre, speed, per-blade tip load and lateral "
               "tip deflection, bearing loads, contact count and torques, every transient.decimate steps.")
-    job.table("events", events_table(res, summary), EVENT_UNITS,
+    events = events_table(res, summary)
+    job.table("events", events, EVENT_UNITS,
               "Events of the transient: contact start/end per blade, bearing failures, divergence, peaks. index: "
               "0-based blade (or bearing) index, -1 for the disk; name: the blade numbered from 1 (blade 1 = index "
               "0), the bearing's name, or disk.")
@@ -204,7 +213,7 @@ def write_outputs(job: Job, sim: Simulation) -> transient.RunSummary:
               {**SUMMARY_UNITS, **{k: "N" for k in row if k.startswith("peak_bearing_load")},
                **{k: "m" for k in row if k.startswith("peak_bearing_displacement")}},
               "Summary of the transient (one row): peaks, first contact and the inputs of Figs. 13-15.")
-    record(job, res, ts, sim.rotor, sim.disc, sim.case.clearance, transient_display_from(job.cfg).replay_frames)
+    record(job, sim, ts, events, transient_display_from(job.cfg))
     return summary
 
 
