@@ -11,6 +11,7 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -20,8 +21,9 @@ import yaml
 
 from .grid import Grid, last_grid
 from .io.atomic import atomic_path
-from .io.tables import write_table
+from .io.tables import read_units, write_table
 from .provenance import LIBRARIES, _version, git_commit
+from .schema import unit_of
 
 log = logging.getLogger(__name__)
 
@@ -72,16 +74,17 @@ def _override_list(job: Path) -> list[str]:
 
 
 def _by_key(items: list[str]) -> dict[str, Any]:
-    """Overrides ``key=value`` by key (the value parsed as YAML where it parses)."""
+    """Overrides ``key=value`` by key (a number or a flag parsed, anything else as typed)."""
     out = {}
     for item in items:
         if "=" in item and not item.startswith("hydra"):
             key, value = item.split("=", 1)
             key = key.lstrip("+~")
             try:
-                out[key] = yaml.safe_load(value)
+                parsed = yaml.safe_load(value)
             except yaml.YAMLError:
-                out[key] = value
+                parsed = value
+            out[key] = parsed if isinstance(parsed, (int, float, bool, str)) else value  # a list: as typed
     return out
 
 
@@ -109,9 +112,9 @@ def _status(job: Path) -> dict[str, Any]:
 BAD_STATUSES = ("failed", "missing", "corrupt")
 
 
-def _row(job: Path, grid: Grid | None, seen: list) -> dict[str, Any]:
+def _row(job: Path, grid: Grid | None, seen: list, units: dict[str, str]) -> dict[str, Any]:
     """A job's row of sweep_summary: name, overrides (prefixed 'override.'), status, reason, summary
-    (its overrides appended to ``seen``)."""
+    (its overrides appended to ``seen``, its summary's units added to ``units``)."""
     row: dict[str, Any] = {"job": job.name}
     st = _status(job)
     try:
@@ -129,6 +132,8 @@ def _row(job: Path, grid: Grid | None, seen: list) -> dict[str, Any]:
     if summary.exists() and row["job_status"] not in ("corrupt", "stale"):
         try:
             row.update(summary_of(summary))
+            for column, unit in read_units(summary).items():
+                units.setdefault(column, unit)
         except Exception as err:  # a half-written or foreign file is reported, not trusted
             row["job_status"], row["job_reason"] = "corrupt", f"unreadable summary.parquet: {err}"
     elif row["job_status"] in ("ok", "diverged"):
@@ -138,21 +143,41 @@ def _row(job: Path, grid: Grid | None, seen: list) -> dict[str, Any]:
     return row
 
 
-def collect(sweep_dir: Path) -> pd.DataFrame:
+def typed_overrides(df: pd.DataFrame) -> pd.DataFrame:
+    """The override.* columns as their values' type: numbers as floats, flags as booleans (a job that
+    does not set the key: NaN / None), anything else as text (a list, a group option)."""
+    for col in (c for c in df.columns if c.startswith("override.")):
+        values = df[col].dropna()
+        if len(values) and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values):
+            df[col] = pd.to_numeric(df[col]).astype(float)
+        elif len(values) and all(isinstance(v, bool) for v in values):
+            df[col] = df[col].astype("boolean")
+        else:
+            df[col] = df[col].map(lambda v: None if v is None or v != v else str(v))
+    return df
+
+
+@dataclass(frozen=True)
+class Collected:
+    """A sweep's jobs (one row each) and the units of their columns."""
+
+    summary: pd.DataFrame
+    units: dict[str, str]
+
+
+def collect(sweep_dir: Path) -> Collected:
     """One row per job folder (``_row``); a job not of the grid of the sweep's last invocation is listed
-    as 'stale' and left out of the figures, a job of it that has no folder as 'missing'."""
-    grid, seen = last_grid(sweep_dir), []
-    rows = [_row(job, grid, seen) for job in job_dirs(sweep_dir)]
+    as 'stale' and left out of the figures, a job of it that has no folder as 'missing'. The units: the
+    jobs' summary tables', the overrides' from their keys' rules (``schema.unit_of``)."""
+    grid, seen, units = last_grid(sweep_dir), [], {}
+    rows = [_row(job, grid, seen, units) for job in job_dirs(sweep_dir)]
     for num, items in grid.unstarted(seen) if grid is not None else []:
         rows.append({"job": f"{num}_(never started)", **{f"override.{k}": v for k, v in _by_key(list(items)).items()},
                      "job_status": "missing", "job_reason": "no job folder: the sweep stopped before this job "
                                                             "started (resume=true runs it)"})
-    df = pd.DataFrame(rows)
-    if not df.empty:
-        for col in df.columns:
-            if col.startswith("override."):
-                df[col] = df[col].astype(str)
-    return df
+    df = typed_overrides(pd.DataFrame(rows))
+    units.update({c: unit_of(c[len("override."):]) for c in df.columns if c.startswith("override.")})
+    return Collected(df, units)
 
 
 def bad_jobs(summary: pd.DataFrame) -> pd.DataFrame:
@@ -361,11 +386,12 @@ def aggregate(sweep_dir: str | Path) -> dict[str, pd.DataFrame]:
     sweep_dir = Path(sweep_dir)
     for old in output_files(sweep_dir):
         old.unlink(missing_ok=True)
-    summary = collect(sweep_dir)
+    collected = collect(sweep_dir)
+    summary = collected.summary
     meta = {**sweep_provenance(sweep_dir), "jobs": len(summary),
             "failed_jobs": bad_jobs(summary).job.tolist() if not summary.empty else [],
             "stale_jobs": summary[summary.job_status == "stale"].job.tolist() if not summary.empty else []}
-    units = {**SUMMARY_UNITS, **{c: "N" for c in summary.columns if str(c).startswith("peak_bearing_load")}}
+    units = {**SUMMARY_UNITS, **collected.units, "job": "-", "job_status": "-", "job_reason": "-"}
     write_table(summary, sweep_dir / "sweep_summary.parquet", units=_units_of(summary, units),
                 description="Every job of the sweep: overrides (override.*), status, and its summary row; failed "
                             "and incomplete jobs are listed with their status.", provenance=meta)

@@ -22,7 +22,7 @@ from omegaconf.errors import OmegaConfBaseException
 
 from solvers import transient
 from solvers.rk import Integrator
-from solvers.rules import Choice, Flag, InputError, ListOf, Number, from_mapping
+from solvers.rules import Choice, Flag, InputError, ListOf, Number, config_fields, from_mapping
 from solvers.transient.run import MAX_STEPS
 
 from .build import BEARING_RULES, ROTOR_RULES, Discretisation, bearing_entries, section, transient_setup_from
@@ -98,6 +98,26 @@ JOB_RULES: dict[str, Any] = {
     "fit_bearings": Flag(),
     "resume": Flag(),
 }
+
+
+def unit_of(key: str) -> str:
+    """The unit of a config key as its rule states it (``clearance``: cm, ``rotor.speed_rpm``: rpm,
+    ``bearing.b2.kxx``: N/m, ``rub.case_stiffness``: N/m, ...); '-' for a choice, a flag, a group option
+    or a key without a number's rule."""
+    key = key.lstrip("+~")
+    rule = JOB_RULES.get(key) or ROTOR_RULES.get(key)
+    parts = key.split(".")
+    if rule is None and len(parts) == 3 and parts[0] == "bearing":
+        rule = BEARING_RULES.get(parts[2])
+    if rule is None:
+        prefix = max((p for p in SECTIONS if key.startswith(p + ".")), key=len, default=None)
+        name = key[len(prefix) + 1:] if prefix else None
+        for cls in SECTIONS.get(prefix, ()):
+            rule = next((f.metadata["rule"] for f in config_fields(cls) if f.name == name), None) or rule
+    rule = getattr(rule, "item", rule)  # a list of numbers: its items' unit
+    for option in getattr(rule, "rules", ()):  # 'auto' or a number: the number's unit
+        rule = option if hasattr(option, "unit") else rule
+    return getattr(rule, "unit", None) or "-"
 
 
 def _get(cfg: DictConfig, key: str) -> Any:

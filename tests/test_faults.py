@@ -199,7 +199,7 @@ def test_a_resumed_sweep_with_an_extra_override_lists_the_old_jobs_as_stale(tmp_
     assert len(s) == 4
     stale = s[s.job_status == "stale"]
     assert len(stale) == 2 and all("friction_dynamic" not in job for job in stale.index)
-    assert list(s[s.job_status != "stale"]["override.rub.friction_dynamic"]) == ["0.1", "0.1"]
+    assert list(s[s.job_status != "stale"]["override.rub.friction_dynamic"]) == [0.1, 0.1]
     fig13 = pd.read_parquet(sweep / "fig13.parquet")
     assert sorted(fig13.job) == sorted(s[s.job_status != "stale"].index)
     assert "not of the sweep's last grid" in out.stdout + out.stderr

@@ -172,6 +172,15 @@ def test_sweep_over_clearance_runs_every_job(tmp_path):
     assert "clearance" in table.splitlines()[1] and "peak movement [cm]" in table.splitlines()[1]
     assert [line.split()[:3] for line in table.splitlines()[2:4]] == [["0", "2", "ok"], ["1", "12", "ok"]]
     assert "fig13.parquet" in table and "sweep_summary.parquet" in table
+    units, job_units = read_units(sweep / "sweep_summary.parquet"), read_units(sweep / jobs[0] / "summary.parquet")
+    assert all(units.values()), [c for c, u in units.items() if not u]  # every column has a unit
+    assert {c: units[c] for c in job_units} == job_units, "a job's column has the job's unit"
+    assert units["peak_bearing_displacement_b3"] == "m" and units["peak_contact_load"] == "N"
+    summary = pd.read_parquet(sweep / "sweep_summary.parquet")
+    assert summary["override.clearance"].dtype == float and units["override.clearance"] == "cm"
+    assert list(summary["override.clearance"]) == [2.0, 12.0]
+    assert summary["override.transient.duration"].dtype == float and units["override.transient.duration"] == "s"
+    assert summary["override.stage"].tolist() == ["[modal,transient]"] * 2 and units["override.stage"] == "-"
 
 
 def test_stability_stage_writes_maps_and_boundaries(tmp_path):
