@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 
@@ -118,7 +119,8 @@ def test_a_signal_from_outside_during_the_kernel_keeps_the_samples(tmp_path, whi
     errors = tmp_path / "stderr.txt"
     with errors.open("w") as sink:
         proc = subprocess.Popen([sys.executable, "-m", "pipeline", *args], cwd=ROOT, stdout=subprocess.DEVNULL,
-                                stderr=sink, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+                                stderr=sink, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+                                env={**os.environ, "TIPRUB_PROGRESS": "bar"})  # the bar though not a terminal
         deadline = time.time() + 600
         while time.time() < deadline and proc.poll() is None and errors.read_text().count("s simulated") < 4:
             time.sleep(0.1)  # the progress bar has moved: the kernel is running

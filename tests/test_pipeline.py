@@ -318,3 +318,24 @@ def test_transient_recording_has_events_named_series_provenance_and_a_magnified_
     true, magnified = rim_centres("/replay_true_scale"), rim_centres("/replay")
     assert np.abs(true).max() > 1e-3, "the disk moves"
     np.testing.assert_allclose(magnified, 4.0 * true, rtol=1e-4, atol=1e-6)  # Rerun stores float32
+
+
+def test_progress_is_a_bar_on_a_terminal_and_log_lines_elsewhere(monkeypatch, caplog):
+    """Without a terminal (CI, a sweep's log, a pipe) a long stage logs its progress at each quarter, with
+    the part running; TIPRUB_PROGRESS=bar draws the bar anyway (on stderr), =log asks for the lines."""
+    import logging
+
+    from pipeline.progress import Progress, on_terminal
+
+    monkeypatch.setenv("TIPRUB_PROGRESS", "log")
+    assert not on_terminal()
+    with caplog.at_level(logging.INFO, logger="tiprub"):
+        bar = Progress("modal", 8, "parts", fmt="{:.0f}")
+        for part in range(8):
+            bar.advance(f"part {part}")
+        bar.close()
+    lines = [r.getMessage() for r in caplog.records if r.getMessage().startswith("modal:")]
+    assert [line.split(" (")[0] for line in lines] == ["modal: 2/8 parts", "modal: 4/8 parts", "modal: 6/8 parts"]
+    assert lines[0].endswith("part 2")
+    monkeypatch.setenv("TIPRUB_PROGRESS", "bar")
+    assert on_terminal()

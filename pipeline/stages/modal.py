@@ -17,6 +17,7 @@ from solvers.system import LinearModel
 
 from ..build import RPM, Discretisation, discretisation_from, grid_rpm, linear_model, modal_settings_from, rotor_from
 from ..context import Job
+from ..progress import Progress
 from ..settings import ModalSettings
 from ..shared import SharedStage
 from ..views.modal import record
@@ -189,15 +190,24 @@ def run(job: Job) -> None:
         record(job, settings, linear_model(rotor, disc), rotor, disc, tables["campbell"], tables["unbalance_response"])
         return
     first = len(job.written)
+    bar = Progress("modal", 9 + cfg.fit_bearings, "parts", fmt="{:.0f}")
     if cfg.fit_bearings:
+        bar.advance("bearing fit")
         rotor, _ = fit(job, settings, rotor, disc)
     for paper_table in (table2, table3, fig7, table4):
+        bar.advance(paper_table.__name__)
         paper_table(job, settings, rotor, disc)
+    bar.advance("convergence")
     convergence(job, settings, rotor)
     model = linear_model(rotor, disc)
+    bar.advance("system modes")
     system_modes(job, settings, model, disc, rotor.speed)
+    bar.advance("Campbell diagram")
     camp = campbell(job, settings, model, disc)
+    bar.advance("unbalance response")
     unb = unbalance(job, settings, model, rotor)
+    bar.advance("recording")
     record(job, settings, model, rotor, disc, camp, unb)
+    bar.close()
     if not cfg.fit_bearings:
         shared.publish([p for p in job.written[first:] if p.suffix == ".parquet"])

@@ -28,6 +28,7 @@ from ..build import (
     stability_settings_from,
 )
 from ..context import Job
+from ..progress import Progress
 from ..settings import ParametricSettings, StabilitySettings
 from ..views.stability import record
 
@@ -181,7 +182,12 @@ def run(job: Job) -> None:
     rotor = rotor_from(job.cfg)
     disc = replace(discretisation_from(job.cfg), blade_angles=s.blade_angles)
     complete = rub_case_from(job.cfg).tip_position == "complete"
+    bar = Progress("stability", 3, "parts", fmt="{:.0f}")
+    bar.advance("map and boundaries")
     data = stability_map(job, s, map_models(rotor, disc, s, complete), modal_settings_from(job.cfg).min_shaft_share)
+    bar.advance("parametric regions (Floquet)")
     par = parametric(job, rotor, disc, s.parametric)
+    bar.advance("recording")
     record(job, data, par)
+    bar.close()
     log.info("stability: %d boundaries, %d unstable parametric points", data["boundaries"], int(par.unstable.sum()))

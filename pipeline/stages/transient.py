@@ -14,7 +14,6 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 from omegaconf import DictConfig
-from tqdm import tqdm
 
 from solvers import transient
 from solvers.params import Rotor
@@ -25,6 +24,7 @@ from ..build import RPM, Discretisation, transient_display_from, transient_setup
 from ..context import Job
 from ..io.atomic import write_text
 from ..io.failures import WriteFailed
+from ..progress import Progress
 from ..views.transient import record
 
 log = logging.getLogger(__name__)
@@ -59,14 +59,12 @@ def simulate(cfg: DictConfig, progress: bool = True) -> Simulation:
     computed."""
     setup = transient_setup_from(cfg)
     options = setup.options
-    bar = tqdm(total=options.duration, unit="s sim", desc="transient", disable=not progress,
-               bar_format="{l_bar}{bar}| {n:.3f}/{total:.3f} s simulated [{elapsed}<{remaining}]")
+    bar = Progress("transient", options.duration, "s simulated", enabled=progress, fmt="{:.3f}")
     fault = cfg.debug.fault
     fault_here = fault != "none" and (cfg.debug.fault_job is None or cfg.debug.fault_job == _job_number())
 
     def tick(t: float, total: float) -> None:
-        bar.n = min(t, total)
-        bar.refresh()
+        bar.update(t)
         if fault_here and t >= float(cfg.debug.fault_at) * total:
             inject_fault(fault)
         signals.raise_pending()  # a SIGTERM or SIGINT during the last kernel call stops the run here
