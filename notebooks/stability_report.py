@@ -8,7 +8,8 @@
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from pipeline.report import report_dir, save_figures
+from pipeline.io.tables import read_units
+from pipeline.report import report_dir, save_figures, show
 
 plt.close("all")  # a fresh report: only this notebook's figures are saved below
 
@@ -17,7 +18,8 @@ smap = pd.read_parquet(RUN_DIR / "stability_map.parquet")
 bounds = pd.read_parquet(RUN_DIR / "boundaries.parquet")
 para = pd.read_parquet(RUN_DIR / "parametric.parquet")
 name = smap.parameter.iloc[0]
-print("parameter:", name, "| values:", [float(v) for v in sorted(smap.value.unique())])
+unit = read_units(RUN_DIR / "stability_map.parquet")["value"]
+print("parameter:", name, f"[{unit}]", "| values:", [float(v) for v in sorted(smap.value.unique())])
 
 # %% [markdown]
 # The least log decrement of the damped modes at each speed (neutral modes, such as blade modes that no
@@ -25,36 +27,38 @@ print("parameter:", name, "| values:", [float(v) for v in sorted(smap.value.uniq
 
 # %%
 grid = smap.drop_duplicates(["value", "speed_rpm"])
-fig, ax = plt.subplots(figsize=(8, 4.5))
+fig, ax = plt.subplots(figsize=(8, 4.5), num="stability_map")
 for value, g in grid.groupby("value"):
-    ax.plot(g.speed_rpm, g.min_log_decrement_damped, "o-", ms=3, label=f"{name} = {value:g}")
+    ax.plot(g.speed_rpm, g.min_log_decrement_damped, "o-", ms=3, label=f"{name} = {value:g} {unit}")
 ax.axhline(0.0, color="k", lw=0.8)
 ax.set(xlabel="speed [rpm]", ylabel="least log decrement (damped modes)", title="stability map")
 ax.legend(fontsize="small")
 fig.tight_layout()
-grid.pivot(index="speed_rpm", columns="value", values="neutral_modes").iloc[[0, -1]]
+show(grid.pivot(index="speed_rpm", columns="value", values="neutral_modes").iloc[[0, -1]],
+     f"Neutral (undamped) modes at the lowest and highest speed, by {name} [{unit}]")
 
 # %% [markdown]
 # The tracked modes (root locus along speed) for each parameter value.
 
 # %%
 values = sorted(smap.value.unique())
-fig, ax = plt.subplots(1, len(values), figsize=(4.5 * len(values), 4), sharey=True, squeeze=False)
+fig, ax = plt.subplots(1, len(values), figsize=(4.5 * len(values), 4), sharey=True, squeeze=False,
+                       num="tracked_modes_log_decrement")
 for a, value in zip(ax[0], values):
     for mode, g in smap[smap.value == value].groupby("mode"):
         a.plot(g.speed_rpm, g.log_decrement, "-", label=f"mode {mode} ({g.family.iloc[-1]})")
     a.axhline(0.0, color="k", lw=0.8)
-    a.set(title=f"{name} = {value:g}", xlabel="speed [rpm]")
+    a.set(title=f"{name} = {value:g} {unit}", xlabel="speed [rpm]")
 ax[0][0].set_ylabel("log decrement")
 ax[0][-1].legend(fontsize="x-small")
 fig.tight_layout()
-bounds
+show(bounds, f"Stability boundaries (value and parameter_value in {unit})")
 
 # %% [markdown]
 # Parametric (Mathieu-Hill) instability: growth rate by harmonic balance, with the Floquet checks.
 
 # %%
-fig, ax = plt.subplots(figsize=(8, 4))
+fig, ax = plt.subplots(figsize=(8, 4), num="parametric_instability")
 for amp, g in para.groupby("amplitude"):
     line, = ax.plot(g.speed_rpm, g.growth_rate_hb, "-", label=f"{g.kind.iloc[0]} {amp:g} (harmonic balance)")
     checked = g[g.growth_rate_floquet.notna()]
@@ -69,4 +73,4 @@ fig.tight_layout()
 # saved as PNG files into `<run dir>/report/`.
 
 # %%
-save_figures(RUN_DIR, "stability_figure")
+save_figures(RUN_DIR, "stability")

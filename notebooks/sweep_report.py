@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt
 import pandas as pd
 import pyarrow.parquet as pq
 
-from pipeline.report import report_dir, save_figures
+from pipeline.report import report_dir, save_figures, show
 
 plt.close("all")  # a fresh report: only this notebook's figures are saved below
 
@@ -23,7 +23,9 @@ fig13, fig14, fig15 = (pd.read_parquet(SWEEP_DIR / f"{n}.parquet") for n in ("fi
 meta = pq.read_schema(SWEEP_DIR / "fig14.parquet").metadata
 peak = json.loads(meta[b"tiprub.clearance_ratio_of_peak"])
 print("jobs:", len(summary), "| not ok:", summary[summary.job_status != "ok"].job.tolist())
-summary[["job", "job_status", "clearance", "filler_stiffness", "peak_disk_radial", "peak_contact_load"]]
+columns = [c for c in ("job", "job_status", "clearance", "filler_stiffness", "peak_disk_radial", "peak_contact_load",
+                       "peak_transit_contact_load") if c in summary.columns]
+show(summary[columns], "The sweep's jobs (SI units: clearance and movement in m, loads in N, K_rub in N/m)")
 
 # %% [markdown]
 # The paper's values (Section 8.1): effective stiffness peaks at clearance/R = 0.013; at
@@ -39,22 +41,29 @@ for i, k in ((1, 0.0), (2, 2e7)):
     if len(g) >= 2:
         paper.loc[i, "ours"] = float(pd.Series(g.load_ratio.values, index=g.clearance_ratio.values)
                                      .reindex(sorted(set(g.clearance_ratio) | {0.03})).interpolate("index")[0.03])
-paper
+show(paper, "Next to the paper's printed values (Section 8.1)")
+
+# %% [markdown]
+# One quantity per axis; the paper's points, where its text gives them, as black stars.
 
 # %%
-fig, ax = plt.subplots(1, 3, figsize=(15, 4))
-ax[0].plot(fig13.clearance_ratio, fig13.load_ratio, "o-", label="contact load / unbalance force")
-ax[0].plot(fig13.clearance_ratio, fig13.movement_ratio * 100, "s--", label="100 x movement / R")
-ax[0].set(title="Fig. 13", xlabel="clearance / R")
-ax[0].legend()
-ax[1].plot(fig14.clearance_ratio, fig14.effective_stiffness / 1e6, "o-")
-ax[1].axvline(0.013, color="grey", ls=":", label="paper: 0.013")
-ax[1].set(title="Fig. 14", xlabel="clearance / R", ylabel="effective stiffness [MN/m]")
-ax[1].legend()
+fig, ax = plt.subplots(2, 2, figsize=(12, 8), num="figs13_14_15_against_clearance")
+ax[0, 0].plot(fig13.clearance_ratio, fig13.load_ratio, "o-")
+ax[0, 0].set(title="Fig. 13: peak contact load", xlabel="clearance / R", ylabel="peak contact load / unbalance force")
+ax[0, 1].plot(fig13.clearance_ratio, fig13.movement_ratio, "s-")
+ax[0, 1].set(title="Fig. 13: peak disk-centre movement", xlabel="clearance / R", ylabel="peak movement / R")
+ax[1, 0].plot(fig14.clearance_ratio, fig14.effective_stiffness / 1e6, "o-", label="peak load / overshoot")
+if "effective_stiffness_transit" in fig14:
+    ax[1, 0].plot(fig14.clearance_ratio, fig14.effective_stiffness_transit / 1e6, "^--",
+                  label="load over the blade's transit / overshoot")
+ax[1, 0].axvline(0.013, color="k", ls=":", label="paper: peak at 0.013")
+ax[1, 0].set(title="Fig. 14: effective stiffness", xlabel="clearance / R", ylabel="effective stiffness [MN/m]")
+ax[1, 0].legend(fontsize="small")
 for k, g in fig15.groupby("filler_stiffness"):
-    ax[2].plot(g.clearance_ratio, g.load_ratio, "o-", label=f"K_rub = {k / 1e6:g} MN/m")
-ax[2].set(title="Fig. 15", xlabel="clearance / R", ylabel="peak load / unbalance force")
-ax[2].legend()
+    ax[1, 1].plot(g.clearance_ratio, g.load_ratio, "o-", label=f"K_rub = {k / 1e6:g} MN/m")
+ax[1, 1].plot([0.03, 0.03], [11.5, 6.5], "k*", ms=10, label="paper at 0.03: 11.5 (air gap), 6.5 (20 MN/m)")
+ax[1, 1].set(title="Fig. 15: peak tip-rub load", xlabel="clearance / R", ylabel="peak load / unbalance force")
+ax[1, 1].legend(fontsize="small")
 fig.tight_layout()
 
 
@@ -63,4 +72,4 @@ fig.tight_layout()
 # saved as PNG files into `<sweep dir>/report/`.
 
 # %%
-save_figures(SWEEP_DIR, "figure")
+save_figures(SWEEP_DIR, "sweep")

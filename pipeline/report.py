@@ -34,9 +34,25 @@ def report_dir(kind: str) -> Path:
     return path
 
 
+def show(table, title: str) -> None:
+    """A table with its title: displayed in Jupyter, printed in full as text when run as a script (where
+    a cell's last expression shows nothing)."""
+    if "ipykernel" in sys.modules:
+        from IPython.display import Markdown, display
+
+        display(Markdown(f"**{title}**"), table)
+        return
+    import pandas as pd
+
+    text = table.to_string() if isinstance(table, (pd.DataFrame, pd.Series)) else str(table)
+    print(f"\n{title}\n{text}")
+
+
 def save_figures(directory: Path, prefix: str = "figure") -> Path | None:
     """Outside Jupyter (run as a script), save every open matplotlib figure as
-    ``<directory>/report/<prefix>_<n>.png``; returns the folder, or None inside a kernel."""
+    ``<directory>/report/<prefix>_<label>.png``, the label being the name the figure was made with
+    (``plt.subplots(num="campbell_diagram")``, its number if it has none); returns the folder, or None
+    inside a kernel."""
     if "ipykernel" in sys.modules:
         return None
     import matplotlib.pyplot as plt
@@ -44,6 +60,9 @@ def save_figures(directory: Path, prefix: str = "figure") -> Path | None:
     out = Path(directory) / "report"
     out.mkdir(exist_ok=True)
     for number in plt.get_fignums():
-        plt.figure(number).savefig(out / f"{prefix}_{number}.png", dpi=110)
-    print("figures saved in", out)
+        figure = plt.figure(number)
+        name = figure.get_label() or str(number)
+        figure.savefig(out / f"{prefix}_{name}.png", dpi=110)
+    print("figures saved in", out, ":", ", ".join(f"{prefix}_{plt.figure(n).get_label() or n}.png"
+                                                   for n in plt.get_fignums()))
     return out

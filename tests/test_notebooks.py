@@ -31,18 +31,30 @@ def _run(notebook, env, monkeypatch):
     runpy.run_path(str(ROOT / "notebooks" / notebook), run_name="__main__")
 
 
-def test_transient_report_runs(sweep, monkeypatch):
+def test_transient_report_runs(sweep, monkeypatch, capsys):
     job = sorted(p for p in sweep.iterdir() if p.is_dir() and not p.name.startswith("."))[0]
     _run("transient_report.py", {"TIPRUB_RUN_DIR": job}, monkeypatch)
-    assert len(list((job / "report").glob("figure_*.png"))) == 4, "run as a script, it saves its figures"
+    printed = capsys.readouterr().out
+    figures = {p.name for p in (job / "report").glob("*.png")}
+    assert figures == {"transient_disk_movement_contact_load_speed.png", "transient_orbit_and_tip_loads.png",
+                       "transient_bearing3_response_fig8_and_bearing_loads.png",
+                       "transient_full_spectrum_and_order_map.png"}, figures
+    import pandas as pd
+
+    summary = pd.read_parquet(job / "summary.parquet").iloc[0]
+    assert "Summary (SI units)" in printed and "Events by kind" in printed
+    assert f"{summary.peak_disk_radial:.6f}" in printed, "run as a script, it prints its tables"
 
 
-def test_sweep_report_runs(sweep, monkeypatch):
+def test_sweep_report_runs(sweep, monkeypatch, capsys):
     _run("sweep_report.py", {"TIPRUB_SWEEP_DIR": sweep}, monkeypatch)
-    assert list((sweep / "report").glob("figure_*.png"))
+    printed = capsys.readouterr().out
+    assert {p.name for p in (sweep / "report").glob("*.png")} == {"sweep_figs13_14_15_against_clearance.png"}
+    assert "Next to the paper's printed values" in printed and "load ratio at 0.03, air gap" in printed
+    assert "The sweep's jobs" in printed and "0_clearance=3" in printed
 
 
-def test_modal_report_runs(tmp_path, monkeypatch):
+def test_modal_report_runs(tmp_path, monkeypatch, capsys):
     from pipeline.__main__ import run_job
     from tests.conftest import compose_config
 
@@ -50,10 +62,15 @@ def test_modal_report_runs(tmp_path, monkeypatch):
     run_job(compose_config(["stage=modal", "modal.campbell_points=7", "modal.unbalance_points=41",
                             "modal.convergence_mode_counts=[2,4]", "modal.fig7_points=7"]), job)
     _run("modal_report.py", {"TIPRUB_RUN_DIR": job}, monkeypatch)
-    assert len(list((job / "report").glob("modal_figure_*.png"))) == 3
+    printed = capsys.readouterr().out
+    assert {p.name for p in (job / "report").glob("*.png")} == {
+        "modal_fig7_spinning_tip_disk_cantilever.png", "modal_campbell_diagram.png", "modal_fig6_unbalance_response.png"}
+    for title in ("Table 2:", "Table 3:", "Table 4:", "Critical speeds", "System modes"):
+        assert title in printed, title
+    assert "3.51602" in printed and "2.9678" in printed, "Table 2: the exact value and the paper's printed one"
 
 
-def test_stability_report_runs(tmp_path, monkeypatch):
+def test_stability_report_runs(tmp_path, monkeypatch, capsys):
     from pipeline.__main__ import run_job
     from tests.conftest import compose_config
 
@@ -62,7 +79,11 @@ def test_stability_report_runs(tmp_path, monkeypatch):
                             "stability.modes=4", "stability.parametric.speed_points=3",
                             "stability.parametric.floquet_checks=1", "model.blade_modes=2"]), job)
     _run("stability_report.py", {"TIPRUB_RUN_DIR": job}, monkeypatch)
-    assert len(list((job / "report").glob("stability_figure_*.png"))) == 3
+    printed = capsys.readouterr().out
+    assert {p.name for p in (job / "report").glob("*.png")} == {
+        "stability_stability_map.png", "stability_tracked_modes_log_decrement.png",
+        "stability_parametric_instability.png"}
+    assert "Stability boundaries" in printed and "Neutral (undamped) modes" in printed
 
 
 def test_report_on_a_wrong_directory_says_which_variable(tmp_path, monkeypatch):
