@@ -115,7 +115,7 @@ hydra:
       override_dirname:
         exclude_keys: [resume, debug.fault, debug.fault_at, debug.fault_job]
   run:
-    dir: outputs/runs/${now:%Y-%m-%d_%H-%M-%S}
+    dir: outputs/runs/${now:%Y-%m-%d_%H-%M-%S}${tiprub.run_suffix:${hydra.job.override_dirname}}  # time, overrides
   sweep:
     dir: outputs/sweeps/${now:%Y-%m-%d_%H-%M-%S}
     subdir: ${hydra.job.num}_${tiprub.dirname:${hydra.job.override_dirname}}  # pipeline/dirnames.py: <= 120 chars

@@ -109,6 +109,16 @@ def aggregate_sweep(sweep_dir: Path) -> int:
     return verdict(summary, sweep_dir)
 
 
+def remove_refused_run(run_dir: Path) -> None:
+    """A single run refused before any work leaves no folder behind: ``run_dir`` goes if it holds only
+    Hydra's ``.hydra`` and the log (the refusal is on stderr)."""
+    import shutil
+
+    entries = list(run_dir.iterdir()) if run_dir.is_dir() else []
+    if entries and all(e.name == ".hydra" or e.suffix == ".log" for e in entries):
+        shutil.rmtree(run_dir, ignore_errors=True)
+
+
 #: the Hydra job keys one of which a sweep's job folder must interpolate to be its own
 JOB_KEYS = ("hydra.job.num", "hydra.job.id", "hydra.job.override_dirname")
 
@@ -135,6 +145,8 @@ def main(cfg: DictConfig) -> None:
     except ConfigError as err:
         log.error("invalid config: %s", err)
         print(f"tiprub: invalid config: {err}", file=sys.stderr)
+        if hc.mode.name != "MULTIRUN":
+            remove_refused_run(Path(out_dir))
         sys.exit(2)
     if stages_of(cfg) == ["stiffness"]:
         sys.exit(aggregate_sweep(Path(cfg.sweep_dir)))

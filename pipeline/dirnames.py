@@ -17,6 +17,8 @@ from omegaconf import OmegaConf
 
 MAX_LENGTH = 120
 RESOLVER = "tiprub.dirname"
+#: a single run's folder: its time, then its overrides (``outputs/runs/<time>_clearance=2,rub=filler_10``)
+RUN_RESOLVER = "tiprub.run_suffix"
 
 
 def short_dirname(overrides: str, max_length: int = MAX_LENGTH) -> str:
@@ -28,7 +30,13 @@ def short_dirname(overrides: str, max_length: int = MAX_LENGTH) -> str:
     return f"{name[:max_length - 9]}~{digest}"
 
 
+def run_suffix(overrides: str) -> str:
+    """``_<overrides>`` (shortened as a sweep job's) for a single run's folder, '' for a run of the defaults."""
+    return f"_{short_dirname(overrides)}" if overrides else ""
+
+
 def register() -> None:
-    """Register the ``tiprub.dirname`` resolver (idempotent)."""
-    if not OmegaConf.has_resolver(RESOLVER):
-        OmegaConf.register_new_resolver(RESOLVER, short_dirname)
+    """Register the ``tiprub.dirname`` and ``tiprub.run_suffix`` resolvers (idempotent)."""
+    for name, resolver in ((RESOLVER, short_dirname), (RUN_RESOLVER, run_suffix)):
+        if not OmegaConf.has_resolver(name):
+            OmegaConf.register_new_resolver(name, resolver)

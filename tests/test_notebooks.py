@@ -64,7 +64,8 @@ def test_modal_report_runs(tmp_path, monkeypatch, capsys):
     _run("modal_report.py", {"TIPRUB_RUN_DIR": job}, monkeypatch)
     printed = capsys.readouterr().out
     assert {p.name for p in (job / "report").glob("*.png")} == {
-        "modal_fig7_spinning_tip_disk_cantilever.png", "modal_campbell_diagram.png", "modal_fig6_unbalance_response.png"}
+        "modal_fig7_spinning_tip_disk_cantilever.png", "modal_campbell_diagram.png",
+        "modal_fig6_unbalance_response.png"}
     for title in ("Table 2:", "Table 3:", "Table 4:", "Critical speeds", "System modes"):
         assert title in printed, title
     assert "3.51602" in printed and "2.9678" in printed, "Table 2: the exact value and the paper's printed one"

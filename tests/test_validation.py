@@ -148,8 +148,8 @@ CLI_BAD = ["rotor.shaft.length=-1.0", "rotor.shaft.density=nan", "rotor.shaft.le
 @pytest.mark.parametrize("override,key", [(b[0], b[1]) for b in BAD if b[0] in CLI_BAD] + MALFORMED,
                          ids=[b[0] for b in BAD if b[0] in CLI_BAD] + [m[0] for m in MALFORMED])
 def test_cli_exits_nonzero_fast_and_writes_nothing(tmp_path, override, key):
-    """Bad input through the real command line: non-zero exit in under 5 s, the key in the message,
-    nothing under the job dir but Hydra's own files and log."""
+    """Bad input through the real command line: non-zero exit in under 5 s, the key in the message, and
+    no run folder left (Hydra makes it before the job starts; it held only Hydra's files and the log)."""
     import time
 
     run_dir = tmp_path / "run"
@@ -160,9 +160,7 @@ def test_cli_exits_nonzero_fast_and_writes_nothing(tmp_path, override, key):
     assert out.returncode != 0
     assert key in out.stderr
     assert elapsed < 5.0, f"took {elapsed:.1f} s"
-    written = [p for p in run_dir.rglob("*") if p.is_file() and ".hydra" not in p.parts and p.suffix != ".log"] \
-        if run_dir.exists() else []
-    assert written == [], written
+    assert not run_dir.exists(), "a refused run leaves no folder (it held only Hydra's files and the log)"
 
 
 def _group_options():
