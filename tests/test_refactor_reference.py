@@ -19,7 +19,8 @@ peak contact load 5.57 -> 5.93 MN, +6.4 %; the 3-job sweep's peaks by up to 5.7 
 t = 0 has its first contact at 0, not after the first step), by design: the samples are still compared,
 the summaries' and the sweep tables' columns derived from extremes (``EXTREMES``) and the events' peak
 rows no more. Issue 15 added the events' euler_load rows (a tip's load passing its rotating Euler
-load), left out of the comparison."""
+load), issue 17 the blade_loss row, both left out of the comparison; issue 17 also typed the sweep's
+override.* columns as their values (a number, was its text), compared as numbers."""
 
 from __future__ import annotations
 
@@ -75,6 +76,8 @@ def compare(ref: dict, df: pd.DataFrame, rtol: float, where: str) -> None:
             continue
         new = df[col].to_numpy()
         old = np.asarray(values)
+        if col.startswith("override.") and new.dtype.kind == "f":  # stored then as text
+            old = old.astype(float)
         if old.dtype.kind in "fi" and new.dtype.kind in "fi":
             scale = np.nanmax(np.abs(old)) if np.isfinite(old).any() else 0.0
             np.testing.assert_allclose(new.astype(float), old.astype(float), rtol=rtol, atol=rtol * scale,
@@ -162,8 +165,9 @@ def test_results_equal_those_before_the_refactor(case, tmp_path):
     out = run_case(data, tmp_path / case)
     for table, ref in data["tables"].items():
         df = thin(case, table, pd.read_parquet(out / f"{table}.parquet"))
-        if table == "events":  # the peaks (from every step since issue 13) and the euler_load rows (issue 15) aside
-            df = df[~df.kind.str.startswith("peak_") & (df.kind != "euler_load")].reset_index(drop=True)
+        if table == "events":  # the peaks (every step since issue 13), euler_load (15) and blade_loss (17) aside
+            df = df[~df.kind.str.startswith("peak_") & ~df.kind.isin(["euler_load", "blade_loss"])].reset_index(
+                drop=True)
         ref = without_extremes(table, ref)
         assert len(df) == len(next(iter(ref.values()))), f"{case}/{table}: {len(df)} rows"
         ref = before_first_contact(case, table, ref)
