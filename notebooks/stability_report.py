@@ -19,6 +19,7 @@ bounds = pd.read_parquet(RUN_DIR / "boundaries.parquet")
 para = pd.read_parquet(RUN_DIR / "parametric.parquet")
 name = smap.parameter.iloc[0]
 unit = read_units(RUN_DIR / "stability_map.parquet")["value"]
+shown = "" if unit in ("", "-") else f" {unit}"  # a ratio has no unit to show
 print("parameter:", name, f"[{unit}]", "| values:", [float(v) for v in sorted(smap.value.unique())])
 
 # %% [markdown]
@@ -29,7 +30,7 @@ print("parameter:", name, f"[{unit}]", "| values:", [float(v) for v in sorted(sm
 grid = smap.drop_duplicates(["value", "speed_rpm"])
 fig, ax = plt.subplots(figsize=(8, 4.5), num="stability_map")
 for value, g in grid.groupby("value"):
-    ax.plot(g.speed_rpm, g.min_log_decrement_damped, "o-", ms=3, label=f"{name} = {value:g} {unit}")
+    ax.plot(g.speed_rpm, g.min_log_decrement_damped, "o-", ms=3, label=f"{name} = {value:g}{shown}")
 ax.axhline(0.0, color="k", lw=0.8)
 ax.set(xlabel="speed [rpm]", ylabel="least log decrement (damped modes)", title="stability map")
 ax.legend(fontsize="small")
@@ -48,7 +49,7 @@ for a, value in zip(ax[0], values):
     for mode, g in smap[smap.value == value].groupby("mode"):
         a.plot(g.speed_rpm, g.log_decrement, "-", label=f"mode {mode} ({g.family.iloc[-1]})")
     a.axhline(0.0, color="k", lw=0.8)
-    a.set(title=f"{name} = {value:g} {unit}", xlabel="speed [rpm]")
+    a.set(title=f"{name} = {value:g}{shown}", xlabel="speed [rpm]")
 ax[0][0].set_ylabel("log decrement")
 ax[0][-1].legend(fontsize="x-small")
 fig.tight_layout()
