@@ -80,7 +80,12 @@ FINDINGS = {"modal": modal_findings, "stability": stability_findings, "transient
 
 def run_table(out_dir: Path, stages: list[str], written: list[Path]) -> str:
     """The table a run ends with: each finding of the stages that ran, then the folder and its files."""
-    rows = [row for stage in stages if stage in FINDINGS for row in FINDINGS[stage](Path(out_dir))]
+    rows: list[Finding] = []
+    for stage in (s for s in stages if s in FINDINGS):
+        try:
+            rows += FINDINGS[stage](Path(out_dir))
+        except Exception as err:  # noqa: BLE001 (a table of another shape: said, never fatal to the ending)
+            rows.append((stage, "(not read)", f"{type(err).__name__}: {err}"))
     width = max((len(q) for _, q, _ in rows), default=0)
     lines = [f"  {stage:<10} {quantity:<{width}}  {value}" for stage, quantity, value in rows]
     names = sorted({p.name for p in written})

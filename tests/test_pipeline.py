@@ -339,3 +339,13 @@ def test_progress_is_a_bar_on_a_terminal_and_log_lines_elsewhere(monkeypatch, ca
     assert lines[0].endswith("part 2")
     monkeypatch.setenv("TIPRUB_PROGRESS", "bar")
     assert on_terminal()
+
+
+def test_the_ending_table_says_which_table_it_could_not_read(tmp_path):
+    """A summary of another shape (an older or foreign table: one row, other columns) is named in the
+    ending, which goes on."""
+    from pipeline.findings import run_table
+
+    pd.DataFrame([{"status": "ok", "clearance": 0.05}]).to_parquet(tmp_path / "summary.parquet")
+    text = run_table(tmp_path, ["transient"], [])
+    assert "transient  (not read)  AttributeError" in text and text.endswith(f"0 files in {tmp_path}: ")

@@ -50,7 +50,9 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
         os.replace(tmp_path, path)
     except OSError as err:  # no space, no permission: the status says which (pipeline.io.failures)
         tmp_path.unlink(missing_ok=True)  # first: a full disk gets back the room for the status
-        raise err if isinstance(err, WriteFailed) else write_failed(path, err) from err
+        if isinstance(err, WriteFailed):
+            raise
+        raise write_failed(path, err) from err
     finally:
         if tmp_path.exists():
             tmp_path.unlink()
