@@ -6,19 +6,26 @@ or the rub. The first job to finish such a stage publishes its tables under
 ``<sweep_dir>/.shared/<stage>-<key>/``, keyed by a hash of exactly the config sections the stage
 reads; a later job of the same sweep with the same key rewrites them into its own directory with its
 own provenance (and a ``shared_from`` entry naming the job that computed them) instead of computing
-them again. Publishing is atomic (a temporary directory renamed into place; when two parallel jobs
-race, the first rename wins and the tables are identical anyway), and a cache entry is only used
+them again. While a job looks for an entry and, not finding it, computes it, it holds the entry's lock
+(``SharedStage.claim``), so that a parallel job of the same key (joblib's first two jobs) waits and
+takes the tables instead of computing them too. Publishing is atomic (a temporary directory renamed
+into place; where the file system has no locks and two jobs race, the first rename wins and the
+tables are identical anyway), and a cache entry is only used
 when every file its manifest lists has the SHA-256 it was published with (an entry that does not
 verify is recomputed and replaced). Outside a multirun there is no cache."""
 
 from __future__ import annotations
 
+import contextlib
+import fcntl
 import hashlib
 import json
 import logging
 import os
 import shutil
 import tempfile
+import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -34,6 +41,8 @@ from .resume import digests, file_digest
 log = logging.getLogger(__name__)
 
 MANIFEST = "manifest.json"
+#: how long [s] a job waits for another job of the sweep that computes the same stage
+CLAIM_TIMEOUT = 1800.0
 
 
 def section_key(cfg: DictConfig, sections: tuple[str, ...]) -> str:
@@ -58,6 +67,25 @@ class SharedStage:
         self.dir = None if job.shared_dir is None else Path(job.shared_dir) / f"{stage}-{self.key[:16]}"
         self.origin = ""  # the job whose tables load() took
         self.origin_of: dict[str, Any] = {}
+
+    @contextlib.contextmanager
+    def claim(self, timeout: float = CLAIM_TIMEOUT) -> Iterator[None]:
+        """Hold the entry's lock (``<entry>.lock`` in ``.shared/``) while the block looks for the entry
+        and, not finding it, computes and publishes it: a parallel job of the same key waits for it and
+        then loads the tables instead of computing them too (joblib's first two jobs did both). The lock
+        is the kernel's (flock): a killed job's goes with it. Where the file system has no locks, or a
+        holder keeps it past ``timeout`` [s], the job goes on without it (it computes, as before)."""
+        if self.dir is None:
+            yield
+            return
+        self.dir.parent.mkdir(parents=True, exist_ok=True)
+        with open(self.dir.parent / f"{self.dir.name}.lock", "a+") as fh:
+            held = _lock(fh, timeout, self.dir.name)
+            try:
+                yield
+            finally:
+                if held:
+                    fcntl.flock(fh, fcntl.LOCK_UN)
 
     def load(self) -> dict[str, pd.DataFrame] | None:
         """Rewrite the published tables into this job (its provenance, plus ``shared_from``) and
@@ -126,6 +154,29 @@ class SharedStage:
             os.rename(tmp, self.dir)
         except OSError:
             shutil.rmtree(tmp, ignore_errors=True)  # another job published first, or the disk is full
+
+
+def _lock(fh, timeout: float, name: str) -> bool:
+    """Take the exclusive flock of ``fh``, waiting up to ``timeout`` [s]; False (logged) if it cannot."""
+    deadline = time.monotonic() + timeout
+    waited = False
+    while True:
+        try:
+            fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            if waited:
+                log.info("shared %s: the job computing it has finished", name)
+            return True
+        except BlockingIOError:
+            if not waited:
+                log.info("shared %s: another job of the sweep computes it; waiting for its tables", name)
+                waited = True
+            if time.monotonic() > deadline:
+                log.warning("shared %s: still locked after %.0f s; computing it here", name, timeout)
+                return False
+            time.sleep(0.2)
+        except OSError as err:  # a file system without locks
+            log.warning("shared %s: no lock on this file system (%s); jobs may compute it twice", name, err)
+            return False
 
 
 def _json_or_text(value: str) -> Any:

@@ -101,3 +101,24 @@ def test_an_entry_of_other_code_is_not_used(sweep, tmp_path, monkeypatch):
     monkeypatch.setattr("pipeline.shared.source_hash", lambda: "edited")
     run_job(compose_config(FAST_MODAL + ["clearance=4"]), tmp_path / "0_job", tmp_path / ".shared")
     assert "shared_from" not in read_metadata(tmp_path / "0_job" / "campbell.parquet")
+
+
+def _run_in_sweep(args):
+    cfg, out_dir, shared = args
+    run_job(cfg, out_dir, shared)
+
+
+def test_parallel_jobs_of_one_model_compute_the_modal_stage_once(tmp_path):
+    """Two jobs of the same model started together (as joblib starts a sweep's first two): one computes
+    the modal stage while the other waits for its lock, then takes its tables (both computed it)."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    shared = tmp_path / ".shared"
+    jobs = [(compose_config(FAST_MODAL + [f"clearance={c}"]), tmp_path / f"{n}_job", shared)
+            for n, c in enumerate((1, 2))]
+    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("fork")) as pool:
+        list(pool.map(_run_in_sweep, jobs))
+    taken = ["shared_from" in read_metadata(out / "campbell.parquet") for _, out, _ in jobs]
+    assert sorted(taken) == [False, True], taken
+    assert len(list(shared.glob("modal-*.lock"))) == 1

@@ -185,11 +185,23 @@ def run(job: Job) -> None:
     cfg = job.cfg
     rotor, disc, settings = rotor_from(cfg), discretisation_from(cfg), modal_settings_from(cfg)
     shared = SharedStage(job, "modal", SECTIONS)
-    if not cfg.fit_bearings and (tables := shared.load()) is not None:
-        log.info("modal: tables shared from job %s (same %s)", shared.origin, ", ".join(SECTIONS))
-        record(job, settings, linear_model(rotor, disc), rotor, disc, tables["campbell"], tables["unbalance_response"])
+    if cfg.fit_bearings:  # the bearings refitted: a job's own tables, never shared
+        compute(job, settings, rotor, disc)
         return
-    first = len(job.written)
+    with shared.claim():  # a parallel job of the same model waits here for this one's tables
+        if (tables := shared.load()) is not None:
+            log.info("modal: tables shared from job %s (same %s)", shared.origin, ", ".join(SECTIONS))
+            record(job, settings, linear_model(rotor, disc), rotor, disc, tables["campbell"],
+                   tables["unbalance_response"])
+            return
+        first = len(job.written)
+        compute(job, settings, rotor, disc)
+        shared.publish([p for p in job.written[first:] if p.suffix == ".parquet"])
+
+
+def compute(job: Job, settings: ModalSettings, rotor: Rotor, disc: Discretisation) -> None:
+    """The modal stage's tables and recording, computed (with the bearings refitted first if asked)."""
+    cfg = job.cfg
     bar = Progress("modal", 9 + cfg.fit_bearings, "parts", fmt="{:.0f}")
     if cfg.fit_bearings:
         bar.advance("bearing fit")
@@ -209,5 +221,3 @@ def run(job: Job) -> None:
     bar.advance("recording")
     record(job, settings, model, rotor, disc, camp, unb)
     bar.close()
-    if not cfg.fit_bearings:
-        shared.publish([p for p in job.written[first:] if p.suffix == ".parquet"])
