@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .linalg import cholesky_solve, matvec, plane_form
+from .linalg import cholesky_apply, cholesky_factor, matvec, plane_form
 
 
 @njit(cache=True, inline='always')
@@ -212,6 +212,34 @@ def effective_mass(kernel, blade_mass, out):
             out[k, r] = val
 
 
+#: relative change of the blades' mass or frame sums below which the effective mass's factor is kept
+FACTOR_TOLERANCE = 1e-13
+
+
+@njit(cache=True, inline='always')
+def factor_is_current(s, blade_mass):
+    """Whether ``s.factor`` is the factor of the effective mass for these present blades: the effective
+    mass depends on the state only through their mass and the frame sums (``effective_mass``), which are
+    constant while N >= 3 evenly spaced blades are all present (sum e_r e_r^T = N/2 I at every angle);
+    a change beyond FACTOR_TOLERANCE (round-off of the sums) stores the new key and asks for a factor."""
+    key, frames = s.factor_key, s.frame_sums
+    scale = max(abs(blade_mass), 1.0)
+    same = abs(key[0] - blade_mass) <= FACTOR_TOLERANCE * scale
+    fscale = max(abs(frames[0, 0, 0]) + abs(frames[0, 1, 1]), 1.0)
+    for i in range(3):
+        for a in range(2):
+            for b in range(2):
+                same = same and abs(key[1 + 4 * i + 2 * a + b] - frames[i, a, b]) <= FACTOR_TOLERANCE * fscale
+    if same:  # NaN (no factor yet) compares unequal
+        return True
+    key[0] = blade_mass
+    for i in range(3):
+        for a in range(2):
+            for b in range(2):
+                key[1 + 4 * i + 2 * a + b] = frames[i, a, b]
+    return False
+
+
 @njit(cache=True, inline='always')
 def disk_acceleration(rate, shaft, n):
     """(c''_x, c''_y, phi''_x, phi''_y) of the disk from the shaft accelerations rate[n:n + n_s]."""
@@ -265,11 +293,13 @@ def lateral(t, y, out, wdot, kernel, state):
     acx, acy, apx, apy, mass = disk_loads(t, y, n, wdot, kernel, state)
     for k in range(ns):
         rs[k] += sc[0, k] * acx + sc[1, k] * acy + sp[0, k] * apx + sp[1, k] * apy
-    meff = kernel.scratch.effective_mass
-    effective_mass(kernel, mass, meff)
+    s = kernel.scratch
+    if not factor_is_current(s, mass):  # the blades' frame sums moved (a blade is gone): factor anew
+        effective_mass(kernel, mass, s.effective_mass)
+        cholesky_factor(s.effective_mass, s.factor)
     for k in range(ns):
         out[n + k] = rs[k]
-    cholesky_solve(meff, out[n:n + ns], kernel.scratch.factor)
+    cholesky_apply(s.factor, out[n:n + ns])
     for k in range(n):
         out[k] = y[n + k]
     blade_accelerations(n, kernel, state.present, out)

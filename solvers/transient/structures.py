@@ -124,6 +124,7 @@ class Scratch(NamedTuple):
     Y(L) [N] (``contacts.tip_loads``); slope_t p_t = e_t . phi [rad] and slope_rate_t [rad/s] (the
     blade coupling's). frame_sums (3, 2, 2): sums of e_r e_r^T, e_t e_t^T,
     e_t e_r^T over the present blades. shaft_rhs (n_s), effective_mass and its factor (n_s, n_s),
+    factor_key (13): the present blades' mass and frame sums the factor was made for (NaN: none yet),
     blade_stiffness (n, n) at the current speed, blade_vector (n), blade_rhs (N, n), blade_solve (n),
     spare_rate (2 n_total + 2) for the spin-reaction solve."""
 
@@ -151,6 +152,7 @@ class Scratch(NamedTuple):
     shaft_rhs: np.ndarray
     effective_mass: np.ndarray
     factor: np.ndarray
+    factor_key: np.ndarray
     blade_stiffness: np.ndarray
     blade_vector: np.ndarray
     blade_rhs: np.ndarray
