@@ -78,8 +78,14 @@ class SharedStage:
         if self.dir is None:
             yield
             return
-        self.dir.parent.mkdir(parents=True, exist_ok=True)
-        with open(self.dir.parent / f"{self.dir.name}.lock", "a+") as fh:
+        try:
+            self.dir.parent.mkdir(parents=True, exist_ok=True)
+            fh = open(self.dir.parent / f"{self.dir.name}.lock", "a+")  # noqa: SIM115 (closed below)
+        except OSError as err:  # a lock path that is a folder, a read-only .shared: no lock, as without one
+            log.warning("shared %s: no lock file (%s); jobs may compute it twice", self.dir.name, err)
+            yield
+            return
+        with fh:
             held = _lock(fh, timeout, self.dir.name)
             try:
                 yield

@@ -122,3 +122,18 @@ def test_parallel_jobs_of_one_model_compute_the_modal_stage_once(tmp_path):
     taken = ["shared_from" in read_metadata(out / "campbell.parquet") for _, out, _ in jobs]
     assert sorted(taken) == [False, True], taken
     assert len(list(shared.glob("modal-*.lock"))) == 1
+
+
+def test_a_lock_path_that_cannot_be_opened_does_not_stop_the_job(tmp_path):
+    """A hostile .shared/ (the lock's path taken by a folder): the job computes its tables, without lock."""
+    from pipeline.shared import SharedStage
+
+    cfg = compose_config(FAST_MODAL + ["clearance=1"])
+    job = run_job(cfg, tmp_path / "0_job", tmp_path / ".shared")
+    entry = SharedStage(job, "modal", ("rotor", "bearing", "model", "modal", "fit_bearings"))
+    (tmp_path / ".shared" / f"{entry.dir.name}.lock").unlink()
+    (tmp_path / ".shared" / f"{entry.dir.name}.lock").mkdir()
+    shutil.rmtree(entry.dir)
+    run_job(cfg, tmp_path / "1_job", tmp_path / ".shared")
+    assert "shared_from" not in read_metadata(tmp_path / "1_job" / "campbell.parquet")
+    assert (tmp_path / "1_job" / "campbell.parquet").exists()

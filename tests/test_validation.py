@@ -60,6 +60,7 @@ BAD = [
     ("rub.case_stiffness=0", "rub.case_stiffness", "> 0"),
     ("+rub.penalty_stiffness=1e9", "rub.penalty_stiffness", "renamed rub.case_stiffness"),
     ("model.blade_model=elastic", "model.blade_model", "allowed: modal, exact"),
+    ("transient.replay_magnification=0.5", "transient.replay_magnification", ">= 1"),
     ("model.exact_bending_modes=12", "model.exact_points", ">= model.exact_bending_modes + 3"),
     ("speed.spin_reaction=sometimes", "speed.spin_reaction", "true or false"),
     ("speed.min_speed=-5", "speed.min_speed", ">= 0 [rpm]"),
