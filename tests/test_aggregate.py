@@ -215,3 +215,19 @@ def test_jobs_of_an_earlier_grid_are_stale(sweep):
         (sweep / "multirun.yaml").write_text(text)
         s = aggregate(sweep)["sweep_summary"]
         assert "stale" not in set(s.job_status), text
+
+
+def test_a_corrupt_job_makes_the_standalone_aggregation_exit_1_naming_it(sweep):
+    """A 3-job sweep (the hand-built one's first three) with one job's status.json corrupt: the tables
+    hold the other two, the corrupt one is listed as such, and the command exits 1 naming the job."""
+    for name in ("3_clearance=5,rub=filler_10", "4_clearance=7", "5_clearance=9"):
+        shutil.rmtree(sweep / name)
+    (sweep / "1_clearance=5" / "status.json").write_text("[]")
+    out = subprocess.run([sys.executable, "-m", "pipeline", "stage=stiffness", f"sweep_dir={sweep}",
+                          f"hydra.run.dir={sweep.parent / 'agg'}"], cwd=ROOT, capture_output=True, text=True,
+                         timeout=120)
+    assert out.returncode == 1
+    assert "job 1_clearance=5 corrupt: unreadable status.json" in out.stdout + out.stderr
+    s = pd.read_parquet(sweep / "sweep_summary.parquet")
+    assert list(s.job_status) == ["ok", "corrupt", "ok"]
+    assert sorted(pd.read_parquet(sweep / "fig13.parquet").job) == ["0_clearance=2", "2_clearance=12"]
