@@ -68,9 +68,14 @@ class SharedStage:
         self.origin = ""  # the job whose tables load() took
         self.origin_of: dict[str, Any] = {}
 
+    @property
+    def lock_path(self) -> Path:
+        """The entry's lock file, hidden beside it (``.shared/`` lists only entries)."""
+        return self.dir.parent / f".{self.dir.name}.lock"
+
     @contextlib.contextmanager
     def claim(self, timeout: float = CLAIM_TIMEOUT) -> Iterator[None]:
-        """Hold the entry's lock (``<entry>.lock`` in ``.shared/``) while the block looks for the entry
+        """Hold the entry's lock (``.<entry>.lock`` in ``.shared/``) while the block looks for the entry
         and, not finding it, computes and publishes it: a parallel job of the same key waits for it and
         then loads the tables instead of computing them too (joblib's first two jobs did both). The lock
         is the kernel's (flock): a killed job's goes with it. Where the file system has no locks, or a
@@ -80,7 +85,7 @@ class SharedStage:
             return
         try:
             self.dir.parent.mkdir(parents=True, exist_ok=True)
-            fh = open(self.dir.parent / f"{self.dir.name}.lock", "a+")  # noqa: SIM115 (closed below)
+            fh = open(self.lock_path, "a+")  # noqa: SIM115 (closed below)
         except OSError as err:  # a lock path that is a folder, a read-only .shared: no lock, as without one
             log.warning("shared %s: no lock file (%s); jobs may compute it twice", self.dir.name, err)
             yield

@@ -97,9 +97,11 @@ def test_override_changes_results(tmp_path):
 
 
 def test_cli_runs_the_default_job(tmp_path):
+    """The README's main command: the default config, both stages (its transient cut to 0.2 s of the
+    1.2 s, the rest as it is: the whole run is 45 s of the suite's budget; the contact is in it)."""
     run_dir = tmp_path / "run"
-    out = subprocess.run([sys.executable, "-m", "pipeline", f"hydra.run.dir={run_dir}"], cwd=ROOT,
-                         capture_output=True, text=True, timeout=300)
+    out = subprocess.run([sys.executable, "-m", "pipeline", "transient.duration=0.2", f"hydra.run.dir={run_dir}"],
+                         cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr[-2000:]
     assert (run_dir / "modal.rrd").exists() and (run_dir / "table2.parquet").exists()
     assert not list(run_dir.glob(".tmp-*")), "no temporary files left behind"

@@ -22,6 +22,11 @@ TABLES = ("table2", "table3", "fig7", "table4", "convergence", "system_modes", "
           "critical_speeds", "unbalance_response")
 
 
+def entries(shared):
+    """The cache entries of a .shared folder (its hidden lock files left out)."""
+    return sorted(p for p in shared.iterdir() if p.is_dir() and not p.name.startswith("."))
+
+
 @pytest.fixture(scope="module")
 def sweep(tmp_path_factory):
     """Two jobs of one sweep that differ only in the clearance, and a lone job that differs from
@@ -67,20 +72,20 @@ def test_shared_tables_equal_a_job_computing_them_itself(sweep):
 def test_a_different_modal_input_is_computed_anew(sweep, tmp_path):
     root, _ = sweep
     shared = tmp_path / ".shared"
-    for entry in (root / ".shared").iterdir():
+    for entry in entries(root / ".shared"):
         shutil.copytree(entry, shared / entry.name)
     run_job(compose_config(FAST_MODAL + ["modal.campbell_points=5"]), tmp_path / "0_other", shared)
     meta = read_metadata(tmp_path / "0_other" / "campbell.parquet")
     assert "shared_from" not in meta
     assert len(pd.read_parquet(tmp_path / "0_other" / "campbell.parquet").speed_rpm.unique()) == 5
-    assert len(list(shared.iterdir())) == 2, "a second entry for the second key"
+    assert len(entries(shared)) == 2, "a second entry for the second key"
 
 
 def test_an_entry_that_does_not_verify_is_computed_and_replaced(sweep, tmp_path):
     """A table of the entry cut short (its SHA-256 no longer the published one; a deleted one likewise):
     the job computes the stage itself and publishes a complete entry in its place."""
     root, _ = sweep
-    (entry,) = list((root / ".shared").iterdir())
+    (entry,) = entries(root / ".shared")
     broken = tmp_path / ".shared" / entry.name
     shutil.copytree(entry, broken)
     table = broken / "campbell.parquet"
@@ -96,7 +101,7 @@ def test_an_entry_that_does_not_verify_is_computed_and_replaced(sweep, tmp_path)
 def test_an_entry_of_other_code_is_not_used(sweep, tmp_path, monkeypatch):
     """The key holds the source hash: after an edit (committed or not) a rerun computes anew."""
     root, _ = sweep
-    (entry,) = list((root / ".shared").iterdir())
+    (entry,) = entries(root / ".shared")
     shutil.copytree(entry, tmp_path / ".shared" / entry.name)
     monkeypatch.setattr("pipeline.shared.source_hash", lambda: "edited")
     run_job(compose_config(FAST_MODAL + ["clearance=4"]), tmp_path / "0_job", tmp_path / ".shared")
@@ -121,7 +126,7 @@ def test_parallel_jobs_of_one_model_compute_the_modal_stage_once(tmp_path):
         list(pool.map(_run_in_sweep, jobs))
     taken = ["shared_from" in read_metadata(out / "campbell.parquet") for _, out, _ in jobs]
     assert sorted(taken) == [False, True], taken
-    assert len(list(shared.glob("modal-*.lock"))) == 1
+    assert len(list(shared.glob(".modal-*.lock"))) == 1 and len(entries(shared)) == 1
 
 
 def test_a_lock_path_that_cannot_be_opened_does_not_stop_the_job(tmp_path):
@@ -131,8 +136,8 @@ def test_a_lock_path_that_cannot_be_opened_does_not_stop_the_job(tmp_path):
     cfg = compose_config(FAST_MODAL + ["clearance=1"])
     job = run_job(cfg, tmp_path / "0_job", tmp_path / ".shared")
     entry = SharedStage(job, "modal", ("rotor", "bearing", "model", "modal", "fit_bearings"))
-    (tmp_path / ".shared" / f"{entry.dir.name}.lock").unlink()
-    (tmp_path / ".shared" / f"{entry.dir.name}.lock").mkdir()
+    entry.lock_path.unlink()
+    entry.lock_path.mkdir()
     shutil.rmtree(entry.dir)
     run_job(cfg, tmp_path / "1_job", tmp_path / ".shared")
     assert "shared_from" not in read_metadata(tmp_path / "1_job" / "campbell.parquet")
