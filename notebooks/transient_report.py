@@ -11,9 +11,9 @@ import json
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
-import pyarrow.parquet as pq
 from scipy.signal import spectrogram
 
+from pipeline.io.tables import read_units
 from pipeline.report import report_dir, save_figures, show
 
 plt.close("all")  # a fresh report: only this notebook's figures are saved below
@@ -25,9 +25,8 @@ ts = pd.read_parquet(RUN_DIR / "timeseries.parquet")
 events = pd.read_parquet(RUN_DIR / "events.parquet")
 summary = pd.read_parquet(RUN_DIR / "summary.parquet").iloc[0]
 status = json.loads((RUN_DIR / "status.json").read_text())
-units = {f.name: (f.metadata or {}).get(b"unit", b"").decode() for f in pq.read_schema(RUN_DIR / "timeseries.parquet")}
-summary_units = {f.name: (f.metadata or {}).get(b"unit", b"").decode()
-                 for f in pq.read_schema(RUN_DIR / "summary.parquet")}
+units = read_units(RUN_DIR / "timeseries.parquet")
+summary_units = read_units(RUN_DIR / "summary.parquet")
 
 
 def read_unit(column: str) -> str:

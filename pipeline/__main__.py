@@ -13,7 +13,7 @@ from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
 from . import blas  # first of ours: before numpy loads
-from .callbacks import aggregate_aborted_sweeps
+from .callbacks import aggregate_aborted_sweeps, finish_sweep
 from .context import Job
 from .findings import run_table
 from .io.atomic import write_text
@@ -98,17 +98,6 @@ def written_digests(job: Job) -> dict[str, str]:
     return digests(p for p in job.written if p.is_file())
 
 
-def aggregate_sweep(sweep_dir: Path) -> int:
-    """``stage=stiffness``: aggregate a sweep; 1 (the exit status) when a job of it failed, did not
-    finish or is corrupt, as at the end of the sweep itself (pipeline.callbacks)."""
-    from .aggregate import aggregate, output_files, verdict
-    from .findings import sweep_table
-
-    summary = aggregate(sweep_dir)["sweep_summary"]
-    log.info("%s", sweep_table(summary, sweep_dir, output_files(sweep_dir)))
-    return verdict(summary, sweep_dir)
-
-
 def remove_refused_run(run_dir: Path) -> None:
     """A single run refused before any work leaves no folder behind: ``run_dir`` goes if it holds only
     Hydra's ``.hydra`` and the log (the refusal is on stderr)."""
@@ -149,7 +138,7 @@ def main(cfg: DictConfig) -> None:
             remove_refused_run(Path(out_dir))
         sys.exit(2)
     if stages_of(cfg) == ["stiffness"]:
-        sys.exit(aggregate_sweep(Path(cfg.sweep_dir)))
+        sys.exit(finish_sweep(Path(cfg.sweep_dir)))
     try:
         job = run_job(cfg, out_dir, shared_dir)
     except (Exception, Terminated):

@@ -29,29 +29,36 @@ class AggregateSweep(Callback):
         _unfinished.append(Path(config.hydra.sweep.dir))
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
-        from .aggregate import aggregate, output_files, verdict
-        from .findings import sweep_table
-
         _unfinished.clear()
         sweep = Path(config.hydra.sweep.dir)
         if not sweep.is_dir():
             return
         try:
-            summary = aggregate(sweep)["sweep_summary"]
+            bad = finish_sweep(sweep)
         except Exception:  # Hydra would turn it into a warning and exit 0
             log.exception("aggregation of %s failed (rerun: python -m pipeline stage=stiffness sweep_dir=%s)",
                           sweep, sweep)
             sys.exit(1)
-        log.info("%s", sweep_table(summary, sweep, output_files(sweep)))
-        if verdict(summary, sweep):
+        if bad:
             sys.exit(1)
+
+
+def finish_sweep(sweep: Path) -> int:
+    """Aggregate ``sweep``, log its ending table (a line per job, the tables written) and the bad jobs;
+    1 (the exit status) when a job failed, did not finish or is corrupt, else 0. The end of a sweep, the
+    standalone ``stage=stiffness`` and an aborted sweep all end this way."""
+    from .aggregate import aggregate, output_files, verdict
+    from .findings import sweep_table
+
+    summary = aggregate(sweep)["sweep_summary"]
+    log.info("%s", sweep_table(summary, sweep, output_files(sweep)))
+    return verdict(summary, sweep)
 
 
 def aggregate_aborted_sweeps() -> None:
     """After a launcher raised instead of ending the sweep (joblib when one of its workers is killed: it
     stops every job then running and starts no other), aggregate what the jobs wrote, so that the tables
     list the jobs killed and never started, and say how to finish the sweep."""
-    from .aggregate import aggregate, verdict
 
     while _unfinished:
         sweep = _unfinished.pop()
@@ -59,7 +66,7 @@ def aggregate_aborted_sweeps() -> None:
             continue
         log.error("the sweep %s stopped before its end; aggregating what its jobs wrote", sweep)
         try:
-            verdict(aggregate(sweep)["sweep_summary"], sweep)
+            finish_sweep(sweep)
         except Exception:  # noqa: BLE001 (the launcher's error is the one to report)
             log.exception("aggregation of %s failed", sweep)
         log.error("finish the sweep with the same command and resume=true (hydra.sweep.dir=%s): only the jobs "
