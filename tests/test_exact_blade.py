@@ -289,7 +289,7 @@ def _rotation(wx, wy):
 def _stages(y, out, kernel, state, wdot):
     """The exact kernel's stages at y: the tips, the masses and the lateral equations."""
     n = (y.size - 2) // 2
-    blade_frames(y[2 * n], kernel.scratch)
+    blade_frames(y[2 * n], kernel.blades, kernel.scratch)
     rod_contacts(y, kernel, state)
     rod_masses(y, kernel, state)
     rod_lateral(0.0, y, out, wdot, kernel, state)

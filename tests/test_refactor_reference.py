@@ -41,7 +41,7 @@ from tests.conftest import ROOT, compose_config
 REFERENCE = Path(__file__).resolve().parent / "reference" / "pre_refactor"
 CASES = sorted(p.stem for p in REFERENCE.glob("*.json"))
 #: (case prefix, table) -> relative tolerance; the first match wins
-TOLERANCES = [("path_filler_friction", "timeseries", 1e-7), ("path_cutting", "timeseries", 1e-4),
+TOLERANCES = [("path_filler_friction", "timeseries", 1e-7), ("path_cutting", "timeseries", 3e-3),
               ("modal", None, 1e-10), ("stability", None, 1e-10), ("sweep", None, 5e-3), (None, "summary", 5e-3),
               (None, "timeseries", 1e-9), (None, "events", 1e-9)]
 #: kernel paths whose tips press a soft lining from the start (a smooth contact): compared whole

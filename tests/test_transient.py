@@ -79,6 +79,37 @@ def test_spin_reaction_solves_the_spin_and_lateral_equations_together(rotor):
     np.testing.assert_allclose(ours, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
 
 
+@pytest.mark.parametrize("absent", [(), (1,), (0, 2)])
+def test_spin_rate_response_is_the_lateral_equations_derivative(rotor, absent):
+    """The closed-form d(dy/dt)/d(Omega') of the modal blades (``lateral.spin_rate_response``, which the
+    spin reaction uses) equals the difference of the lateral equations solved at Omega' + 1 and at
+    Omega' (they are affine in it), with a blade or two missing (where the blades' own j1 terms no longer
+    cancel round the disk) and with tip contacts."""
+    from solvers.transient.build import fresh, new_state
+    from solvers.transient.contacts import blade_frames, tip_contacts
+    from solvers.transient.lateral import lateral, spin_rate_response
+
+    r, br = _small(rotor, count=5, m=3, n=2)
+    unb = transient.Unbalances(loss_moment=10.0, loss_angle=1.1, axial_offset=0.125)
+    tm = _model(br, r, clearance=0.0, unbalances=unb, case_stiffness=1e7)
+    kernel = fresh(tm)
+    present = np.ones(5, dtype=bool)
+    present[list(absent)] = False
+    state = new_state(kernel, present)
+    rng = np.random.default_rng(7)
+    n = tm.size
+    y = np.concatenate([rng.normal(size=n) * 1e-3, rng.normal(size=n) * 1e-1, [0.7, 280.0]])
+    blade_frames(y[2 * n], kernel.blades, kernel.scratch)
+    tip_contacts(y, kernel, state)
+    assert state.tips.force.max() > 0.0
+    base, plus, ours = np.zeros(y.size), np.zeros(y.size), np.zeros(y.size)
+    lateral(0.5, y, plus, 3.0, kernel, state)
+    lateral(0.5, y, base, 2.0, kernel, state)
+    spin_rate_response(0.5, y, ours, kernel, state)
+    ref = plus - base
+    np.testing.assert_allclose(ours, ref, rtol=1e-7, atol=1e-9 * np.abs(ref).max())
+
+
 def test_steady_unbalance_state_stays_steady(rotor):
     """The initial state (Eq. 47 in multi-blade coordinates) is an exact periodic solution."""
     _, br = _small(rotor, count=6, m=3, n=2)

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..blade_kinematics import blade_angle
 from ..blades import critical_tip_loads
 from ..exact_blade import RodForms
 from ..params import Rotor
@@ -98,6 +99,8 @@ def blade_arrays(br: BladedRotor, rotor: Rotor, modes: int | None = None) -> Bla
     """The modal blades' arrays; ``modes`` the coordinates per blade of the state (default the modal
     blade's n; the exact blade's n_a + n_e, whose kernel reads only the rigid-blade numbers here)."""
     f = br.forms
+    if not np.allclose(f.damping, f.damping.T, rtol=0.0, atol=1e-12 * max(np.abs(f.damping).max(), 1e-300)):
+        raise ValueError("blade damping C_b is not symmetric (the kernel reads its columns as rows)")
     minv = np.linalg.inv(f.mass)
     schur = np.array([[f.first_moment @ minv @ f.first_moment, f.first_moment @ minv @ f.radius_moment],
                       [f.radius_moment @ minv @ f.first_moment, f.radius_moment @ minv @ f.radius_moment]])
@@ -109,7 +112,9 @@ def blade_arrays(br: BladedRotor, rotor: Rotor, modes: int | None = None) -> Bla
         tip_radius=float(rotor.blades.tip_radius), mass=f.mass.copy(), mass_inv=minv,
         first_moment=f.first_moment.copy(), radius_moment=f.radius_moment.copy(), bending=f.bending.copy(),
         centrifugal=f.centrifugal.copy(), geometric=f.geometric.copy(), damping=f.damping.copy(), tip=f.tip.copy(),
-        schur=schur)
+        schur=schur, solved_first=minv @ f.first_moment, solved_radius=minv @ f.radius_moment,
+        pitch_cos=np.cos(blade_angle(0.0, np.arange(br.index.count), br.index.count)),
+        pitch_sin=np.sin(blade_angle(0.0, np.arange(br.index.count), br.index.count)))
 
 
 def contact_law(case: RubCase, rotor: Rotor, exact: bool = False, euler_load: float = np.inf) -> ContactLaw:
@@ -193,14 +198,14 @@ def scratch(shaft_size: int, modes: int, count: int) -> Scratch:
     """Fresh work arrays for a model of these sizes."""
     size = shaft_size + count * modes
     per_blade = {name: np.zeros(count) for name in Scratch._fields if name not in (
-        "frame_sums", "shaft_rhs", "effective_mass", "factor", "factor_key", "blade_stiffness", "blade_vector",
-        "blade_rhs",
-        "blade_solve", "spare_rate")}
+        "frame_sums", "shaft_rhs", "effective_mass", "factor", "factor_key", "blade_stiffness", "blade_rhs",
+        "blade_solve", "geometric_x", "spare_rate")}
     return Scratch(**per_blade, frame_sums=np.zeros((3, 2, 2)), shaft_rhs=np.zeros(shaft_size),
                    effective_mass=np.zeros((shaft_size, shaft_size)),
                    factor=np.zeros((shaft_size, shaft_size)), factor_key=np.full(13, np.nan),
                    blade_stiffness=np.zeros((modes, modes)),
-                   blade_vector=np.zeros(modes), blade_rhs=np.zeros((count, modes)), blade_solve=np.zeros(modes),
+                   blade_rhs=np.zeros((count, modes)), blade_solve=np.zeros((count, modes)),
+                   geometric_x=np.zeros((count, modes)),
                    spare_rate=np.zeros(2 * size + 2))
 
 

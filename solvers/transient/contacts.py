@@ -60,22 +60,24 @@ def disk_motion(y, centre, slope, n):
 
 
 @njit(cache=True, inline='always')
-def blade_frames(theta, scratch):
-    """theta_j and (cos, sin)(theta_j) of every blade at the rotor angle theta [rad], into the scratch."""
+def blade_frames(theta, blades, scratch):
+    """theta_j and (cos, sin)(theta_j) of every blade at the rotor angle theta [rad], into the scratch:
+    theta_j = theta + 2 pi (j + 1) / N (``blade_angle``), its cosine and sine by rotating the blades'
+    places on the disk (``BladeArrays.pitch_cos``, ``pitch_sin``) by theta."""
     angle, cos_j, sin_j = scratch.blade_angle, scratch.cos_angle, scratch.sin_angle
     count = angle.shape[0]
+    ct, st = np.cos(theta), np.sin(theta)
     for j in range(count):
-        th = blade_angle(theta, j, count)
-        angle[j] = th
-        cos_j[j] = np.cos(th)
-        sin_j[j] = np.sin(th)
+        angle[j] = blade_angle(theta, j, count)
+        cos_j[j] = ct * blades.pitch_cos[j] - st * blades.pitch_sin[j]
+        sin_j[j] = st * blades.pitch_cos[j] + ct * blades.pitch_sin[j]
 
 
 @njit(cache=True, inline='always')
 def tip_kinematics(y, n, kernel, present, deflection):
     """Every tip's deflection eta_j(L) [m] (into ``deflection``) and, for the present blades, its radial
     reach d_j [m] (``blade_kinematics.tip_reach``), reach rate [m/s], sliding velocity on the case [m/s],
-    the reach's gradient and the disk centre's and slopes' components along the blade (into the scratch)."""
+    G X_j [m], the reach's gradient and the disk centre's and slopes' components along the blade (into the scratch)."""
     sc, sp, blades, s = kernel.shaft.centre, kernel.shaft.slope, kernel.blades, kernel.scratch
     geo, ytip, nb, cb, sb = blades.geometric, blades.tip, blades.modes, blades.cos_stagger, blades.sin_stagger
     R, complete = blades.tip_radius, kernel.contact.complete_tip
@@ -95,6 +97,7 @@ def tip_kinematics(y, n, kernel, present, deflection):
             ga = 0.0
             for b in range(nb):
                 ga += geo[a, b] * y[base + b]
+            s.geometric_x[j, a] = ga
             xgx += y[base + a] * ga
             gxd += ga * y[n + base + a]
             tipd += ytip[a] * y[n + base + a]
@@ -130,8 +133,13 @@ def tip_forces(speed, kernel, state):
             continue
         f_case = penalty_force(reach[j] - law.clearance, rate[j], law.tip_stiffness, law.case_damping,
                                law.case_exponent)
-        cell = lining_cell(angle[j], law.wear_bins)
-        f_fill, cuts = filler_force(reach[j] - law.filler_gap - wear[cell], lining, law.shear_strength, law.chord)
+        f_fill, cuts = 0.0, False
+        if reach[j] > law.filler_gap:  # the lining's wear (>= 0) only deepens its gap
+            cell = lining_cell(angle[j], law.wear_bins)
+            f_fill, cuts = filler_force(reach[j] - law.filler_gap - wear[cell], lining, law.shear_strength,
+                                        law.chord)
+        if f_case + f_fill <= 0.0:  # no contact: no friction, no ploughing, no loads
+            continue
         force[j] = f_case + f_fill
         filler[j] = f_fill
         cutting[j] = 1.0 if cuts else 0.0

@@ -76,14 +76,15 @@ def unbalance_force(t, theta, w, wdot, unb):
 
 @njit(cache=True, inline='always')
 def blade_stiffness(w, blades, out):
-    """out = K_b + Omega^2 K_cf [- Omega^2 cos^2(beta) M_b] [N/m]: a blade's stiffness at spin w."""
+    """out = (K_b + Omega^2 K_cf [- Omega^2 cos^2(beta) M_b])^T [N/m]: a blade's stiffness at spin w,
+    transposed (its column b is out's contiguous row b)."""
     cb, soft = blades.cos_stagger, blades.spin_softening
     kb, kcf, mb = blades.bending, blades.centrifugal, blades.mass
     for a in range(blades.modes):
         for b in range(blades.modes):
-            out[a, b] = kb[a, b] + w * w * kcf[a, b]
+            out[b, a] = kb[a, b] + w * w * kcf[a, b]
             if soft:
-                out[a, b] -= w * w * cb * cb * mb[a, b]
+                out[b, a] -= w * w * cb * cb * mb[a, b]
 
 
 @njit(cache=True, inline='always')
@@ -113,7 +114,7 @@ def blade_right_hand_sides(y, n, wdot, kernel, state):
     blades, s, tips = kernel.blades, kernel.scratch, state.tips
     nb, ns, w = blades.modes, kernel.shaft.centre.shape[1], y[2 * n + 1]
     cb, sb = blades.cos_stagger, blades.sin_stagger
-    kw, geo, cbl, ytip, yr = s.blade_stiffness, blades.geometric, blades.damping, blades.tip, blades.radius_moment
+    kw, gx, cbl, ytip, yr = s.blade_stiffness, s.geometric_x, blades.damping, blades.tip, blades.radius_moment
     rb, pt, pdt, present, tip_load = s.blade_rhs, s.slope_t, s.slope_rate_t, state.present, s.load_eta
     blade_stiffness(w, blades, kw)
     for j in range(blades.count):
@@ -121,12 +122,13 @@ def blade_right_hand_sides(y, n, wdot, kernel, state):
             continue
         base = ns + j * nb
         force = tips.force[j]
-        for a in range(nb):
-            acc = 0.0
-            for b in range(nb):
-                acc += (kw[a, b] - force * geo[a, b]) * y[base + b] + cbl[a, b] * y[n + base + b]
-            rb[j, a] = (-acc - 2.0 * w * sb * pdt[j] * yr[a] - wdot * sb * pt[j] * yr[a] - wdot * cb * yr[a]
-                        + tip_load[j] * ytip[a])
+        spin = 2.0 * w * sb * pdt[j] + wdot * (sb * pt[j] + cb)
+        for a in range(nb):  # G X_j of ``contacts.tip_kinematics``
+            rb[j, a] = force * gx[j, a] - spin * yr[a] + tip_load[j] * ytip[a]
+        for b in range(nb):  # column b of K (kw = K^T) and of C_b (symmetric), contiguous, times X_b, X_b'
+            xb, vb = y[base + b], y[n + base + b]
+            for a in range(nb):
+                rb[j, a] -= kw[b, a] * xb + cbl[b, a] * vb
 
 
 @njit(cache=True, inline='always')
@@ -134,7 +136,7 @@ def disk_loads(t, y, n, wdot, kernel, state):
     """The blades' and the unbalances' loads on the disk, (centre x, centre y, slope x, slope y) [N, N m],
     each blade's as coefficients of e_r, e_t (its inertia and the tip's contact loads of
     ``contacts.tip_loads``) with the Schur correction by its own right-hand side
-    (-c_b t_c (y1 M_b^-1 rb) - s_b r_p (yr M_b^-1 rb)); the sums of the blades' frames into
+    (-c_b t_c (y1 M_b^-1 rb) - s_b r_p (yr M_b^-1 rb)), M_b^-1 rb_j into scratch.blade_solve; the sums of the blades' frames into
     scratch.frame_sums. Returns the loads and the present blades' total mass [kg]."""
     blades, s, unb = kernel.blades, kernel.scratch, kernel.unbalance
     nb, ns, theta, w = blades.modes, kernel.shaft.centre.shape[1], y[2 * n], y[2 * n + 1]
@@ -166,7 +168,7 @@ def disk_loads(t, y, n, wdot, kernel, state):
             acc = 0.0
             for b in range(nb):
                 acc += minv[a, b] * rb[j, b]
-            solve[a] = acc
+            solve[j, a] = acc
             my1 += y1[a] * acc
             myr += yr[a] * acc
         tc -= cb * my1
@@ -257,13 +259,13 @@ def disk_acceleration(rate, shaft, n):
 @njit(cache=True, inline='always')
 def blade_accelerations(n, kernel, present, out):
     """X_j'' = M_b^-1 (rb_j - c_b (e_t . c'') y1 - s_b (e_r . phi'') yr) of every blade (0 if absent),
-    with the disk accelerations from out[n:n + n_s]."""
+    with the disk accelerations from out[n:n + n_s] and M_b^-1 rb_j from ``disk_loads``."""
     shaft, blades, s = kernel.shaft, kernel.blades, kernel.scratch
     ns, nb = shaft.centre.shape[1], blades.modes
     cb, sb = blades.cos_stagger, blades.sin_stagger
     cddx, cddy, pddx, pddy = disk_acceleration(out, shaft, n)
-    vx, rb, cos_j, sin_j = s.blade_vector, s.blade_rhs, s.cos_angle, s.sin_angle
-    y1, yr, minv = blades.first_moment, blades.radius_moment, blades.mass_inv
+    solve, cos_j, sin_j = s.blade_solve, s.cos_angle, s.sin_angle
+    v1, vr = blades.solved_first, blades.solved_radius
     for j in range(blades.count):
         base = n + ns + j * nb
         if not present[j]:
@@ -274,8 +276,7 @@ def blade_accelerations(n, kernel, present, out):
         tcdd = -er1 * cddx + er0 * cddy
         rpdd = er0 * pddx + er1 * pddy
         for a in range(nb):
-            vx[a] = rb[j, a] - cb * tcdd * y1[a] - sb * rpdd * yr[a]
-        matvec(minv, vx, out[base:base + nb], 1.0, False)
+            out[base + a] = solve[j, a] - cb * tcdd * v1[a] - sb * rpdd * vr[a]
 
 
 @njit(cache=True, inline='always')
@@ -305,3 +306,66 @@ def lateral(t, y, out, wdot, kernel, state):
     blade_accelerations(n, kernel, state.present, out)
     out[2 * n] = y[2 * n + 1]
     out[2 * n + 1] = wdot
+
+
+@njit(cache=True, inline='always')
+def spin_rate_loads(t, y, n, kernel, state):
+    """d/d(Omega') of ``disk_loads``: the disk's loads (centre x, y [N], slopes x, y [N m]) per unit spin
+    acceleration [rad/s^2]. Per blade, with g_j = s_b p_t + c_b (rb_j's part -Omega' g_j yr) and
+    a = ``BladeArrays.schur``: r_c' = c_b y1.X, t_c' = -j1 + c_b g_j a_01, r_p' = -j2 p_t + s_b g_j a_11;
+    the unbalances' m_r (sin, -cos)(angle), at the axial offset for the slopes."""
+    blades, s, unb = kernel.blades, kernel.scratch, kernel.unbalance
+    nb, ns, theta = blades.modes, kernel.shaft.centre.shape[1], y[2 * n]
+    cb, sb, j1, j2, a2 = blades.cos_stagger, blades.sin_stagger, blades.radius_first, blades.radius_second, blades.schur
+    acx, acy = unbalance_force(t, theta, 0.0, 1.0, unb)
+    apx, apy = unb.axial_offset * acx, unb.axial_offset * acy
+    for j in range(blades.count):
+        if not state.present[j]:
+            continue
+        base = ns + j * nb
+        er0, er1 = s.cos_angle[j], s.sin_angle[j]
+        y1x = 0.0
+        for a in range(nb):
+            y1x += blades.first_moment[a] * y[base + a]
+        g = sb * s.slope_t[j] + cb
+        rc = cb * y1x
+        tc = -j1 + cb * g * a2[0, 1]
+        rp = -j2 * s.slope_t[j] + sb * g * a2[1, 1]
+        acx += rc * er0 - tc * er1
+        acy += rc * er1 + tc * er0
+        apx += rp * er0
+        apy += rp * er1
+    return acx, acy, apx, apy
+
+
+@njit(cache=True, inline='always')
+def spin_rate_response(t, y, out, kernel, state):
+    """d(dy/dt)/d(Omega') of the modal blades' ``lateral`` [per rad/s^2] into ``out`` (the equations are
+    affine in the spin acceleration): the shaft's F^-1 (S_c^T, S_phi^T) of ``spin_rate_loads``, each
+    blade's M_b^-1 (-g_j yr - c_b (e_t . c'') y1 - s_b (e_r . phi'') yr), nothing in the positions; the
+    effective mass's factor and p_t as ``lateral`` at this state left them."""
+    sc, sp, blades, s = kernel.shaft.centre, kernel.shaft.slope, kernel.blades, kernel.scratch
+    ns, nb, cb, sb = sc.shape[1], blades.modes, blades.cos_stagger, blades.sin_stagger
+    n = ns + blades.count * nb
+    acx, acy, apx, apy = spin_rate_loads(t, y, n, kernel, state)
+    for k in range(n):
+        out[k] = 0.0
+    for k in range(ns):
+        out[n + k] = sc[0, k] * acx + sc[1, k] * acy + sp[0, k] * apx + sp[1, k] * apy
+    cholesky_apply(s.factor, out[n:n + ns])
+    cddx, cddy, pddx, pddy = disk_acceleration(out, kernel.shaft, n)
+    v1, vr = blades.solved_first, blades.solved_radius
+    for j in range(blades.count):
+        base = n + ns + j * nb
+        if not state.present[j]:
+            for a in range(nb):
+                out[base + a] = 0.0
+            continue
+        er0, er1 = s.cos_angle[j], s.sin_angle[j]
+        tcdd = -er1 * cddx + er0 * cddy
+        rpdd = er0 * pddx + er1 * pddy
+        g = sb * s.slope_t[j] + cb
+        for a in range(nb):
+            out[base + a] = -(g + sb * rpdd) * vr[a] - cb * tcdd * v1[a]
+    out[2 * n] = 0.0
+    out[2 * n + 1] = 1.0

@@ -9,7 +9,7 @@ from numba import njit
 
 from .contacts import blade_frames, tip_contacts
 from .exact import rod_contacts, rod_lateral, rod_masses
-from .lateral import disk_acceleration, lateral, unbalance
+from .lateral import disk_acceleration, lateral, spin_rate_response, unbalance
 from .speed import TORQUE_BALANCE, speed_rate
 
 
@@ -47,43 +47,62 @@ def lateral_of(t, y, out, wdot, kernel, state):
         lateral(t, y, out, wdot, kernel, state)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
+def spin_response_of(t, y, base, out, wdot, kernel, state):
+    """d(dy/dt)/d(Omega') into ``out``, ``base`` the lateral equations at ``wdot``: the modal blades' in
+    closed form (``spin_rate_response``), the exact blades' as the difference of a second solve at
+    wdot + 1."""
+    if kernel.rods.active:
+        rod_lateral(t, y, out, wdot + 1.0, kernel, state)
+        for k in range(out.shape[0]):
+            out[k] -= base[k]
+    else:
+        spin_rate_response(t, y, out, kernel, state)
+
+
+#: the right-hand side's floating-point freedom: sums may be reassociated (vectorised) and a*b + c fused;
+#: NaN and infinity keep their meaning (the loop's blow-up checks)
+FAST = {'reassoc', 'contract'}
+
+
+@njit(cache=True, fastmath=FAST)
 def rhs(t, y, out, kernel, state):
     """dy/dt into ``out``, the tips' diagnostics into ``state.tips``. With ``spin_reaction`` under the
     torque balance the spin equation carries the unbalances' reaction,
     J Omega' = T - sum_k m_k e_t . (c'' + offset phi''), solved with the lateral equations at once:
-    both are affine in Omega', so two lateral solves give the exact Omega'."""
+    both are affine in Omega', so the lateral solve and its derivative by Omega' (``spin_response_of``)
+    give the exact Omega'."""
     law = kernel.speed
     n = kernel.shaft.centre.shape[1] + kernel.blades.count * kernel.blades.modes
     w = y[2 * n + 1]
-    blade_frames(y[2 * n], kernel.scratch)
+    blade_frames(y[2 * n], kernel.blades, kernel.scratch)
     rub_torque = contacts_of(y, kernel, state)
     if kernel.rods.active:
         rod_masses(y, kernel, state)
     wdot = speed_rate(t, w, law, rub_torque)
     held = w <= law.min_speed and wdot == 0.0
-    if not law.spin_reaction or law.kind != TORQUE_BALANCE or held:
-        lateral_of(t, y, out, wdot, kernel, state)
-        return
-    spare = kernel.scratch.spare_rate
+    plain = not law.spin_reaction or law.kind != TORQUE_BALANCE or held
+    spare = out if plain else kernel.scratch.spare_rate
     lateral_of(t, y, spare, wdot, kernel, state)
+    if plain:
+        return
     r0 = unbalance_reaction(t, y, spare, kernel)
-    lateral_of(t, y, out, wdot + 1.0, kernel, state)
-    slope = unbalance_reaction(t, y, out, kernel) - r0
+    spin_response_of(t, y, spare, out, wdot, kernel, state)
+    slope = unbalance_reaction(t, y, out, kernel)
     jp = law.polar_inertia
     wd = (jp * wdot - r0 + wdot * slope) / (jp + slope)
     if w <= law.min_speed and wd < 0.0:
         wd = 0.0
     for k in range(2 * n):
-        out[k] = spare[k] + (wd - wdot) * (out[k] - spare[k])
+        out[k] = spare[k] + (wd - wdot) * out[k]
     out[2 * n] = w
     out[2 * n + 1] = wd
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=FAST)
 def tip_state(y, kernel, state):
     """The tips' diagnostics (``state.tips``: forces, lining part, cutting, friction and ploughing torques,
     deflections) at the state y, as ``rhs`` leaves them, without the equations of motion."""
     n = kernel.shaft.centre.shape[1] + kernel.blades.count * kernel.blades.modes
-    blade_frames(y[2 * n], kernel.scratch)
+    blade_frames(y[2 * n], kernel.blades, kernel.scratch)
     contacts_of(y, kernel, state)

@@ -50,7 +50,10 @@ class BladeArrays(NamedTuple):
     [kg m^2]; spin_softening (the -Omega^2 cos^2(beta) M term); tip_radius R [m]; mass M_b, its inverse,
     first_moment y1 = int rhoA Y [kg], radius_moment yr = int rhoA (r+s) Y [kg m], bending K_b [N/m],
     centrifugal K_cf [kg] per (rad/s)^2, geometric G [1/m] per N of tip force, damping C_b [N s/m],
-    tip Y(L) [-]; schur (2, 2): [y1; yr] M_b^-1 [y1, yr] (the blades' part of the shaft's effective mass)."""
+    tip Y(L) [-]; schur (2, 2): [y1; yr] M_b^-1 [y1, yr] (the blades' part of the shaft's effective mass);
+    solved_first M_b^-1 y1 [1] and solved_radius M_b^-1 yr [m] (a blade's response to the disk's
+    accelerations and to the spin rate); pitch_cos, pitch_sin (N,): cos, sin of blade j's place
+    2 pi (j + 1) / N on the disk (``blade_kinematics.blade_angle``)."""
 
     count: int
     modes: int
@@ -71,6 +74,10 @@ class BladeArrays(NamedTuple):
     damping: np.ndarray
     tip: np.ndarray
     schur: np.ndarray
+    solved_first: np.ndarray
+    solved_radius: np.ndarray
+    pitch_cos: np.ndarray
+    pitch_sin: np.ndarray
 
 
 #: the rub case as the kernel reads it: every number of ``RubCase`` under its own name (a field added to the
@@ -125,8 +132,8 @@ class Scratch(NamedTuple):
     blade coupling's). frame_sums (3, 2, 2): sums of e_r e_r^T, e_t e_t^T,
     e_t e_r^T over the present blades. shaft_rhs (n_s), effective_mass and its factor (n_s, n_s),
     factor_key (13): the present blades' mass and frame sums the factor was made for (NaN: none yet),
-    blade_stiffness (n, n) at the current speed, blade_vector (n), blade_rhs (N, n), blade_solve (n),
-    spare_rate (2 n_total + 2) for the spin-reaction solve."""
+    blade_stiffness (n, n) at the current speed (transposed), blade_rhs (N, n) rb_j, blade_solve (N, n) M_b^-1 rb_j,
+    geometric_x (N, n) G X_j [m] of every blade, spare_rate (2 n_total + 2) for the spin-reaction solve."""
 
     blade_angle: np.ndarray
     cos_angle: np.ndarray
@@ -154,9 +161,9 @@ class Scratch(NamedTuple):
     factor: np.ndarray
     factor_key: np.ndarray
     blade_stiffness: np.ndarray
-    blade_vector: np.ndarray
     blade_rhs: np.ndarray
     blade_solve: np.ndarray
+    geometric_x: np.ndarray
     spare_rate: np.ndarray
 
 
