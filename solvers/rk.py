@@ -16,13 +16,23 @@ from .rules import Choice, Either, Number, check, param
 @dataclass(frozen=True)
 class Tableau:
     """Explicit Runge-Kutta method: nodes c, coefficients A (strictly lower triangular), weights b, and
-    its order."""
+    its order; an embedded pair also has ``error`` = b - b_hat, the weights of its local error estimate
+    (b_hat those of the embedded solution of order ``embedded_order``), and is first-same-as-last when
+    its last stage is the next step's first (``fsal``)."""
 
     name: str
     order: int
     c: np.ndarray
     a: np.ndarray
     b: np.ndarray
+    error: np.ndarray | None = None
+    embedded_order: int = 0
+    fsal: bool = False
+
+    @property
+    def adaptive(self) -> bool:
+        """Whether the method estimates its local error (an embedded pair: error-controlled steps)."""
+        return self.error is not None
 
     @property
     def stages(self) -> int:
@@ -30,8 +40,9 @@ class Tableau:
 
     def arrays(self) -> TableauArrays:
         """The tableau as the compiled integrator takes it."""
+        error = np.zeros(self.stages) if self.error is None else self.error
         return TableauArrays(a=np.ascontiguousarray(self.a, dtype=float), b=np.ascontiguousarray(self.b, dtype=float),
-                             c=np.ascontiguousarray(self.c, dtype=float))
+                             c=np.ascontiguousarray(self.c, dtype=float), e=np.ascontiguousarray(error, dtype=float))
 
     def amplification(self, z: np.ndarray) -> np.ndarray:
         """The stability function R(z) = 1 + z b^T (I - z A)^-1 1 of y' = lambda y, z = h lambda: the factor
@@ -73,11 +84,12 @@ class Tableau:
 
 
 class TableauArrays(NamedTuple):
-    """A, b, c of a tableau for numba."""
+    """A, b, c of a tableau for numba, and the error weights e = b - b_hat (zeros for a fixed-step method)."""
 
     a: np.ndarray
     b: np.ndarray
     c: np.ndarray
+    e: np.ndarray
 
 
 RK4 = Tableau("rk4", 4, np.array([0.0, 0.5, 0.5, 1.0]),
@@ -95,7 +107,22 @@ RK6 = Tableau("rk6", 6, np.array([0.0, 1 / 3, 2 / 3, 1 / 3, 0.5, 0.5, 1.0]),
                         [9 / 44, -9 / 11, 63 / 44, 18 / 11, 0, -16 / 11, 0]], dtype=float),
               np.array([11 / 120, 0, 27 / 40, 27 / 40, -4 / 15, -4 / 15, 11 / 120]))
 
-TABLEAUX = {"rk4": RK4, "rk6": RK6}
+#: Dormand and Prince's 5(4) pair (J.R. Dormand, P.J. Prince, J. Comput. Appl. Math. 6, 1980; Hairer, Norsett,
+#: Wanner, Solving ODEs I, Table II.5.2): the fifth-order solution propagated, the embedded fourth-order
+#: one for the error estimate, first-same-as-last (six evaluations a step).
+DP54_B = np.array([35 / 384, 0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0])
+DP54_B_HAT = np.array([5179 / 57600, 0, 7571 / 16695, 393 / 640, -92097 / 339200, 187 / 2100, 1 / 40])
+DP54 = Tableau("dp54", 5, np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0]),
+               np.array([[0, 0, 0, 0, 0, 0, 0],
+                         [1 / 5, 0, 0, 0, 0, 0, 0],
+                         [3 / 40, 9 / 40, 0, 0, 0, 0, 0],
+                         [44 / 45, -56 / 15, 32 / 9, 0, 0, 0, 0],
+                         [19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729, 0, 0, 0],
+                         [9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656, 0, 0],
+                         [35 / 384, 0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0]], dtype=float),
+               DP54_B, error=DP54_B - DP54_B_HAT, embedded_order=4, fsal=True)
+
+TABLEAUX = {"rk4": RK4, "rk6": RK6, "dp54": DP54}
 
 
 @dataclass(frozen=True)

@@ -136,8 +136,8 @@ def disk_loads(t, y, n, wdot, kernel, state):
     """The blades' and the unbalances' loads on the disk, (centre x, centre y, slope x, slope y) [N, N m],
     each blade's as coefficients of e_r, e_t (its inertia and the tip's contact loads of
     ``contacts.tip_loads``) with the Schur correction by its own right-hand side
-    (-c_b t_c (y1 M_b^-1 rb) - s_b r_p (yr M_b^-1 rb)), M_b^-1 rb_j into scratch.blade_solve; the sums of the blades' frames into
-    scratch.frame_sums. Returns the loads and the present blades' total mass [kg]."""
+    (-c_b t_c (y1 M_b^-1 rb) - s_b r_p (yr M_b^-1 rb)), M_b^-1 rb_j into scratch.blade_solve; the sums
+    of the blades' frames into scratch.frame_sums. Returns the loads and the present blades' total mass [kg]."""
     blades, s, unb = kernel.blades, kernel.scratch, kernel.unbalance
     nb, ns, theta, w = blades.modes, kernel.shaft.centre.shape[1], y[2 * n], y[2 * n + 1]
     cb, sb, j1, j2 = blades.cos_stagger, blades.sin_stagger, blades.radius_first, blades.radius_second
