@@ -4,7 +4,7 @@ defaults:
   - bearing: damped
   - rub: air_gap              # the case and its lining, contact and friction laws (conf/rub/)
   - speed: torque_balance     # the spin-speed law of the transient (conf/speed/)
-  - integrator: rk4           # the transient's integrator and step (conf/integrator/)
+  - integrator: rk43          # the transient's integrator, its step (ceiling) and tolerances (conf/integrator/)
   - override hydra/help: tiprub  # python -m pipeline --help (conf/hydra/help/tiprub.yaml)
   - _self_
 
@@ -93,7 +93,8 @@ stability:
 
 transient:
   duration: 1.2               # simulated time after the blade loss [s]
-  decimate: 10                # keep every k-th step in the outputs
+  decimate: 10                # keep every k-th step in the outputs (error-controlled steps: a sample every k step
+                              # ceilings, rounded down, landed on exactly)
   replay_frames: 600          # frames of the 3D replay in transient.rrd
   replay_magnification: 5.0   # the shaft's and disk's displacement x this in the replay's main view (true scale
                               # beside it; the blades' own deflections at true scale in both), 1..1000

@@ -122,21 +122,43 @@ DP54 = Tableau("dp54", 5, np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0])
                          [35 / 384, 0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0]], dtype=float),
                DP54_B, error=DP54_B - DP54_B_HAT, embedded_order=4, fsal=True)
 
-TABLEAUX = {"rk4": RK4, "rk6": RK6, "dp54": DP54}
+#: The classical RK4 with an embedded third-order solution from its first-same-as-last fifth stage
+#: f(t + h, y_1): b_hat = (1/6, 1/3, 1/3, 0, 1/6) meets the four third-order conditions (tests), so the
+#: error estimate h (k_4 - k_5) / 6 costs no evaluation beyond the next step's first. It keeps RK4's
+#: stability on the imaginary axis (|h lambda| < 2.83; Dormand-Prince's 5(4) is unstable there beyond
+#: about 1), which sets the step of the lightly damped blade modes.
+RK43 = Tableau("rk43", 4, np.array([0.0, 0.5, 0.5, 1.0, 1.0]),
+               np.array([[0, 0, 0, 0, 0], [0.5, 0, 0, 0, 0], [0, 0.5, 0, 0, 0], [0, 0, 1.0, 0, 0],
+                         [1 / 6, 1 / 3, 1 / 3, 1 / 6, 0]], dtype=float),
+               np.array([1, 2, 2, 1, 0], dtype=float) / 6.0, error=np.array([0, 0, 0, 1, -1], dtype=float) / 6.0,
+               embedded_order=3, fsal=True)
+
+TABLEAUX = {"rk4": RK4, "rk6": RK6, "rk43": RK43, "dp54": DP54}
 
 
 @dataclass(frozen=True)
 class Integrator:
-    """The integrator of a run (conf/integrator/*.yaml): ``method`` (a name of ``TABLEAUX``) with a fixed
-    ``step`` [s], or 'auto': chosen for the model by ``solvers.transient.stepping`` (within the method's
-    stability limit, resolving the contact; step-size study: benchmarks/step_study.py)."""
+    """The integrator of a run (conf/integrator/*.yaml): ``method`` (a name of ``TABLEAUX``) and its
+    ``step`` [s] or 'auto' (chosen for the model by ``solvers.transient.stepping``, within the method's
+    stability limit, resolving the contact; step-size study: benchmarks/step_study.py). A fixed-step
+    method (rk4, rk6) takes that step throughout; an error-controlled one (an embedded pair: rk43, dp54)
+    takes the step as its ceiling and chooses each step below it so that the local error estimate stays
+    within ``tolerance`` relative to the state plus ``absolute_tolerance`` [m] (displacements; rates
+    per second of the top spin [rad/s], angles per metre of tip radius)."""
 
-    method: str = param("rk4", Choice(tuple(TABLEAUX)))
+    method: str = param("rk43", Choice(tuple(TABLEAUX)))
     step: float | str = param("auto", Either((Choice(("auto",)), Number("s", gt=0, le=1e-3))))
+    tolerance: float = param(1e-3, Number("-", gt=1e-12, lt=1))
+    absolute_tolerance: float = param(1e-5, Number("m", gt=1e-15, le=1e-2))
 
     @property
     def automatic(self) -> bool:
         return self.step == "auto"
+
+    @property
+    def adaptive(self) -> bool:
+        """Whether the steps are error-controlled (an embedded pair)."""
+        return self.tableau.adaptive
 
     def __post_init__(self) -> None:
         check(self)
@@ -163,3 +185,51 @@ def integrate(f: Callable[[float, np.ndarray], np.ndarray], y0: np.ndarray, step
         t += step
         out[i + 1] = y
     return np.arange(steps + 1) * step, out
+
+
+class AdaptiveRun(NamedTuple):
+    """An error-controlled integration: times (accepted steps + 1,) [s], states (..., n), rejected steps."""
+
+    times: np.ndarray
+    states: np.ndarray
+    rejected: int
+
+
+def integrate_adaptive(f: Callable[[float, np.ndarray], np.ndarray], y0: np.ndarray, duration: float,
+                       tableau: Tableau, tolerance: float, absolute: float | np.ndarray,
+                       max_step: float) -> AdaptiveRun:
+    """y' = f(t, y) from y(0) = ``y0`` to t = ``duration`` [s] by steps of the embedded pair ``tableau``
+    (first-same-as-last), each kept within the local error ``tolerance`` (relative) and ``absolute``
+    (per component) by the compiled controller that the transient uses (``solvers.embedded``), at most
+    ``max_step`` [s], the last landing on ``duration``. Python, for small systems and tests."""
+    from .embedded import error_norm, landing, next_step
+
+    if not (tableau.adaptive and tableau.fsal):
+        raise ValueError(f"{tableau.name}: not an embedded first-same-as-last pair")
+    y = np.array(y0, dtype=float)
+    scale = np.broadcast_to(np.asarray(absolute, dtype=float), y.shape).copy()
+    exponent = 1.0 / (tableau.embedded_order + 1)
+    k = np.zeros((tableau.stages, y.size))
+    k[0] = f(0.0, y)
+    t, h, rejected, just_rejected = 0.0, float(max_step), 0, False
+    times, states = [0.0], [y.copy()]
+    while t < duration:
+        step, due = landing(min(h, max_step), duration - t)
+        for s in range(1, tableau.stages):
+            k[s] = f(t + tableau.c[s] * step, y + step * (tableau.a[s, :s] @ k[:s]))
+        new = y + step * (tableau.b @ k)
+        err = error_norm(y, new, k, step, tableau.error, scale, tolerance)
+        if not err <= 1.0:
+            rejected, just_rejected = rejected + 1, True
+            h = next_step(step, err, exponent, True)
+            if h < 1e-12 * max_step:
+                raise FloatingPointError(f"integrate_adaptive: the step fell to {h:.3g} s at t = {t:.6g} s")
+            continue
+        t, y = (duration if due else t + step), new
+        k[0] = k[-1]
+        if not due:
+            h = next_step(step, err, exponent, just_rejected)
+        just_rejected = False
+        times.append(t)
+        states.append(y.copy())
+    return AdaptiveRun(np.array(times), np.array(states), rejected)

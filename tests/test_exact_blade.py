@@ -613,7 +613,7 @@ def test_exact_kernel_energy_balance_with_case_contact_and_friction(rotor, disc)
         y0[model.ns + j * rod.size: model.ns + (j + 1) * rod.size] = rest
     y0[-1] = SPEED
     res = transient.run(model, y0, transient.RunOptions(duration=0.014, decimate=1, bearing_failure=False),
-                        transient.Integrator(step=4e-6))
+                        transient.Integrator(method="rk4", step=4e-6))
     assert res.status == "ok" and res.tips.force.max() > 1e5
     change, work, friction = _exact_energy_balance(model, br, rod, res, case, unbalance, SPEED)
     np.testing.assert_allclose(change, work, atol=1e-3 * np.abs(change).max())
@@ -644,7 +644,7 @@ def test_transit_averaged_load_is_set_by_the_structure_not_the_case_stiffness(ro
             y0[model.ns + j * rod.size: model.ns + (j + 1) * rod.size] = rest
         y0[-1] = SPEED
         res = transient.run(model, y0, transient.RunOptions(duration=0.02, decimate=100, bearing_failure=False),
-                            transient.Integrator(step=step))
+                            transient.Integrator(method="rk4", step=step))
         assert res.status == "ok"
         return res.peaks.contact_load[0], res.peaks.transit_load[0], res.step.step
 

@@ -122,7 +122,7 @@ def thin(case: str, table: str, df: pd.DataFrame) -> pd.DataFrame:
 #: (issue 15: the case's local stiffness, in series with the blade's axial stiffness for the modal blade)
 THEN = {"model.shaft_basis": "paper", "model.shaft_modes": 6, "model.blade_modes": 4, "model.blade_angles": "frozen",
         "model.spin_softening": False, "speed.spin_reaction": False, "rub.tip_position": "paper",
-        "integrator.step": 2e-5, "rub.case_stiffness": 1e9, "rub.blade_compliance": False}
+        "integrator.method": "rk4", "integrator.step": 2e-5, "rub.case_stiffness": 1e9, "rub.blade_compliance": False}
 #: the bearings then: today's groups fitted on the paper's model
 THEN_BEARINGS = {"damped": "damped_paper", "rolling_element": "rolling_element_paper"}
 #: what an experiment then fixed that it leaves to today's defaults

@@ -21,10 +21,11 @@ from tests.conftest import ROOT, compose_config
 
 #: the paper's shaft (1 - cos, m = 6, its bearings) with a root bearing 1000 times stiffer and 12 blade modes:
 #: the top frequency 26 times that of the same shaft with 4 blade modes
-STIFF = ["stage=transient", "model.shaft_basis=paper", "model.shaft_modes=6", "bearing=damped_paper",
+STIFF = ["stage=transient", "integrator=rk4", "model.shaft_basis=paper", "model.shaft_modes=6", "bearing=damped_paper",
          "bearing.b1.kxx=1e12", "bearing.b1.kyy=1e12", "model.blade_modes=12", "clearance=2",
          "transient.bearing_failure=false"]
-FAST = ["stage=transient", "transient.duration=0.04", "transient.replay_frames=5", "model.blade_modes=2",
+FAST = ["stage=transient", "integrator=rk4", "transient.duration=0.04", "transient.replay_frames=5",
+        "model.blade_modes=2",
         "clearance=1"]
 
 
@@ -75,13 +76,13 @@ def test_the_default_step_is_chosen_from_the_limit_and_the_contact():
     the blade's E_b A_b / L = 5.85e8 N/m: 5.53e8 N/m per tip) rings at 4242 rad/s, a 50th of whose period,
     2.96e-5 s, is longer. The paper's model (1 - cos shaft basis, m = 6,
     n = 4, top 1.0e4 1/s) takes the contact's 2e-5 s."""
-    choice = transient_setup_from(compose_config(["stage=transient"])).step()
+    choice = transient_setup_from(compose_config(["stage=transient", "integrator=rk4"])).step()
     assert choice.automatic and choice.step == 1.5e-5
     assert choice.limit == pytest.approx(2.78 / choice.top_eigenvalue, rel=0.02)
     assert 3e-5 < choice.limit < 5e-5
     assert choice.contact_step == pytest.approx(2 * np.pi / 50 / choice.contact_frequency)
     assert choice.contact_step == pytest.approx(2.96e-5, rel=0.01)
-    paper = transient_setup_from(compose_config(["stage=transient", "+experiment=paper"])).step()
+    paper = transient_setup_from(compose_config(["stage=transient", "integrator=rk4", "+experiment=paper"])).step()
     assert paper.step == 2e-5 and 2e-4 < paper.limit < 3e-4
 
 
@@ -95,12 +96,12 @@ def test_the_limit_holds_in_the_kernel():
     assert 5e-6 < limit < 2e-5
     y0 = setup.initial_state()
     options = transient.RunOptions(duration=3e-3, decimate=1, bearing_failure=False)
-    res = transient.run(setup.model, y0, options, rk.Integrator(step=0.9 * limit))
+    res = transient.run(setup.model, y0, options, rk.Integrator(method="rk4", step=0.9 * limit))
     assert res.status == "ok" and np.hypot(*res.disk_centre().T).max() < 0.05
     with pytest.raises(transient.StepTooLarge, match="integrator.step"):
-        transient.run(setup.model, y0, options, rk.Integrator(step=1.1 * limit))
+        transient.run(setup.model, y0, options, rk.Integrator(method="rk4", step=1.1 * limit))
     with pytest.raises(transient.TransientFailed, match="numerically unstable") as err:
-        transient.run(setup.model, y0, options, rk.Integrator(step=1.1 * limit), check_step=False)
+        transient.run(setup.model, y0, options, rk.Integrator(method="rk4", step=1.1 * limit), check_step=False)
     assert err.value.result.status == "failed" and err.value.result.time[-1] < 3e-3
 
 

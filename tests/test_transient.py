@@ -30,8 +30,9 @@ def _model(br, rotor, speed=None, clearance=10.0, unbalances=None, **case):
                            unbalances or transient.Unbalances())
 
 
-def _run(tm, y0, duration, step, **options):
-    return transient.run(tm, y0, transient.RunOptions(duration=duration, **options), transient.Integrator(step=step))
+def _run(tm, y0, duration, step, method="rk4", **options):
+    return transient.run(tm, y0, transient.RunOptions(duration=duration, **options),
+                         transient.Integrator(method=method, step=step))
 
 
 def _matrix_rhs(br, t, y, wdot, loss_moment=0.0, loss_angle=0.0, offset=0.0):
@@ -201,7 +202,8 @@ def test_cutting_the_lining_is_independent_of_the_step():
     out = []
     for step in ("2e-5", "1e-5"):
         cfg = compose_config(["stage=transient", "clearance=5", "rub=filler_20", "rub.filler_stiffness=2e8",
-                              "transient.duration=0.15", f"integrator.step={step}", "transient.decimate=1"])
+                              "transient.duration=0.15", "integrator=rk4", f"integrator.step={step}",
+                              "transient.decimate=1"])
         res = simulate(cfg, progress=False).result
         cutting = res.tips.cutting > 0
         assert cutting.any() and res.wear.max() > 0.01
@@ -468,8 +470,9 @@ def test_energy_balance_of_the_full_model(rotor):
     np.testing.assert_allclose(change, work, atol=1e-2 * np.abs(change).max())
 
 
-@pytest.mark.parametrize("k, exponent", [(1e9, 1.0), pytest.param(2e10, 1.5, marks=pytest.mark.slow)])
-def test_energy_balance_with_contact_and_friction(rotor, k, exponent):
+@pytest.mark.parametrize("k, exponent, method", [(1e9, 1.0, "rk4"), (1e9, 1.0, "rk43"),
+                                                 pytest.param(2e10, 1.5, "rk4", marks=pytest.mark.slow)])
+def test_energy_balance_with_contact_and_friction(rotor, k, exponent, method):
     """The same with the rigid case 1 cm from the tips (a linear 1 GN/m or a Hertzian 2e10 N/m^1.5
     penalty: the tips hit it hard, up to 8-10 MN, the contact load enters the blades' geometric stiffness)
     and Coulomb friction (mu 0.1 static, 0.01 dynamic), the tips on the complete position (the tilted,
@@ -477,7 +480,8 @@ def test_energy_balance_with_contact_and_friction(rotor, k, exponent):
     work of the unbalance, damping, friction and drive, within 1e-4 of the largest change (measured 8e-6
     and 7e-6, every step sampled: the trapezoid rule over the kinks of the contact sets the residual);
     the friction work on the lateral motion is not zero, and the contact is the conservative -grad V of
-    the penalty potential."""
+    the penalty potential. The same with the error-controlled rk43 (its ceiling the same step, its samples
+    every step ceiling by dense output, so that the trapezoid rule sees the same points)."""
     r, br = _damped_small(rotor, blade_modes=2)
     mr, phi, clearance = 10.0, 0.4, 0.01
     unb = transient.Unbalances(loss_moment=mr, loss_angle=phi)
@@ -486,7 +490,7 @@ def test_energy_balance_with_contact_and_friction(rotor, k, exponent):
     free = _model(br, r, unbalances=unb, friction_static=0.0, friction_dynamic=0.0, **case)
     y0 = np.zeros(2 * tm.size + 2)
     y0[-1] = W0
-    res = _run(tm, y0, 0.04, 2.5e-6, decimate=1)
+    res = _run(tm, y0, 0.04, 2.5e-6, method, decimate=1)
     loads = res.tips.force.sum(axis=1)
     assert res.status == "ok" and loads.max() > 5e6
     applied = tm.kernel.contact.tip_stiffness  # the case in series with the blade's axial stiffness (linear law)
@@ -551,7 +555,8 @@ def test_halving_the_step_changes_peaks_by_less_than_one_percent():
 
     out = []
     for step in ("2e-5", "1e-5"):
-        cfg = compose_config(["stage=transient", "clearance=2", "transient.duration=0.3", f"integrator.step={step}"])
+        cfg = compose_config(["stage=transient", "clearance=2", "transient.duration=0.3", "integrator=rk4",
+                                      f"integrator.step={step}"])
         sim = simulate(cfg, progress=False)
         res = sim.result
         s = summary_row(sim.summary())
@@ -708,7 +713,8 @@ def test_every_peak_is_taken_at_every_step_whatever_is_stored():
     from tests.conftest import compose_config
 
     sims = {d: simulate(compose_config(["stage=transient", "clearance=5", "transient.duration=0.1", "+experiment=paper",
-                                         f"transient.decimate={d}"]), progress=False) for d in (1, 10, 1000)}
+                                         f"transient.decimate={d}", "integrator=rk4"]), progress=False)
+            for d in (1, 10, 1000)}
     rows = {d: summary_row(sim.summary()) for d, sim in sims.items()}
     for key, value in rows[1].items():
         for d in (10, 1000):
@@ -740,7 +746,8 @@ def test_the_last_step_is_stored():
     from pipeline.stages.transient import simulate
     from tests.conftest import compose_config
 
-    sim = simulate(compose_config(["stage=transient", "transient.duration=0.0101", "transient.decimate=10",
+    sim = simulate(compose_config(["stage=transient", "integrator=rk4", "transient.duration=0.0101",
+                                   "transient.decimate=10",
                                    "integrator.step=2e-5"]), progress=False)
     assert sim.result.steps == 505 and len(sim.result.time) == 52
     assert sim.result.time[-1] == pytest.approx(505 * 2e-5, rel=1e-12)
@@ -779,8 +786,8 @@ def _transit_peak(signal, step, window):
     from solvers.transient.events import transit_average
     from solvers.transient.structures import new_peaks
 
-    peaks = new_peaks(1, 1, 4, window / step)
-    return max(transit_average(peaks, float(f)) for f in signal)
+    peaks = new_peaks(1, 1, 4, window, int(window / step) + 3)
+    return max(transit_average(peaks, k * step, float(f)) for k, f in enumerate(signal))
 
 
 @pytest.mark.parametrize("pulse", [0.4, 10.0])

@@ -71,7 +71,7 @@ BAD = [
     ("modal.unbalance_points=100000000", "modal.unbalance_points", "<= 100000"),
     ("rotor.speed_rpm=1e308", "rotor.speed_rpm", "<= 1e+06"),
     ("transient.loss_time=-1", "transient.loss_time", ">= 0"),
-    ("transient.decimate=1000000", "transient.decimate", "<= the run's 80000 steps"),
+    ("transient.decimate=1000000", "transient.decimate", "must be <= the run's"),
     ("model.blades=rigid", "model.blades", "the transient needs the flexible blades"),
     ("+integrator.stepp=1e-5", "integrator.stepp", "did you mean integrator.step?"),
     ("+transient.step=1e-5", "transient.step", "renamed integrator.step"),

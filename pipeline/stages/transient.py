@@ -219,11 +219,10 @@ def finished_status(sim: Simulation, summary: transient.RunSummary, elapsed: flo
     """status.json of a run that ended by itself (ok or diverged), with a warning when the tips went
     beyond the range of the modal blade."""
     res = sim.result
-    status = {"status": res.status, "reason": res.reason, "simulated_time": round(float(res.time[-1]), 12),
-              "steps": int(res.steps), "wall_time": elapsed, "step": res.step.metadata()}
-    log.info("transient: %s, %.3f s simulated in %.2f s with a %s step of %.3g s (stability limit %.3g s), peak disk "
+    status = {"status": res.status, "reason": res.reason, "wall_time": elapsed, **_reached(res)}
+    log.info("transient: %s, %.3f s simulated in %.2f s, %d steps %s %.3g s (stability limit %.3g s), peak disk "
              "radial %.4f m, peak contact %.3f MN (%.3f MN over the blade's axial transit)", res.status, res.time[-1],
-             elapsed, "chosen" if res.step.automatic else "fixed", res.step.step, res.step.limit,
+             elapsed, res.steps, _step_words(res.step), res.step.step, res.step.limit,
              summary.disk_radial.value, summary.contact_load.value / 1e6, summary.transit_contact_load.value / 1e6)
     if summary.beyond_linear_blade:
         status["warnings"] = [f"blade tip deflection {summary.max_tip_deflection_ratio:.2f} L is beyond the range of "
@@ -232,9 +231,18 @@ def finished_status(sim: Simulation, summary: transient.RunSummary, elapsed: flo
     return status
 
 
+def _step_words(step: transient.StepChoice) -> str:
+    """How the steps were taken, for the log: error-controlled below a ceiling, or a fixed step."""
+    if step.adaptive:
+        return f"error-controlled below a{' chosen' if step.automatic else ''} ceiling of"
+    return f"of a {'chosen' if step.automatic else 'fixed'} step"
+
+
 def _reached(res: transient.TransientResult) -> dict:
-    """The simulated time, steps and step data that a run reached (status.json)."""
-    return {"simulated_time": round(float(res.time[-1]), 12), "steps": int(res.steps), "step": res.step.metadata()}
+    """The simulated time, steps (accepted, rejected by the error control), right-hand-side evaluations
+    and step data that a run reached (status.json)."""
+    return {"simulated_time": round(float(res.time[-1]), 12), "steps": int(res.steps),
+            "rejected_steps": int(res.rejected), "evaluations": int(res.evaluations), "step": res.step.metadata()}
 
 
 def run(job: Job) -> None:

@@ -111,6 +111,20 @@ def bearing_checks(t, y, kernel, state, guards, rec, row, count):
     return count
 
 
+@njit(cache=True)
+def sample_bearing_loads(y, kernel, state, out):
+    """Each bearing's load |S (u, v) + D (u', v')| [N] at the state y into ``out`` (0 once failed): a
+    stored sample's, without the extremes or failures (those come from the steps, ``bearing_checks``)."""
+    st, k, c = kernel.bearings.station, kernel.bearings.stiffness, kernel.bearings.damping
+    ns = kernel.shaft.centre.shape[1]
+    n = ns + kernel.blades.count * kernel.blades.modes
+    for i in range(st.shape[0]):
+        uv = st[i] @ y[:ns]
+        uvd = st[i] @ y[n:n + ns]
+        fb = k[i] @ uv + c[i] @ uvd
+        out[i] = np.sqrt(fb[0] ** 2 + fb[1] ** 2) if state.alive[i] else 0.0
+
+
 #: a reversal of the radius counts as a turning point once it exceeds this share of the candidate extreme
 #: (the steady orbit's round-off jitter is not a turning point; it moves a prominence by at most this much)
 TURN_TOLERANCE = 1e-9
@@ -163,7 +177,7 @@ def track_peaks(t, y, kernel, state, peaks):
         peaks.disk_radius[0], peaks.disk_time[0], peaks.disk_speed[0] = radius, t, speed
     if load > peaks.contact_load[0]:
         peaks.contact_load[0], peaks.contact_time[0], peaks.contact_speed[0] = load, t, speed
-    average = transit_average(peaks, load)
+    average = transit_average(peaks, t, load)
     if average > peaks.transit_load[0]:
         peaks.transit_load[0], peaks.transit_time[0], peaks.transit_speed[0] = average, t, speed
     if load > 0.0 and np.isnan(peaks.first_contact[0]):
@@ -178,32 +192,38 @@ def track_peaks(t, y, kernel, state, peaks):
 
 
 @njit(cache=True)
-def transit_average(peaks, load):
-    """Take this step's total contact load [N] into the ring of the last loads and return their average
-    over the last ``window_span`` steps (the blade's axial transit time 2 L / c_b), the load taken as
-    linear between the steps (trapezoid rule; the window's oldest part a fraction of a step, so that the
-    window is the transit time whatever the step); loads before the start count as zero. A window of
-    less than a step returns the load itself.
+def transit_average(peaks, t, load):
+    """Take this step's total contact load [N] at t [s] into the ring of the last loads and return their
+    average over the window [t - window_span, t] (the blade's axial transit time 2 L / c_b [s]), the load
+    taken as linear between the steps (trapezoid rule, the window's start interpolated, so that the
+    window is the transit time whatever the steps, fixed or not); loads before the run's first sample
+    count as zero; a ring that holds less than the window leaves its oldest part out. A window of
+    length 0 returns the load itself.
 
     The raw peak of a tip's impact on a stiff case rises within rho c A / k (0.8 us at 1e11 N/m) and is
     set by the case's stiffness and the axial resolution; its average over one axial transit is the
     impulse the blade passes on, which neither sets (docs/paper-notes.md, "The exact blade")."""
-    ring, span = peaks.load_window, peaks.window_span[0]
+    ring, times, span = peaks.load_window, peaks.time_window, peaks.window_span[0]
     size = ring.shape[0]
     head = (peaks.window_head[0] + 1) % size
     peaks.window_head[0] = head
     ring[head] = load
-    if span <= 1e-12:
+    times[head] = t
+    if span <= 0.0:
         return load
-    m = int(span)
-    frac = span - m
-    total = 0.5 * ring[head] if m >= 1 else 0.0
-    for i in range(1, m):
-        total += ring[(head - i) % size]
-    last, beyond = ring[(head - m) % size], ring[(head - m - 1) % size]
-    if m >= 1:
-        total += 0.5 * last
-    total += 0.5 * frac * (2.0 * last + frac * (beyond - last))
+    start = t - span
+    total = 0.0
+    i = head
+    for _ in range(size - 1):
+        j = (i - 1) % size
+        t0, t1 = times[j], times[i]
+        if t0 == -np.inf:  # before the first sample
+            return total / span
+        if t0 <= start:
+            f_start = ring[i] + (ring[j] - ring[i]) * (t1 - start) / (t1 - t0)
+            return (total + 0.5 * (f_start + ring[i]) * (t1 - start)) / span
+        total += 0.5 * (ring[j] + ring[i]) * (t1 - t0)
+        i = j
     return total / span
 
 

@@ -1,5 +1,6 @@
-"""The integration loop: fixed explicit Runge-Kutta steps over a Butcher tableau (``solvers.rk``), each
-followed by the post-step events (``events``). It knows the physics only through ``rhs``."""
+"""The integration loops: fixed explicit Runge-Kutta steps over a Butcher tableau (``solvers.rk``), or
+error-controlled steps of an embedded pair (``adaptive``), each accepted step followed by the post-step
+events (``events``). They know the physics only through ``rhs``."""
 
 from __future__ import annotations
 
@@ -27,14 +28,55 @@ def rk_step(t, y, h, tableau, kernel, state, stages, tmp):
     """One step of size h [s] from (t, y) in place; ``stages`` (s, len(y)) and ``tmp`` are work arrays."""
     a, b, c = tableau.a, tableau.b, tableau.c
     for s in range(b.shape[0]):
-        tmp[:] = y
-        for r in range(s):
-            if a[s, r] != 0.0:
-                tmp += h * a[s, r] * stages[r]
+        combine(y, h, a[s], stages, s, tmp)
         rhs(t + c[s] * h, tmp, stages[s], kernel, state)
-    for s in range(b.shape[0]):
-        if b[s] != 0.0:
-            y += h * b[s] * stages[s]
+    combine(y, h, b, stages, b.shape[0], tmp)
+    y[:] = tmp
+
+
+@njit(cache=True, inline='always')
+def combine(y, h, weights, stages, count, out):
+    """out = y + h sum_r weights[r] stages[r] over the first ``count`` stages (no temporaries)."""
+    for i in range(y.shape[0]):
+        acc = 0.0
+        for r in range(count):
+            if weights[r] != 0.0:
+                acc += weights[r] * stages[r, i]
+        out[i] = y[i] + h * acc
+
+
+@njit(cache=True, inline='always')
+def drop_lost_blade(t, kernel, state):
+    """Remove the blade of ``Unbalances.removed_blade`` once t [s] reaches the loss; whether it went now."""
+    unb = kernel.unbalance
+    removed = unb.removed_blade
+    if removed >= 0 and t >= unb.loss_time and state.present[removed]:
+        state.present[removed] = False
+        return True
+    return False
+
+
+@njit(cache=True, inline='always')
+def after_step(y, kernel, state, rec, guards, at, before, due):
+    """What follows an accepted step to (at.time, y), the tips' diagnostics there in ``state.tips``:
+    contact events, wear, divergence, bearing loads and failures, the extremes, and the sample when
+    ``due`` (or when the run stops). ``at`` holds the steps done (this one included), the rows and events
+    so far; ``before`` the disk-centre radius before the step [m]. Returns the new Counters (status
+    RUNNING or ``events.stop_code``'s) and the radius after the step [m]."""
+    t = at.time
+    count = contact_events(t, state, rec.events, at.events, kernel.contact.euler_load)
+    update_wear(kernel, state)
+    stop, radius = stop_code(y, kernel, guards, before)
+    gone = stop != RUNNING
+    record = due or gone
+    row = at.rows
+    count = bearing_checks(t, y, kernel, state, guards, rec, row if record else -1, count)
+    track_peaks(t, y, kernel, state, rec.peaks)
+    if record:
+        row = record_row(t, y, state.tips, rec, row)
+    if gone:
+        count = add_event(rec.events, count, t, DIVERGED, -1, radius)
+    return Counters(t, at.steps, row, count, stop), radius
 
 
 @njit(cache=True)
@@ -43,32 +85,20 @@ def integrate(y, start, nsteps, tableau, kernel, state, rec, guards):
     (Counters: time, steps, and the rows and events recorded so far), taking every step into the run's
     extremes (``rec.peaks``) and recording every ``guards.decimate``-th and the run's last step into
     ``rec``; stops early, recording that step, when the run diverges or blows up numerically
-    (``events.stop_code``). Returns the Counters where it ended."""
+    (``events.stop_code``). Returns the Counters where it ended (its steps: this call's)."""
     h = guards.step
     stages = np.zeros((tableau.b.shape[0], y.shape[0]))
     tmp = np.zeros(y.shape[0])
-    t, row, count = start.time, start.rows, start.events
-    unb = kernel.unbalance
-    removed = unb.removed_blade
+    at = start
     before = disk_radius(y, kernel)
     for step in range(nsteps):
-        if removed >= 0 and t >= unb.loss_time and state.present[removed]:
-            state.present[removed] = False
-        rk_step(t, y, h, tableau, kernel, state, stages, tmp)
-        t += h
+        drop_lost_blade(at.time, kernel, state)
+        rk_step(at.time, y, h, tableau, kernel, state, stages, tmp)
         tip_state(y, kernel, state)  # the tips' diagnostics at the accepted state
-        count = contact_events(t, state, rec.events, count, kernel.contact.euler_load)
-        update_wear(kernel, state)
         done = start.steps + step + 1
-        stop, radius = stop_code(y, kernel, guards, before)
-        before = radius
-        gone = stop != RUNNING
-        record = done % guards.decimate == 0 or done == guards.steps or gone
-        count = bearing_checks(t, y, kernel, state, guards, rec, row if record else -1, count)
-        track_peaks(t, y, kernel, state, rec.peaks)
-        if record:
-            row = record_row(t, y, state.tips, rec, row)
-        if gone:
-            count = add_event(rec.events, count, t, DIVERGED, -1, radius)
-            return Counters(t, step + 1, row, count, stop)
-    return Counters(t, nsteps, row, count, RUNNING)
+        due = done % guards.decimate == 0 or done == guards.steps
+        at, before = after_step(y, kernel, state, rec, guards, Counters(at.time + h, done, at.rows, at.events,
+                                                                        RUNNING), before, due)
+        if at.status != RUNNING:
+            return Counters(at.time, step + 1, at.rows, at.events, at.status)
+    return Counters(at.time, nsteps, at.rows, at.events, RUNNING)

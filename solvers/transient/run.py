@@ -10,15 +10,14 @@ import numpy as np
 
 from ..bases import BladeBasis
 from ..rk import Integrator
-from ..rules import InputError
 from ..system import BladedRotor
 from .build import TransientModel, fresh, new_state
 from .events import EVENT_KINDS, RUNNING, UNSTABLE, close_turns, disk_radius, leave_cell, track_peaks
 from .inputs import RunOptions
-from .loop import integrate
+from .plans import MAX_STEPS, Plan, TooManySteps, plan_of, steps_of  # noqa: F401 (re-exported)
 from .rhs import rhs as compiled_rhs
 from .stepping import StepChoice, choose_step, step_basis, top_speed
-from .structures import Counters, Guards, Kernel, Peaks, Recorder, RunState, TipDiagnostics, new_peaks, tip_diagnostics
+from .structures import Counters, Kernel, Peaks, Recorder, RunState, TipDiagnostics, new_peaks, tip_diagnostics
 
 #: rows of the events table a run can hold
 EVENT_CAPACITY = 20000
@@ -44,8 +43,9 @@ class TransientResult:
     deflection eta(L) [m], friction torque [N m], ploughing torque [N m], each (rows, N); bearing_load
     (rows, bearings) [N]; events: list of dicts (time [s], kind, index, value); peaks: the extremes over
     every step (``Peaks``); status 'ok' | 'diverged' | 'failed' (see TransientFailed); reason; steps
-    taken; the lining's final wear per cell [m]; which bearings are still intact; the step and what it
-    was chosen from (``stepping.StepChoice``)."""
+    taken (accepted); the lining's final wear per cell [m]; which bearings are still intact; the step
+    and what it was chosen from (``stepping.StepChoice``; an error-controlled method's ceiling); the
+    steps rejected by the error control and the right-hand-side evaluations of the run."""
 
     time: np.ndarray
     state: np.ndarray
@@ -60,6 +60,8 @@ class TransientResult:
     bearings_alive: np.ndarray
     step: StepChoice
     model: TransientModel = field(repr=False)
+    rejected: int = 0
+    evaluations: int = 0
 
     def shaft(self) -> np.ndarray:
         """(rows, n_s) shaft coordinates f."""
@@ -120,40 +122,15 @@ def rhs(model: TransientModel, t: float, y: np.ndarray, present: np.ndarray | No
     return out, state.tips
 
 
-def recorder(model: TransientModel, rows: int, steps: int, step: float = np.inf) -> Recorder:
-    """Empty storage for ``rows`` samples of a run of ``steps`` steps of ``step`` [s]."""
+def recorder(model: TransientModel, rows: int, turns: int, ring: int) -> Recorder:
+    """Empty storage for ``rows`` samples, ``turns`` turning points of the radius and the transit
+    average's ring of ``ring`` loads."""
     bearings = model.stations.shape[0]
     return Recorder(time=np.zeros(rows), state=np.zeros((rows, 2 * model.size + 2)),
                     tips=tip_diagnostics(model.count, rows), bearing_load=np.zeros((rows, bearings)),
                     events=np.zeros((EVENT_CAPACITY, 4)),
-                    peaks=new_peaks(model.count, bearings, min(steps + 2, TURN_CAPACITY),
-                                    model.kernel.contact.transit_time / step))
-
-
-#: the most steps a run may take (a model that asks for more, e.g. a case stiffness of 1e15 N/m, is refused)
-MAX_STEPS = 20_000_000
-
-
-class TooManySteps(InputError):
-    """A run whose step (chosen for the model, or fixed) would take more than MAX_STEPS steps."""
-
-
-def steps_of(options: RunOptions, step: float) -> int:
-    """The run's step count round(duration / step) for a ``step`` [s]; ValueError for a run of no step
-    or a decimation beyond the step count (nothing would be recorded but the start); TooManySteps for a
-    run of more than MAX_STEPS steps (days of wall time: a model far stiffer than a rotor's)."""
-    nsteps = int(round(options.duration / step))
-    if nsteps > MAX_STEPS:
-        raise TooManySteps(
-            f"transient.duration = {options.duration!r} s with a step of {step:.3g} s is {nsteps:.3g} steps, beyond "
-            f"{MAX_STEPS:.0e}: the model's fastest mode needs that step (a stiffer case, rub.case_stiffness, or "
-            f"bearing asks for a smaller one); shorten the run or soften the stiffest part",
-            ["transient.duration", "integrator.step"])
-    if nsteps < 1:
-        raise ValueError(f"duration = {options.duration!r} s and step = {step!r} s: a run of no step")
-    if options.decimate > nsteps:
-        raise ValueError(f"decimate = {options.decimate!r}: beyond the run's {nsteps} steps")
-    return nsteps
+                    peaks=new_peaks(model.count, bearings, min(turns, TURN_CAPACITY),
+                                    model.kernel.contact.transit_time, ring))
 
 
 def step_of(model: TransientModel, integrator: Integrator, duration: float, speed: float,
@@ -179,14 +156,8 @@ def start(model: TransientModel, kernel: Kernel, state: RunState, rec: Recorder,
     track_peaks(0.0, y, kernel, state, rec.peaks)
 
 
-def chunk_steps(nsteps: int, options: RunOptions) -> int:
-    """Steps per kernel call: about nsteps / chunks, a multiple of the decimation."""
-    per_chunk = max(1, -(-nsteps // max(options.chunks, 1)))
-    return max(options.decimate, (per_chunk // options.decimate) * options.decimate)
-
-
 def result_of(model: TransientModel, rec: Recorder, state: RunState, at: Counters, status: str,
-              reason: str, step: StepChoice) -> TransientResult:
+              reason: str, step: StepChoice, plan: Plan) -> TransientResult:
     """The result from the recorder up to ``at``; the cells still being cut keep their groove."""
     for j in range(model.count):
         leave_cell(state, j)
@@ -198,18 +169,19 @@ def result_of(model: TransientModel, rec: Recorder, state: RunState, at: Counter
     return TransientResult(time=rec.time[:at.rows], state=rec.state[:at.rows], tips=tips,
                            bearing_load=rec.bearing_load[:at.rows], events=events, peaks=rec.peaks, status=status,
                            reason=reason, steps=at.steps, wear=state.wear, bearings_alive=state.alive, step=step,
-                           model=model)
+                           model=model, rejected=plan.rejected(), evaluations=plan.evaluations(at.steps))
 
 
 def run(model: TransientModel, y0: np.ndarray, options: RunOptions, integrator: Integrator | None = None,
         progress: Callable[[float, float], None] | None = None, check_step: bool = True) -> TransientResult:
-    """Integrate from ``y0`` at t = 0 with fixed steps.
+    """Integrate from ``y0`` at t = 0, by fixed steps or error-controlled ones (``plans``).
 
     Args:
         model: from ``build``.
         y0: the initial state (f, X, f', X', theta [rad], Omega [rad/s]), e.g. ``steady_unbalance_state``.
         options: duration [s], decimation, divergence limit [m], bearing failure (``RunOptions``).
-        integrator: the Runge-Kutta method and step [s] or 'auto' (``rk.Integrator``; default RK4, 'auto').
+        integrator: the Runge-Kutta method, its step [s] or 'auto' and its tolerances (``rk.Integrator``;
+            default RK4, 'auto').
         progress: called as progress(t, duration) [s] between chunks; an exception it raises (e.g. on
             SIGTERM) stops the run with ``TransientFailed`` holding the samples computed so far.
         check_step: refuse a fixed step beyond the method's stability limit (``stepping.StepTooLarge``).
@@ -217,49 +189,48 @@ def run(model: TransientModel, y0: np.ndarray, options: RunOptions, integrator: 
     Returns:
         The samples and events, and the step's choice (``result.step``); status 'ok', or 'diverged' when
         the disk-centre radius passed the limit (the run stops there). A numerical blow-up (a non-finite
-        state, a tenfold jump of the radius in one step, or a divergence with a step beyond the stability
-        limit) raises TransientFailed with the run so far, status 'failed'. The blade of
-        ``Unbalances.removed_blade`` is removed by the kernel at the loss time."""
+        state, a tenfold jump of the radius in one step, an error-controlled step driven to nothing, or
+        a divergence with a step beyond the stability limit) raises TransientFailed with the run so far,
+        status 'failed'. The blade of ``Unbalances.removed_blade`` is removed by the kernel at the loss
+        time."""
     integrator = integrator or Integrator()
     choice = step_of(model, integrator, options.duration, float(y0[-1]), check_step)
-    nsteps = steps_of(options, choice.step)
+    plan = plan_of(model, options, integrator, choice, float(y0[-1]))
     kernel = fresh(model)
-    guards = Guards(step=choice.step, steps=nsteps, decimate=int(options.decimate),
-                    divergence_limit=float(options.divergence_limit),
-                    bearing_failure=bool(options.bearing_failure))
-    rec = recorder(model, nsteps // options.decimate + 2, nsteps, choice.step)
+    rec = recorder(model, plan.rows, plan.turns, plan.ring)
     state = new_state(kernel)
     y = np.array(y0, dtype=float)
     start(model, kernel, state, rec, y)
     at = Counters(time=0.0, steps=0, rows=1, events=0, status=RUNNING)
-    per_chunk = chunk_steps(nsteps, options)
-    tableau = integrator.tableau.arrays()
     try:
-        while at.steps < nsteps and at.status == RUNNING:
-            c = integrate(y, at, min(per_chunk, nsteps - at.steps), tableau, kernel, state, rec, guards)
+        for end in plan.chunk_ends():
+            c = plan.advance(y, at, end, kernel, state, rec)
             at = Counters(time=c.time, steps=at.steps + c.steps, rows=c.rows, events=c.events, status=c.status)
             if progress is not None:
                 progress(at.time, options.duration)
+            if at.status != RUNNING:
+                break
     except Exception as err:  # e.g. SIGTERM raised in the progress callback: keep what was computed
         raise TransientFailed(result_of(model, rec, state, at, "failed", f"{type(err).__name__}: {err}",
-                                        choice)) from err
-    return ending(model, rec, state, at, choice, options)
+                                        choice, plan)) from err
+    return ending(model, rec, state, at, choice, options, plan)
 
 
 def ending(model: TransientModel, rec: Recorder, state: RunState, at: Counters, choice: StepChoice,
-           options: RunOptions) -> TransientResult:
+           options: RunOptions, plan: Plan) -> TransientResult:
     """The result of a run that ended by itself: ok, diverged, or (TransientFailed) numerically unstable."""
     if at.status == RUNNING:
-        return result_of(model, rec, state, at, "ok", "", choice)
+        return result_of(model, rec, state, at, "ok", "", choice, plan)
     beyond = not choice.automatic and choice.step > choice.limit
     if at.status == UNSTABLE or beyond:
-        why = ("a non-finite state or a tenfold jump of the disk-centre radius in one step" if at.status == UNSTABLE
+        why = ("a non-finite state, a tenfold jump of the disk-centre radius in one step or an error-controlled "
+               "step driven to nothing" if at.status == UNSTABLE
                else f"the disk-centre radius beyond {options.divergence_limit} m")
         reason = (f"numerically unstable at t = {at.time:.6g} s: {why} with the step {choice.step:.3g} s (the "
                   f"stability limit of the linearised rotor with the tips on the case: {choice.limit:.3g} s)")
-        raise TransientFailed(result_of(model, rec, state, at, "failed", reason, choice))
+        raise TransientFailed(result_of(model, rec, state, at, "failed", reason, choice, plan))
     return result_of(model, rec, state, at, "diverged", f"disk-centre radius beyond {options.divergence_limit} m",
-                     choice)
+                     choice, plan)
 
 
 def steady_unbalance_state(br: BladedRotor, speed: float, moment: float, phase: float = 0.0,

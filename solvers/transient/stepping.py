@@ -41,6 +41,9 @@ STEPS_PER_CONTACT_PERIOD = 50
 STEPS_PER_TIP_PERIOD = 10
 #: the fraction of the linear stability limit the automatic step keeps
 SAFETY = 0.5
+#: the fraction of it an error-controlled method's ceiling keeps (its error control catches the contact's
+#: nonlinearity, which the fixed step's margin is for)
+ADAPTIVE_SAFETY = 0.9
 #: the largest growth of any mode over a run that the step may cause (1 %)
 GROWTH = 1.0e-2
 #: how far the tips are pressed into the case for the Jacobian [m]
@@ -62,12 +65,13 @@ class StepChoice:
     contact_frequency: float
     contact_step: float
     automatic: bool
+    adaptive: bool = False
 
     def metadata(self) -> dict:
         """The choice as plain data (status.json)."""
-        return {"step": self.step, "automatic": self.automatic, "stability_limit": self.limit,
-                "top_eigenvalue": self.top_eigenvalue, "contact_frequency": self.contact_frequency,
-                "contact_step": self.contact_step}
+        return {"step": self.step, "automatic": self.automatic, "adaptive": self.adaptive,
+                "stability_limit": self.limit, "top_eigenvalue": self.top_eigenvalue,
+                "contact_frequency": self.contact_frequency, "contact_step": self.contact_step}
 
 
 class StepTooLarge(InputError):
@@ -166,7 +170,9 @@ def step_basis(kernel: Kernel, state: RunState, speed: float, lumped_mass: float
 def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check: bool = True) -> StepChoice:
     """The step of a run: a fixed step, refused beyond the method's stability limit, or 'auto': the round
     number below SAFETY x the limit and a STEPS_PER_CONTACT_PERIOD-th of the contact period (with exact
-    blades also a STEPS_PER_TIP_PERIOD-th of their tips' period on the case).
+    blades also a STEPS_PER_TIP_PERIOD-th of their tips' period on the case). For an error-controlled
+    method the step is its ceiling: 'auto' is ADAPTIVE_SAFETY x the limit (and the exact blades' tip
+    period), the contact period's share applying only while a tip touches the case.
 
     Args:
         basis: the eigenvalues and contact frequency (``step_basis``).
@@ -181,6 +187,12 @@ def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check
     top = float(np.abs(basis.eigenvalues).max())
     if basis.tip_contact:
         contact_step = min(contact_step, 2.0 * math.pi / (STEPS_PER_TIP_PERIOD * top))
+    adaptive = integrator.adaptive
+    if integrator.automatic and adaptive:  # the ceiling; contact_step only while a tip touches the case
+        step = ADAPTIVE_SAFETY * limit
+        if basis.tip_contact:
+            step = min(step, 2.0 * math.pi / (STEPS_PER_TIP_PERIOD * top))
+        return StepChoice(step, limit, top, basis.contact_frequency, contact_step, True, True)
     if integrator.automatic:
         step = nice_floor(min(SAFETY * limit, contact_step))
         return StepChoice(step, limit, top, basis.contact_frequency, contact_step, True)
@@ -190,4 +202,4 @@ def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check
             f"integrator.step = {step!r}: beyond the stability limit {limit:.3g} s of {integrator.method} for this "
             f"model (its fastest mode |lambda| = {top:.4g} 1/s with the tips on the case); use integrator.step=auto "
             f"or a step <= {nice_floor(limit):.3g} s (debug.skip_step_check=true runs it anyway)", ["integrator.step"])
-    return StepChoice(step, limit, top, basis.contact_frequency, contact_step, False)
+    return StepChoice(step, limit, top, basis.contact_frequency, contact_step, False, adaptive)

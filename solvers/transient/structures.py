@@ -220,8 +220,8 @@ class Peaks(NamedTuple):
     sample), from which the first clear peak is found exactly, and the running state of their search
     (``turn_direction``: 0 unknown, +1 rising, -1 falling; the candidate extreme); the largest total
     contact load averaged over the blade's axial transit time (``events.transit_average``) with its time
-    and spin, and its running state: the last loads (a ring, newest at ``window_head``) and the window's
-    length in steps ``window_span`` = transit time / step."""
+    and spin, and its running state: the last loads and their times (rings, newest at ``window_head``)
+    and the window's length ``window_span`` = the transit time [s]."""
 
     disk_radius: np.ndarray
     disk_time: np.ndarray
@@ -245,13 +245,15 @@ class Peaks(NamedTuple):
     transit_time: np.ndarray
     transit_speed: np.ndarray
     load_window: np.ndarray
+    time_window: np.ndarray
     window_head: np.ndarray
     window_span: np.ndarray
 
 
-def new_peaks(count: int, bearings: int, capacity: int, window_span: float = 0.0) -> Peaks:
+def new_peaks(count: int, bearings: int, capacity: int, window_span: float = 0.0, ring: int = 2) -> Peaks:
     """Empty extremes for ``count`` blades, ``bearings`` bearings and ``capacity`` turning points, the
-    transit average over ``window_span`` steps (transit time / step)."""
+    transit average over ``window_span`` [s] from a ring of the last ``ring`` loads (more than the
+    steps in a window)."""
     def one(value: float = -np.inf) -> np.ndarray:
         return np.full(1, value)
 
@@ -261,8 +263,9 @@ def new_peaks(count: int, bearings: int, capacity: int, window_span: float = 0.0
                  first_contact=one(np.nan), first_contact_end=one(np.nan), turn_radius=np.zeros(capacity),
                  turn_time=np.zeros(capacity), turn_speed=np.zeros(capacity), turn_count=np.zeros(1, dtype=np.int64),
                  turn_direction=np.zeros(1, dtype=np.int64), turn_candidate=np.zeros(3), transit_load=one(),
-                 transit_time=one(0.0), transit_speed=one(0.0), load_window=np.zeros(int(window_span) + 2),
-                 window_head=np.zeros(1, dtype=np.int64), window_span=one(float(window_span)))
+                 transit_time=one(0.0), transit_speed=one(0.0), load_window=np.zeros(max(ring, 2)),
+                 time_window=np.full(max(ring, 2), -np.inf), window_head=np.zeros(1, dtype=np.int64),
+                 window_span=one(float(window_span)))
 
 
 class Recorder(NamedTuple):

@@ -1,0 +1,165 @@
+"""Error-controlled steps of an embedded Runge-Kutta pair (``rk.RK43``, ``rk.DP54``; first-same-as-last)
+for the transient: each step's local error, estimated by the pair, is kept within the tolerance by
+rejecting the step and retrying a shorter one; the step never exceeds the ceiling (the method's
+stability on the rotor's fastest mode, ``stepping``) nor, while a tip touches the case, the contact's
+resolution; the samples are its dense output (the steps do not depend on them) and the last step lands
+on the run's end. Accepted steps go through the same post-step events as the fixed-step loop
+(``loop.after_step``)."""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from ..embedded import error_norm, landing, next_step
+from .events import RUNNING, UNSTABLE, disk_radius, record_row, sample_bearing_loads
+from .loop import after_step, combine, drop_lost_blade
+from .rhs import rhs, tip_state
+from .structures import Counters
+
+#: a step below this share of the ceiling ends the run as numerically unstable
+MIN_STEP_SHARE = 1e-7
+#: carry: [next step's proposal [s], whether stage 0 holds f(t, y) (1/0), the next sample's index]
+PROPOSAL, FIRST_STAGE, NEXT_SAMPLE = 0, 1, 2
+#: stats: accepted steps, rejected steps, right-hand-side evaluations
+ACCEPTED, REJECTED, EVALUATIONS = 0, 1, 2
+
+
+class Control(NamedTuple):
+    """The error control of a run: ``tolerance`` (relative) and ``scale`` (2n + 2,), each state
+    component's absolute tolerance (m, m/s, rad, rad/s); the step's ceiling ``max_step`` [s], its ceiling
+    while a tip touches the case ``contact_step`` [s], and the floor below which the run fails
+    ``min_step`` [s]; samples every ``sample_interval`` [s]; the run's ``end`` [s], which the last step
+    lands on; ``exponent`` 1 / (embedded order + 1); and the loop's memory between calls (``carry``,
+    ``stats``; see PROPOSAL, ACCEPTED)."""
+
+    tolerance: float
+    scale: np.ndarray
+    max_step: float
+    contact_step: float
+    min_step: float
+    sample_interval: float
+    end: float
+    exponent: float
+    carry: np.ndarray
+    stats: np.ndarray
+
+
+def new_control(tolerance: float, scale: np.ndarray, max_step: float, contact_step: float, sample_interval: float,
+                end: float, embedded_order: int) -> Control:
+    """A fresh Control, the first step proposed at the ceiling."""
+    return Control(tolerance=float(tolerance), scale=np.ascontiguousarray(scale, dtype=float), max_step=float(max_step),
+                   contact_step=float(min(contact_step, max_step)), min_step=MIN_STEP_SHARE * float(max_step),
+                   sample_interval=float(sample_interval), end=float(end), exponent=1.0 / (embedded_order + 1),
+                   carry=np.array([float(max_step), 0.0, 1.0]), stats=np.zeros(3, dtype=np.int64))
+
+
+@njit(cache=True, inline='always')
+def trial_step(t, y, h, tableau, kernel, state, stages, new):
+    """The pair's stages 1.. from stage 0 = f(t, y) and its propagated solution into ``new``; the last
+    stage is f(t + h, new) (first-same-as-last) and leaves the tips' diagnostics at the new state."""
+    a, b, c = tableau.a, tableau.b, tableau.c
+    for s in range(1, b.shape[0]):
+        combine(y, h, a[s], stages, s, new)
+        rhs(t + c[s] * h, new, stages[s], kernel, state)
+    combine(y, h, b, stages, b.shape[0], new)
+
+
+@njit(cache=True, inline='always')
+def ceiling(state, control):
+    """The largest step now [s]: the contact's resolution while a tip touches the case, else the ceiling."""
+    for j in range(state.in_contact.shape[0]):
+        if state.in_contact[j] > 0:
+            return control.contact_step
+    return control.max_step
+
+
+@njit(cache=True, inline='always')
+def hermite(y0, f0, y1, f1, h, theta, out):
+    """The cubic Hermite interpolant of a step of h [s] from (y0, f0 = y0') to (y1, f1 = y1') at the
+    fraction ``theta`` of it into ``out`` (third order: the dense output of RK4 and its embedded pair)."""
+    t2, t3 = theta * theta, theta * theta * theta
+    a0, b0 = 2.0 * t3 - 3.0 * t2 + 1.0, h * (t3 - 2.0 * t2 + theta)
+    a1, b1 = 3.0 * t2 - 2.0 * t3, h * (t3 - t2)
+    for i in range(y0.shape[0]):
+        out[i] = a0 * y0[i] + b0 * f0[i] + a1 * y1[i] + b1 * f1[i]
+
+
+@njit(cache=True, inline='always')
+def record_sample(t, y, kernel, state, rec, row):
+    """Store the state y at t [s] with its tips' diagnostics (into ``state.tips``) and bearing loads at
+    ``row``; the next row."""
+    tip_state(y, kernel, state)
+    if row < rec.time.shape[0]:
+        sample_bearing_loads(y, kernel, state, rec.bearing_load[row])
+    return record_row(t, y, state.tips, rec, row)
+
+
+@njit(cache=True, inline='always')
+def record_samples(at, h, y, stages, kernel, state, rec, control):
+    """Store every sample time in (at.time, at.time + h] of the accepted step from y (stages[0] =
+    f(t, y)) to stages[s] (f there: stages[s - 1]), interpolated (``hermite``; stages[s + 1] the work
+    row), from row ``at.rows``; the next row. ``state.tips`` holds the last sample's afterwards."""
+    carry, s, t = control.carry, stages.shape[0] - 2, at.time
+    row = at.rows
+    while carry[NEXT_SAMPLE] * control.sample_interval <= t + h:
+        when = carry[NEXT_SAMPLE] * control.sample_interval
+        hermite(y, stages[0], stages[s], stages[s - 1], h, (when - t) / h, stages[s + 1])
+        row = record_sample(when, stages[s + 1], kernel, state, rec, row)
+        carry[NEXT_SAMPLE] += 1.0
+    return row
+
+
+@njit(cache=True)
+def integrate_adaptive(y, start, until, tableau, kernel, state, rec, guards, control, stages):
+    """Advance the state y from ``start`` (Counters) to the time ``until`` [s] or just beyond it (the
+    run's end exactly) by error-controlled steps of the embedded pair ``tableau`` (``stages`` its work
+    array, (s + 2, len(y))), storing the samples by dense output (``record_samples``: the steps do not
+    depend on the samples) and stopping early as the fixed loop does (``loop.after_step``); a step driven
+    below ``control.min_step`` stops the run as numerically unstable. Returns the Counters where it
+    ended (its steps: this call's accepted ones)."""
+    carry, stats, s = control.carry, control.stats, tableau.b.shape[0]
+    new = stages[s]
+    at, accepted, rejected = start, 0, False
+    before = disk_radius(y, kernel)
+    while at.time < until:
+        if drop_lost_blade(at.time, kernel, state):
+            carry[FIRST_STAGE] = 0.0
+        if carry[FIRST_STAGE] == 0.0:
+            rhs(at.time, y, stages[0], kernel, state)
+            stats[EVALUATIONS] += 1
+            carry[FIRST_STAGE] = 1.0
+        h, last = landing(min(carry[PROPOSAL], ceiling(state, control)), control.end - at.time)
+        trial_step(at.time, y, h, tableau, kernel, state, stages, new)
+        stats[EVALUATIONS] += s - 1
+        err = error_norm(y, new, stages, h, tableau.e, control.scale, control.tolerance)
+        if not err <= 1.0:
+            stats[REJECTED] += 1
+            carry[PROPOSAL] = next_step(h, err, control.exponent, True)
+            rejected = True
+            if carry[PROPOSAL] < control.min_step:
+                return Counters(at.time, accepted, at.rows, at.events, UNSTABLE)
+            continue
+        if not last:
+            carry[PROPOSAL] = next_step(h, err, control.exponent, rejected)
+        rejected = False
+        accepted += 1
+        stats[ACCEPTED] += 1
+        alive = state.alive.sum()
+        t = control.end if last else at.time + h
+        moved, before = after_step(new, kernel, state, rec, guards, Counters(t, start.steps + accepted, at.rows,
+                                                                             at.events, RUNNING), before, False)
+        if moved.status != RUNNING:
+            y[:] = new
+            return Counters(t, accepted, moved.rows, moved.events, moved.status)
+        if alive != state.alive.sum() or state.tips.cutting.sum() > 0.0:
+            carry[FIRST_STAGE] = 0.0  # a bearing failed or the lining's wear moved: f(t, y) anew
+        rows = record_samples(Counters(at.time, 0, moved.rows, 0, RUNNING), h, y, stages, kernel, state, rec, control)
+        if last and rows > 0 and rec.time[min(rows, rec.time.shape[0]) - 1] != t:
+            rows = record_sample(t, new, kernel, state, rec, rows)  # the run's end
+        at = Counters(t, moved.steps, rows, moved.events, RUNNING)
+        y[:] = new
+        stages[0, :] = stages[s - 1]  # first same as last
+    return Counters(at.time, accepted, at.rows, at.events, RUNNING)
