@@ -47,6 +47,15 @@ class Control(NamedTuple):
     stats: np.ndarray
 
 
+class Stepper(NamedTuple):
+    """An error-controlled run's pair (``rk.TableauArrays``), its ``Control`` and its work array
+    ``stages`` (s + 2, len(y)): the s stages, the trial state, a sample's interpolated state."""
+
+    tableau: object
+    control: Control
+    stages: np.ndarray
+
+
 def new_control(tolerance: float, scale: np.ndarray, max_step: float, contact_step: float, sample_interval: float,
                 end: float, embedded_order: int) -> Control:
     """A fresh Control, the first step proposed at the ceiling."""
@@ -113,13 +122,14 @@ def record_samples(at, h, y, stages, kernel, state, rec, control):
 
 
 @njit(cache=True)
-def integrate_adaptive(y, start, until, tableau, kernel, state, rec, guards, control, stages):
+def integrate_adaptive(y, start, until, kernel, state, rec, guards, stepper):
     """Advance the state y from ``start`` (Counters) to the time ``until`` [s] or just beyond it (the
-    run's end exactly) by error-controlled steps of the embedded pair ``tableau`` (``stages`` its work
-    array, (s + 2, len(y))), storing the samples by dense output (``record_samples``: the steps do not
+    run's end exactly) by error-controlled steps of the embedded pair of ``stepper`` (``Stepper``),
+    storing the samples by dense output (``record_samples``: the steps do not
     depend on the samples) and stopping early as the fixed loop does (``loop.after_step``); a step driven
     below ``control.min_step`` stops the run as numerically unstable. Returns the Counters where it
     ended (its steps: this call's accepted ones)."""
+    tableau, control, stages = stepper.tableau, stepper.control, stepper.stages
     carry, stats, s = control.carry, control.stats, tableau.b.shape[0]
     new = stages[s]
     at, accepted, rejected = start, 0, False

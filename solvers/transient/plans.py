@@ -11,7 +11,7 @@ import numpy as np
 
 from ..rk import Integrator
 from ..rules import InputError
-from .adaptive import ACCEPTED, EVALUATIONS, REJECTED, Control, integrate_adaptive, new_control
+from .adaptive import ACCEPTED, EVALUATIONS, REJECTED, Stepper, integrate_adaptive, new_control
 from .build import TransientModel
 from .inputs import RunOptions
 from .loop import integrate
@@ -80,13 +80,11 @@ class FixedPlan:
 
 @dataclass
 class AdaptivePlan:
-    """Error-controlled steps (``control``) to ``duration`` [s], in kernel calls that end at the first
-    step past each multiple of ``chunk`` [s]."""
+    """Error-controlled steps (``stepper``: the pair, its control and work arrays) to ``duration`` [s],
+    in kernel calls that end at the first step past each multiple of ``chunk`` [s]."""
 
     guards: Guards
-    tableau: object
-    control: Control
-    stages: np.ndarray
+    stepper: Stepper
     duration: float
     chunk: float
     rows: int
@@ -99,18 +97,17 @@ class AdaptivePlan:
 
     def advance(self, y: np.ndarray, at: Counters, end: float, kernel: Kernel, state: RunState,
                 rec: Recorder) -> Counters:
-        return integrate_adaptive(y, at, end, self.tableau, kernel, state, rec, self.guards, self.control,
-                                  self.stages)
+        return integrate_adaptive(y, at, end, kernel, state, rec, self.guards, self.stepper)
 
     def rejected(self) -> int:
-        return int(self.control.stats[REJECTED])
+        return int(self.stepper.control.stats[REJECTED])
 
     def evaluations(self, steps: int) -> int:
-        return int(self.control.stats[EVALUATIONS])
+        return int(self.stepper.control.stats[EVALUATIONS])
 
     @property
     def accepted(self) -> int:
-        return int(self.control.stats[ACCEPTED])
+        return int(self.stepper.control.stats[ACCEPTED])
 
 
 Plan = FixedPlan | AdaptivePlan
@@ -147,8 +144,8 @@ def adaptive_plan(model: TransientModel, options: RunOptions, integrator: Integr
     control = new_control(integrator.tolerance, tolerance_scale(model, integrator.absolute_tolerance, top), ceiling,
                           choice.contact_step, interval, options.duration, integrator.tableau.embedded_order)
     tableau = integrator.tableau.arrays()
-    return AdaptivePlan(guards=guards_of(options, ceiling, estimate), tableau=tableau, control=control,
-                        stages=np.zeros((tableau.b.shape[0] + 2, 2 * model.size + 2)), duration=options.duration,
+    stepper = Stepper(tableau, control, np.zeros((tableau.b.shape[0] + 2, 2 * model.size + 2)))
+    return AdaptivePlan(guards=guards_of(options, ceiling, estimate), stepper=stepper, duration=options.duration,
                         chunk=chunk, rows=samples + 3, turns=4 * estimate + 2,
                         ring=max(int(model.kernel.contact.transit_time / ceiling) + 3, ADAPTIVE_RING))
 
