@@ -295,7 +295,9 @@ def check_step(cfg: DictConfig, stages: list[str]) -> None:
         return
     choice = transient_setup_from(cfg).step(check=not cfg.debug.skip_step_check)
     h, duration = choice.step, cfg.transient.duration
-    what = "integrator.step" if not choice.automatic else f"the step chosen for the model ({h:.3g} s)"
+    kind = "step ceiling" if choice.adaptive else "step"
+    given = "integrator.step (the step ceiling)" if choice.adaptive else "integrator.step"
+    what = given if not choice.automatic else f"the {kind} chosen for the model ({h:.3g} s)"
     _check(duration / h <= MAX_STEPS, f"transient.duration = {duration!r}: more than {MAX_STEPS:.0e} steps of {what} "
            "(the model's fastest mode needs that step: a stiffer case, rub.case_stiffness, or bearing asks for a "
            "smaller one)")
