@@ -83,29 +83,33 @@ def update_wear(kernel, state):
             leave_cell(state, j)
 
 
-@njit(cache=True)
-def bearing_checks(t, y, kernel, state, guards, rec, row, count):
-    """Each bearing's load |S (u, v) + D (u', v')| [N] (0 once failed), recorded at ``row`` (none if
-    ``row`` < 0); a bearing beyond its capacity fails (with ``guards.bearing_failure``): an event, of
-    ``count`` so far. The new count."""
-    st, k, c, capacity = kernel.bearings.station, kernel.bearings.stiffness, kernel.bearings.damping, \
-        kernel.bearings.capacity
-    alive, loads = state.alive, rec.bearing_load
+@njit(cache=True, inline='always')
+def bearing_state(i, y, kernel, alive):
+    """Bearing i's load |S (u, v) + D (u', v')| [N] (0 once failed) and its displacement |(u, v)| [m] at
+    the state y."""
+    st, k, c = kernel.bearings.station, kernel.bearings.stiffness, kernel.bearings.damping
     ns = kernel.shaft.centre.shape[1]
     n = ns + kernel.blades.count * kernel.blades.modes
-    qs = y[:ns]
-    qsd = y[n:n + ns]
-    for i in range(st.shape[0]):
-        uv = st[i] @ qs
-        uvd = st[i] @ qsd
-        fb = k[i] @ uv + c[i] @ uvd
-        load = np.sqrt(fb[0] ** 2 + fb[1] ** 2) if alive[i] else 0.0
+    uv = st[i] @ y[:ns]
+    uvd = st[i] @ y[n:n + ns]
+    fb = k[i] @ uv + c[i] @ uvd
+    load = np.sqrt(fb[0] ** 2 + fb[1] ** 2) if alive[i] else 0.0
+    return load, np.sqrt(uv[0] ** 2 + uv[1] ** 2)
+
+
+@njit(cache=True)
+def bearing_checks(t, y, kernel, state, guards, rec, row, count):
+    """Each bearing's load (``bearing_state``), recorded at ``row`` (none if ``row`` < 0); a bearing
+    beyond its capacity fails (with ``guards.bearing_failure``): an event, of ``count`` so far. The new
+    count."""
+    alive, loads, peaks = state.alive, rec.bearing_load, rec.peaks
+    for i in range(kernel.bearings.station.shape[0]):
+        load, displacement = bearing_state(i, y, kernel, alive)
         if 0 <= row < loads.shape[0]:
             loads[row, i] = load
-        peaks = rec.peaks
         peaks.bearing_load[i] = max(peaks.bearing_load[i], load)
-        peaks.bearing_displacement[i] = max(peaks.bearing_displacement[i], np.sqrt(uv[0] ** 2 + uv[1] ** 2))
-        if alive[i] and guards.bearing_failure and load > capacity[i]:
+        peaks.bearing_displacement[i] = max(peaks.bearing_displacement[i], displacement)
+        if alive[i] and guards.bearing_failure and load > kernel.bearings.capacity[i]:
             alive[i] = False
             count = add_event(rec.events, count, t, BEARING_FAILURE, i, load)
     return count
@@ -113,16 +117,10 @@ def bearing_checks(t, y, kernel, state, guards, rec, row, count):
 
 @njit(cache=True)
 def sample_bearing_loads(y, kernel, state, out):
-    """Each bearing's load |S (u, v) + D (u', v')| [N] at the state y into ``out`` (0 once failed): a
-    stored sample's, without the extremes or failures (those come from the steps, ``bearing_checks``)."""
-    st, k, c = kernel.bearings.station, kernel.bearings.stiffness, kernel.bearings.damping
-    ns = kernel.shaft.centre.shape[1]
-    n = ns + kernel.blades.count * kernel.blades.modes
-    for i in range(st.shape[0]):
-        uv = st[i] @ y[:ns]
-        uvd = st[i] @ y[n:n + ns]
-        fb = k[i] @ uv + c[i] @ uvd
-        out[i] = np.sqrt(fb[0] ** 2 + fb[1] ** 2) if state.alive[i] else 0.0
+    """Each bearing's load [N] at the state y into ``out`` (``bearing_state``): a stored sample's,
+    without the extremes or failures (those come from the steps, ``bearing_checks``)."""
+    for i in range(out.shape[0]):
+        out[i] = bearing_state(i, y, kernel, state.alive)[0]
 
 
 #: a reversal of the radius counts as a turning point once it exceeds this share of the candidate extreme
