@@ -1,12 +1,12 @@
 # tiprub main config: compose a rotor, its bearings and a rub scenario, then run stages.
 defaults:
-  - rotor: sinha_fan
-  - bearing: damped
+  - _self_                    # first: a group option (a rotor file that also sets modal.*) overrides this file
+  - bearing: damped           # before rotor: a rotor file may choose its own bearings (override /bearing: ...)
+  - rotor: sinha_fan          # conf/rotor/: sinha_fan (the paper's) | overhung_fan (a stepped shaft, three disks)
   - rub: air_gap              # the case and its lining, contact and friction laws (conf/rub/)
   - speed: torque_balance     # the spin-speed law of the transient (conf/speed/)
   - integrator: rk43          # the transient's integrator, its step (ceiling) and tolerances (conf/integrator/)
   - override hydra/help: tiprub  # python -m pipeline --help (conf/hydra/help/tiprub.yaml)
-  - _self_
 
 stage: [modal, transient]  # stage(s) to run: modal, stability, transient (a name or a list of names)
 clearance: 5.0        # radial blade-tip clearance to the rigid case [cm]
@@ -32,7 +32,6 @@ model:                        # the converged, physically complete model; +exper
                               # angles at t = 0 in eigen-analysis; a spurious negative stiffness at speed)
   spin_softening: true        # -rho A Omega^2 cos^2(beta) eta^2 of the in-plane part (the paper leaves it out: false)
   shaft_basis: legendre       # legendre (carries the overhung disk's tip moment) | paper (1 - cos alpha_m z, Eqs. 26-27)
-  root_slope: clamped         # clamped (the paper's basis: W'(0) = 0) | free (adds the rigid tilt W = z/l)
   shaft_rotary_inertia: true  # shaft I_d, I_p terms (Rayleigh beam); false = Euler-Bernoulli shaft
   blade_model: modal          # the transient's blade: modal (blade_modes functions, linear with second-order
                               # shortening) | exact (geometrically exact, axially extensible: large rotations and

@@ -13,6 +13,7 @@ from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 
 from . import blas  # first of ours: before numpy loads
+from .build import basis_warnings, discretisation_from, rotor_from
 from .callbacks import aggregate_aborted_sweeps, finish_sweep
 from .context import Job
 from .findings import run_table
@@ -74,6 +75,8 @@ def run_job(cfg: DictConfig, out_dir, shared_dir=None) -> Job:
              "stages": stages_of(cfg), "files": {}}
     write_text(out_dir / "job.json", json.dumps(state, indent=2))
     log.info("%s", blas.describe())
+    for warning in basis_warnings(rotor_from(cfg), discretisation_from(cfg)):
+        log.warning("%s", warning)
     try:
         with blas.limited():
             for name in stages_of(cfg):

@@ -15,9 +15,20 @@ import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
 from solvers import transient
-from solvers.bases import BLADE_BASES, ROOT_SLOPES, SHAFT_BASES, BladeBasis, ShaftBasis
+from solvers.bases import BLADE_BASES, SHAFT_BASES, BladeBasis, ShaftBasis
 from solvers.exact_blade import BLADE_MODELS, RodForms, modal_rod_forms
-from solvers.params import BLADE_ANGLE_TREATMENTS, Bearing, Blades, Disk, Rotor, Shaft, Unbalance
+from solvers.params import (
+    BLADE_ANGLE_TREATMENTS,
+    ROOTS,
+    Bearing,
+    Blades,
+    Disk,
+    RigidDisk,
+    Rotor,
+    Shaft,
+    ShaftSection,
+    Unbalance,
+)
 from solvers.rk import Integrator
 from solvers.rules import RPM, Choice, Flag, InputError, Number, check, from_mapping, param
 from solvers.system import BladedRotor, LinearModel, assemble_bladed_rotor, assemble_shaft_disk
@@ -36,8 +47,8 @@ def grid_rpm(speed):
 @dataclass(frozen=True)
 class Discretisation:
     """Mode counts and basis choices of the Galerkin model (the ``model`` section): m shaft functions
-    W_1..W_m (Eqs. 26-27) of the ``paper`` (1 - cos) or ``legendre`` basis, with a clamped or free root
-    slope, with or without the shaft's rotary inertia; n blade functions Y_1..Y_n (Eq. 13) per blade of
+    W_1..W_m (Eqs. 26-27) of the ``paper`` (1 - cos) or ``legendre`` basis (with the functions the rotor's
+    root condition keeps), with or without the shaft's rotary inertia; n blade functions Y_1..Y_n (Eq. 13) per blade of
     the ``geometric`` or ``tip_load`` basis; the blades flexible or lumped rigidly into the disk; the
     blade angles frozen (the paper's eigen-analysis) or exact in multi-blade coordinates (``coleman``);
     the in-plane spin softening on or off. ``blade_model`` is the transient's blade: ``modal`` (the n
@@ -49,7 +60,6 @@ class Discretisation:
     shaft_modes: int = param(rule=Number("-", ge=1, le=60, integer=True))
     blade_modes: int = param(rule=Number("-", ge=1, le=20, integer=True))
     shaft_basis: str = param(rule=Choice(SHAFT_BASES))
-    root_slope: str = param(rule=Choice(ROOT_SLOPES))
     shaft_rotary_inertia: bool = param(rule=Flag())
     blades: str = param("flexible", Choice(("flexible", "rigid")))
     blade_basis: str = param("geometric", Choice(BLADE_BASES))
@@ -76,11 +86,33 @@ class Discretisation:
         return modal_rod_forms(rotor.blades, self.exact_bending_modes, self.exact_axial_modes, self.exact_points,
                                self.spin_softening)
 
-    def shaft_basis_for(self, length: float, *, include_translation: bool = True,
-                        kind: str | None = None, modes: int | None = None) -> ShaftBasis:
-        return ShaftBasis(kind or self.shaft_basis, length, modes or self.shaft_modes,
-                          root_slope=self.root_slope if include_translation else "clamped",
-                          include_translation=include_translation)
+    def shaft_basis_for(self, rotor: Rotor, *, kind: str | None = None, modes: int | None = None) -> ShaftBasis:
+        """The shaft basis of ``rotor`` (its length and root condition) with this discretisation's kind and m."""
+        steps, stations = rotor.joins
+        return ShaftBasis.for_root(kind or self.shaft_basis, rotor.shaft.length, modes or self.shaft_modes, rotor.root,
+                                   steps=steps, stations=stations)
+
+
+def basis_warnings(rotor: Rotor, disc: Discretisation) -> list[str]:
+    """What the configured shaft basis cannot carry on this rotor (the results then converge slowly with m):
+    the paper's basis (W''(l) = 0) has no moment at the shaft's end, where a disk's rotary inertia puts one;
+    the global functions (paper, legendre) follow the jumps of W'' at a step, or at a disk or moment bearing
+    inside the span, only slowly. The spline basis carries both."""
+    out = []
+    ell = rotor.shaft.length
+    end_inertia = any(abs(d.position - ell) <= 1e-9 * ell and d.diametral_inertia > 0 for d in rotor.disks)
+    end_inertia |= abs(rotor.disk_position - ell) <= 1e-9 * ell
+    if disc.shaft_basis == "paper" and end_inertia:
+        out.append("model.shaft_basis = 'paper': its functions have W''(l) = 0 and carry no moment at the shaft's "
+                   "end, where a disk's rotary inertia puts one; the frequencies converge slowly with "
+                   "model.shaft_modes (Table 3); model.shaft_basis=legendre or spline converge fast")
+    inside = [z for z in rotor.joins[0] if 1e-9 * ell < z < ell * (1 - 1e-9)]
+    if disc.shaft_basis != "spline" and inside:
+        out.append(f"model.shaft_basis = {disc.shaft_basis!r}: global functions follow the jumps of the bending "
+                   f"moment at z = {', '.join(f'{z:g}' for z in inside)} m (a step of the shaft, a disk inside the "
+                   "span, a moment bearing) only slowly, by a few per cent at m = 12; model.shaft_basis=spline "
+                   "carries them")
+    return out
 
 
 def blade_basis_for(disc: Discretisation, rotor: Rotor, tip_force: float = 0.0) -> BladeBasis:
@@ -92,7 +124,7 @@ def blade_basis_for(disc: Discretisation, rotor: Rotor, tip_force: float = 0.0) 
 def linear_model(rotor: Rotor, disc: Discretisation) -> LinearModel:
     """The time-invariant model for eigen-analysis: blades rigid (lumped) or flexible
     (frozen angles or multi-blade coordinates)."""
-    basis = disc.shaft_basis_for(rotor.shaft.length)
+    basis = disc.shaft_basis_for(rotor)
     if disc.blades == "rigid":
         return assemble_shaft_disk(rotor, basis, rigid_blades=True, shaft_rotary_inertia=disc.shaft_rotary_inertia)
     return bladed_rotor(rotor, disc).linear_model(disc.blade_angles)
@@ -100,7 +132,7 @@ def linear_model(rotor: Rotor, disc: Discretisation) -> LinearModel:
 
 def bladed_rotor(rotor: Rotor, disc: Discretisation) -> BladedRotor:
     """The fixed-frame (time-periodic) bladed rotor."""
-    return assemble_bladed_rotor(rotor, disc.shaft_basis_for(rotor.shaft.length), blade_basis_for(disc, rotor),
+    return assemble_bladed_rotor(rotor, disc.shaft_basis_for(rotor), blade_basis_for(disc, rotor),
                                  spin_softening=disc.spin_softening, shaft_rotary_inertia=disc.shaft_rotary_inertia)
 
 
@@ -110,14 +142,11 @@ POS_M = Number("m", gt=0)
 MODULUS = Number("Pa", ge=1e6, le=1.2e12)
 DENSITY = Number("kg/m^3", ge=10, le=2.3e4)
 
-#: the rotor section's rules (not yet a mirror of solvers.params, see the module docstring)
+#: the rotor section's rules (not yet a mirror of solvers.params, see the module docstring); the shaft's
+#: keys are ``UNIFORM_SHAFT_RULES`` (one tube) or ``rotor.shaft.sections`` (``SECTION_RULES``)
 ROTOR_RULES: dict[str, Any] = {
     "rotor.speed_rpm": Number("rpm", ge=0, le=1e6),
-    "rotor.shaft.length": POS_M,
-    "rotor.shaft.outer_radius": POS_M,
-    "rotor.shaft.inner_radius": Number("m", ge=0),
-    "rotor.shaft.density": DENSITY,
-    "rotor.shaft.youngs_modulus": MODULUS,
+    "rotor.root": Choice(ROOTS),
     "rotor.shaft.internal_damping_ratio": Number("-", ge=0, lt=1),
     "rotor.shaft.axial_load": Number("N"),
     "rotor.shaft.torque": Number("N m"),
@@ -139,6 +168,34 @@ ROTOR_RULES: dict[str, Any] = {
     "rotor.unbalance.moment": Number("kg m", ge=0),
     "rotor.unbalance.phase_deg": Number("deg"),
     "rotor.unbalance.axial_offset": Number("m"),
+}
+
+#: the uniform shaft's keys (a rotor without ``rotor.shaft.sections``: the paper's one tube)
+UNIFORM_SHAFT_RULES: dict[str, Any] = {
+    "rotor.shaft.length": POS_M,
+    "rotor.shaft.outer_radius": POS_M,
+    "rotor.shaft.inner_radius": Number("m", ge=0),
+    "rotor.shaft.density": DENSITY,
+    "rotor.shaft.youngs_modulus": MODULUS,
+}
+
+#: the fields of a shaft section (``rotor.shaft.sections.<name>``: a tube from start to end along z)
+SECTION_RULES: dict[str, Number] = {
+    "start": Number("m", ge=0),
+    "end": POS_M,
+    "outer_radius": POS_M,
+    "inner_radius": Number("m", ge=0),
+    "density": DENSITY,
+    "youngs_modulus": MODULUS,
+}
+
+#: the fields of a rigid disk without blades (``rotor.disks.<name>``)
+DISK_RULES: dict[str, Number] = {
+    "position": Number("m", ge=0),
+    "mass": Number("kg", ge=0),
+    "diametral_inertia": Number("kg m^2", ge=0),
+    "polar_inertia": Number("kg m^2", ge=0),
+    "axial_offset": Number("m"),
 }
 
 #: the fields of a bearing station of the bearing section
@@ -217,23 +274,55 @@ def bearings_from(cfg: DictConfig) -> tuple[Bearing, ...]:
     return tuple(sorted(out, key=lambda b: b.position))
 
 
+def named_entries(cfg: DictConfig, key: str) -> dict[str, dict[str, Any]]:
+    """The named entries (mappings) of the config mapping ``key`` (``rotor.disks``, ``rotor.shaft.sections``),
+    in their order; none if the key is absent or null."""
+    data = section(cfg, key)
+    return {str(k): v for k, v in (data or {}).items() if isinstance(v, dict)}
+
+
+def has_sections(cfg: DictConfig) -> bool:
+    """The shaft is given as sections (``rotor.shaft.sections``), not as one tube."""
+    return OmegaConf.select(cfg, "rotor.shaft.sections") is not None
+
+
+def shaft_from(cfg: DictConfig) -> Shaft:
+    """The shaft of a validated config: its sections in their order, or the one tube of the uniform keys."""
+    s = cfg.rotor.shaft
+    loads = dict(internal_damping_ratio=s.internal_damping_ratio, axial_load=s.axial_load, torque=s.torque)
+    if not has_sections(cfg):
+        return Shaft.uniform(length=s.length, outer_radius=s.outer_radius, inner_radius=s.inner_radius,
+                             density=s.density, youngs_modulus=s.youngs_modulus, **loads)
+    sections = tuple(ShaftSection(**{k: float(v[k]) for k in SECTION_RULES})
+                     for v in named_entries(cfg, "rotor.shaft.sections").values())
+    return Shaft(sections=sections, **loads)
+
+
+def disks_from(cfg: DictConfig) -> tuple[RigidDisk, ...]:
+    """The rotor's rigid disks without blades (``rotor.disks``), sorted by position."""
+    out = [RigidDisk(name=name, **{k: float(v.get(k, 0.0)) for k in DISK_RULES})
+           for name, v in named_entries(cfg, "rotor.disks").items()]
+    return tuple(sorted(out, key=lambda d: d.position))
+
+
 def rotor_from(cfg: DictConfig) -> Rotor:
     """The physical rotor of a validated config, in SI."""
     r = cfg.rotor
-    s, d, b, u = r.shaft, r.disk, r.blades, r.unbalance
+    d, b, u = r.disk, r.blades, r.unbalance
+    position = OmegaConf.select(cfg, "rotor.disk.position")
     return Rotor(
-        shaft=Shaft(length=s.length, outer_radius=s.outer_radius, inner_radius=s.inner_radius,
-                    density=s.density, youngs_modulus=s.youngs_modulus,
-                    internal_damping_ratio=s.internal_damping_ratio, axial_load=s.axial_load,
-                    torque=s.torque),
+        shaft=shaft_from(cfg),
         disk=Disk(mass=d.mass, diametral_inertia=d.diametral_inertia, polar_inertia=d.polar_inertia,
-                  axial_length=d.axial_length, outer_radius=d.outer_radius),
+                  axial_length=d.axial_length, outer_radius=d.outer_radius,
+                  position=None if position is None else float(position)),
         blades=Blades(count=int(b.count), mass=b.mass, area=b.area, second_moment=b.second_moment,
                       youngs_modulus=b.youngs_modulus, length=b.length, root_radius=d.outer_radius,
                       stagger=np.radians(b.stagger_deg), damping_ratio=b.damping_ratio, chord=b.chord),
         bearings=bearings_from(cfg),
         unbalance=Unbalance(moment=u.moment, phase=np.radians(u.phase_deg), axial_offset=u.axial_offset),
         speed=float(r.speed_rpm) * RPM,
+        disks=disks_from(cfg),
+        root=str(OmegaConf.select(cfg, "rotor.root", default="guided")),
     )
 
 

@@ -25,7 +25,19 @@ from solvers.rk import Integrator
 from solvers.rules import Choice, Flag, InputError, ListOf, Number, config_fields, from_mapping
 from solvers.transient.run import MAX_STEPS
 
-from .build import BEARING_RULES, ROTOR_RULES, Discretisation, bearing_entries, section, transient_setup_from
+from .build import (
+    BEARING_RULES,
+    DISK_RULES,
+    ROTOR_RULES,
+    SECTION_RULES,
+    UNIFORM_SHAFT_RULES,
+    Discretisation,
+    bearing_entries,
+    has_sections,
+    named_entries,
+    section,
+    transient_setup_from,
+)
 from .settings import DebugSettings, ModalSettings, ParametricSettings, StabilitySettings, TransientDisplay
 
 STAGES = ("modal", "stability", "transient", "stiffness")
@@ -75,6 +87,8 @@ RENAMED: dict[str, Renamed] = {
     "transient.min_rpm": Renamed("speed.min_speed", "[rpm]"),
     "transient.spin_reaction": Renamed("speed.spin_reaction"),
     "transient.loss_angle_deg": Renamed("transient.loss_angle", "[deg]"),
+    "model.root_slope": Renamed("rotor.root", "the root condition is the rotor's: model.root_slope=clamped is "
+                                "rotor.root=guided, free is rotor.root=free (clamped and pinned also)"),
     "rub.full_circumference": Renamed("rub.filler_gap", "a 360 deg rub is a lining in interference with every tip, "
                                       "rub.filler_gap < 0 (rub=full_360)", removed=True),
 }
@@ -105,10 +119,12 @@ def unit_of(key: str) -> str:
     ``bearing.b2.kxx``: N/m, ``rub.case_stiffness``: N/m, ...); '-' for a choice, a flag, a group option
     or a key without a number's rule."""
     key = key.lstrip("+~")
-    rule = JOB_RULES.get(key) or ROTOR_RULES.get(key)
+    rule = JOB_RULES.get(key) or ROTOR_RULES.get(key) or UNIFORM_SHAFT_RULES.get(key)
     parts = key.split(".")
     if rule is None and len(parts) == 3 and parts[0] == "bearing":
         rule = BEARING_RULES.get(parts[2])
+    if rule is None:
+        rule = entry_field_rule(parts)
     if rule is None:
         prefix = max((p for p in SECTIONS if key.startswith(p + ".")), key=len, default=None)
         name = key[len(prefix) + 1:] if prefix else None
@@ -118,6 +134,20 @@ def unit_of(key: str) -> str:
     for option in getattr(rule, "rules", ()):  # 'auto' or a number: the number's unit
         rule = option if hasattr(option, "unit") else rule
     return getattr(rule, "unit", None) or "-"
+
+
+#: the rotor's named entries: (the mapping's dotted key, the rules of an entry's fields)
+ENTRIES = (("rotor.shaft.sections", SECTION_RULES), ("rotor.disks", DISK_RULES))
+
+
+def entry_field_rule(parts: list[str]) -> Any:
+    """The rule of a named entry's field (``rotor.disks.<name>.mass``, ``rotor.shaft.sections.<name>.end``), or
+    None."""
+    for key, rules in ENTRIES:
+        depth = key.count(".") + 1
+        if len(parts) == depth + 2 and ".".join(parts[:depth]) == key:
+            return rules.get(parts[-1])
+    return None
 
 
 def _get(cfg: DictConfig, key: str) -> Any:
@@ -154,6 +184,9 @@ def known_keys() -> tuple[frozenset[str], frozenset[str]]:
     for group in GROUPS:
         for path in sorted((CONF_DIR / group).glob("*.yaml")):
             data = OmegaConf.to_container(OmegaConf.load(path)) or {}
+            if "@package _global_" in path.read_text().split("\n", 1)[0]:  # a rotor that sets other sections too
+                keys.update(k for k in _leaves(data) if not k.startswith("bearing."))
+                continue
             for k, v in data.items():
                 if k == "defaults":
                     continue
@@ -191,7 +224,8 @@ def check_known_keys(cfg: DictConfig) -> None:
     keys, fields = known_keys()
     for key in _leaves(OmegaConf.to_container(cfg, resolve=False)):
         parts = key.split(".")
-        if key in keys or (parts[0] == "bearing" and len(parts) == 3 and parts[2] in fields):
+        if key in keys or (parts[0] == "bearing" and len(parts) == 3 and parts[2] in fields) \
+                or entry_field_rule(parts) is not None:
             continue
         message = renamed_key(key)
         if message is not None:
@@ -244,24 +278,107 @@ def check_rotor(cfg: DictConfig) -> dict[str, Any]:
     for key, rule in ROTOR_RULES.items():
         rule.check(key, _get(cfg, key))
     r = cfg.rotor
-    _check(r.shaft.inner_radius < r.shaft.outer_radius,
-           f"rotor.shaft.inner_radius = {r.shaft.inner_radius!r}: must be < rotor.shaft.outer_radius "
-           f"= {r.shaft.outer_radius!r} [m]")
+    length = check_shaft(cfg)
     tip = r.disk.outer_radius + r.blades.length
     _check(abs(r.blades.tip_radius - tip) <= 1e-9 * max(1.0, tip),
            f"rotor.blades.tip_radius = {r.blades.tip_radius!r}: must equal rotor.disk.outer_radius + "
            f"rotor.blades.length = {tip!r} [m] (R = r + L)")
+    position = OmegaConf.select(cfg, "rotor.disk.position")
+    if position is not None:
+        Number("m", ge=0).check("rotor.disk.position", position)
+        on_shaft("rotor.disk.position", position, length)
+    for name, d in named_entries(cfg, "rotor.disks").items():
+        check_entry(f"rotor.disks.{name}", d, DISK_RULES, optional=("axial_offset",))
+        on_shaft(f"rotor.disks.{name}.position", d["position"], length)
     bearings = bearing_entries(cfg)
     for name, b in bearings.items():
-        unknown = sorted(set(b) - set(BEARING_RULES))
-        _check(not unknown, f"bearing.{name}: unknown keys {unknown}; allowed: {', '.join(BEARING_RULES)}")
-        for key, rule in BEARING_RULES.items():
-            _check(key in b, f"bearing.{name}.{key}: missing")
-            rule.check(f"bearing.{name}.{key}", b[key])
-        _check(b["position"] <= r.shaft.length,
-               f"bearing.{name}.position = {b['position']!r}: must lie on the shaft, 0 <= z <= "
-               f"rotor.shaft.length = {r.shaft.length!r} [m]")
+        check_entry(f"bearing.{name}", b, BEARING_RULES)
+        on_shaft(f"bearing.{name}.position", b["position"], length)
+    check_bearing_stations(bearings)
+    check_support(str(r.root), bearings)
     return bearings
+
+
+def on_shaft(key: str, z: float, length: tuple[float, str]) -> None:
+    """z [m] on the shaft, 0 <= z <= its length (the value and the key that sets it)."""
+    _check(0.0 <= z <= length[0], f"{key} = {z!r}: must lie on the shaft, 0 <= z <= {length[1]} = {length[0]!r} [m]")
+
+
+def check_entry(key: str, entry: dict[str, Any], rules: dict[str, Number], optional: tuple[str, ...] = ()) -> None:
+    """A named entry (a bearing station, a shaft section, a disk): no unknown field, every field given (but the
+    ``optional`` ones) and within its rule."""
+    unknown = sorted(set(entry) - set(rules) - {"name"})
+    _check(not unknown, f"{key}: unknown keys {unknown}; allowed: {', '.join(rules)}")
+    for field, rule in rules.items():
+        if field in optional and field not in entry:
+            continue
+        _check(field in entry, f"{key}.{field}: missing")
+        rule.check(f"{key}.{field}", entry[field])
+
+
+def check_shaft(cfg: DictConfig) -> tuple[float, str]:
+    """The shaft: one tube (the uniform keys) or sections end to end from z = 0 (``rotor.shaft.sections``), each
+    with r_i < r_o; returns its length [m] and the key that sets it."""
+    uniform = [k for k in UNIFORM_SHAFT_RULES if OmegaConf.select(cfg, k) is not None]
+    if not has_sections(cfg):
+        for key, rule in UNIFORM_SHAFT_RULES.items():
+            rule.check(key, _get(cfg, key))
+        tubes = {"rotor.shaft": (cfg.rotor.shaft.inner_radius, cfg.rotor.shaft.outer_radius)}
+        length = (float(cfg.rotor.shaft.length), "rotor.shaft.length")
+    else:
+        _check(not uniform, f"{(uniform or [''])[0]}: give the shaft either as rotor.shaft.sections or as one "
+               "tube (length, outer_radius, inner_radius, density, youngs_modulus), not both")
+        sections = named_entries(cfg, "rotor.shaft.sections")
+        _check(len(sections) > 0, "rotor.shaft.sections: no section (entries like s1: {start: 0.0, end: ..., "
+               "outer_radius: ..., inner_radius: ..., density: ..., youngs_modulus: ...})")
+        tubes, end, previous = {}, 0.0, None
+        for name, sec in sections.items():
+            key = f"rotor.shaft.sections.{name}"
+            check_entry(key, sec, SECTION_RULES)
+            where = "the shaft's root, z = 0" if previous is None else f"the end of {previous} = {end!r} m"
+            _check(abs(sec["start"] - end) <= 1e-9 * max(1.0, end),
+                   f"{key}.start = {sec['start']!r}: must equal {where} (sections run end to end, no gap and no "
+                   "overlap, in the order given)")
+            _check(sec["end"] > sec["start"], f"{key}.end = {sec['end']!r}: must be > {key}.start = "
+                   f"{sec['start']!r} [m]")
+            tubes[key], end, previous = (sec["inner_radius"], sec["outer_radius"]), float(sec["end"]), key
+        length = (end, f"{previous}.end")
+    for key, (inner, outer) in tubes.items():
+        _check(inner < outer, f"{key}.inner_radius = {inner!r}: must be < {key}.outer_radius = {outer!r} [m]")
+    return length
+
+
+def check_bearing_stations(bearings: dict[str, Any]) -> None:
+    """No two bearings at one z (one station's stiffness is one bearing's: merge them)."""
+    seen: dict[float, str] = {}
+    for name, b in bearings.items():
+        z = float(b["position"])
+        other = next((n for zz, n in seen.items() if abs(zz - z) <= 1e-9 * max(1.0, abs(z))), None)
+        _check(other is None, f"bearing.{name}.position = {z!r}: bearing.{other} is at the same z (two bearings at "
+               "one station: give their sum as one bearing)")
+        seen[z] = name
+
+
+def check_support(root: str, bearings: dict[str, Any]) -> None:
+    """A rotor that is not clamped at its root needs bearings that hold it: a guided root (its slope held) at
+    least one bearing with stiffness; a pinned root (its deflection held) one off z = 0 or a moment stiffness
+    at the root; a free root two at different z, or one with a moment stiffness."""
+    def stiff(b: dict[str, Any]) -> bool:
+        return b["kxx"] > 0 and b["kyy"] > 0
+
+    def moment(b: dict[str, Any]) -> bool:
+        return b["bxx"] > 0 and b["byy"] > 0
+
+    held = [b for b in bearings.values() if stiff(b)]
+    stations = {round(float(b["position"]), 9) for b in held}
+    holds = {"clamped": True, "guided": len(held) >= 1,
+             "pinned": any(b["position"] > 0 for b in held) or any(moment(b) for b in bearings.values()),
+             "free": len(stations) >= 2 or any(stiff(b) and moment(b) for b in bearings.values())}[root]
+    need = {"guided": "at least one bearing with kxx, kyy > 0",
+            "pinned": "a bearing with kxx, kyy > 0 at z > 0 (or bxx, byy > 0)",
+            "free": "bearings with kxx, kyy > 0 at two stations (or one with bxx, byy > 0 too)"}.get(root, "")
+    _check(holds, f"rotor.root = {root!r}: the bearings do not hold the rotor (no support): a {root} root needs "
+           f"{need}, or rotor.root=clamped")
 
 
 def check_relations(cfg: DictConfig, stages: list[str], bearings: dict[str, Any]) -> None:

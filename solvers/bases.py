@@ -8,7 +8,14 @@ u = sum U_k W_k, v = sum V_k W_k are expanded in.
   function can carry a tip moment, so a disk with rotary inertia converges slowly (Table 3).
 * ``legendre``: W_0 = 1 and W_k with W_k'' = P_{k-1}(2z/l - 1) (shifted Legendre),
   W_k(0) = W_k'(0) = 0: complete in the clamped energy space, bending stiffness matrix
-  diagonal, converges fast for any tip mass and rotary inertia.
+  diagonal, converges fast for any tip mass and rotary inertia on a uniform shaft; on a stepped
+  shaft, or with bearings and disks inside the span, the exact shapes have jumps in W'' (at a step
+  of EI) and in W''' (at a point force) that global polynomials follow only slowly.
+* ``spline``: W_0 = 1 and the quintic B-splines with W(0) = W'(0) = 0 on a knot vector that is C1
+  where the bending moment jumps (``steps``: a step of EI, a disk's rotary inertia, a bearing's moment
+  stiffness: W'' may jump), C2 where the shear jumps (``stations``, the other bearings: W''' may jump)
+  and C4 between, the remaining knots spread by length: a piecewise polynomial space that holds the
+  exact shapes' jumps, so that it converges fast on any rotor.
 
 Either can add the rigid tilt W = z/l (``root_slope="free"``), so that the slope at z = 0
 is held only by bearing moment stiffness instead of being clamped.
@@ -20,9 +27,16 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.polynomial import Legendre
+from scipy.interpolate import BSpline
 
-SHAFT_BASES = ("paper", "legendre")
+SHAFT_BASES = ("paper", "legendre", "spline")
+#: the spline basis: degree p of its B-splines (W'' cubic), Gauss points per knot interval (exact for W W)
+SPLINE_DEGREE = 5
+SPLINE_POINTS = 8
 ROOT_SLOPES = ("clamped", "free")
+#: the functions a root condition (``solvers.params.ROOTS``) keeps: (the translation W_0, the root slope)
+ROOT_FUNCTIONS = {"clamped": (False, "clamped"), "pinned": (False, "free"), "guided": (True, "clamped"),
+                  "free": (True, "free")}
 
 
 @dataclass(frozen=True)
@@ -38,6 +52,12 @@ class Quadrature:
         half = 0.5 * (b - a)
         return cls(nodes=a + half * (x + 1.0), weights=half * w)
 
+    @classmethod
+    def composite(cls, breaks: tuple[float, ...] | np.ndarray, n: int) -> Quadrature:
+        """n Gauss points on each interval between consecutive ``breaks`` [m]."""
+        rules = [cls.gauss(a, b, n) for a, b in zip(breaks[:-1], breaks[1:])]
+        return cls(nodes=np.concatenate([r.nodes for r in rules]), weights=np.concatenate([r.weights for r in rules]))
+
     def integrate(self, f: np.ndarray, g: np.ndarray, weight: np.ndarray | float = 1.0) -> np.ndarray:
         """Matrix of integrals int weight f_i g_j dz for rows f (nf, nq) and g (ng, nq)."""
         return (f * (self.weights * weight)) @ g.T
@@ -52,6 +72,10 @@ class ShaftBasis:
     flex_count: int
     root_slope: str = "clamped"
     include_translation: bool = True
+    #: the spline basis's interior joins [m]: where W'' may jump (C1: steps of EI, disks, moment bearings) and
+    #: where W''' may jump (C2: the other bearings)
+    steps: tuple[float, ...] = ()
+    stations: tuple[float, ...] = ()
 
     def __post_init__(self) -> None:
         if self.kind not in SHAFT_BASES:
@@ -66,6 +90,23 @@ class ShaftBasis:
                 w = Legendre.basis(k - 1, domain=[0.0, 1.0]).integ(2, lbnd=0.0)
                 polys.append([w.deriv(d) if d else w for d in range(5)])
             object.__setattr__(self, "_polys", polys)
+        if self.kind == "spline":
+            knots = spline_knots(self.length, self.flex_count + 2, self.steps, self.stations)
+            n = knots.size - SPLINE_DEGREE - 1
+            object.__setattr__(self, "_spline", BSpline(knots, np.eye(n), SPLINE_DEGREE))
+            object.__setattr__(self, "_knots", knots)
+
+    @classmethod
+    def for_root(cls, kind: str, length: float, flex_count: int, root: str, steps: tuple[float, ...] = (),
+                 stations: tuple[float, ...] = ()) -> ShaftBasis:
+        """The basis of a shaft whose root (z = 0) is ``root`` (``ROOT_FUNCTIONS``): clamped (no W_0, no
+        tilt), pinned (the tilt z/l), guided (W_0: the root's translation held by the bearings; the paper's)
+        or free (both); ``steps`` and ``stations`` [m] the joins of the spline basis."""
+        if root not in ROOT_FUNCTIONS:
+            raise ValueError(f"root condition {root!r} unknown; allowed: {tuple(ROOT_FUNCTIONS)}")
+        translation, slope = ROOT_FUNCTIONS[root]
+        return cls(kind, length, flex_count, root_slope=slope, include_translation=translation,
+                   steps=tuple(steps), stations=tuple(stations))
 
     @property
     def labels(self) -> list[str]:
@@ -101,13 +142,47 @@ class ShaftBasis:
                 # W = 1 - cos, W' = a sin, W'' = a^2 cos, W''' = -a^3 sin, W'''' = -a^4 cos
                 out.append([1.0 - c, a * s, a**2 * c, -(a**3) * s, -(a**4) * c][d])
             return out
+        if self.kind == "spline":
+            if d > SPLINE_DEGREE:
+                return list(np.zeros((self.flex_count, z.size)))
+            return list(self._spline(np.clip(z, 0.0, ell), nu=d).T[2:])  # B_0, B_1 carry W(0), W'(0)
         x = z / ell
         return [p[d](x) / ell**d for p in self._polys]
 
-    def quadrature(self, points: int | None = None) -> Quadrature:
-        """A Gauss rule on [0, l] exact for products of these functions (machine precision)."""
+    def quadrature(self, points: int | None = None, breaks: tuple[float, ...] | None = None) -> Quadrature:
+        """A Gauss rule on [0, l] exact for products of these functions (machine precision), composite over
+        the intervals between ``breaks`` [m] (a stepped shaft's section ends: the properties jump there)."""
+        if self.kind == "spline":
+            joins = np.unique(np.concatenate([self._knots, np.asarray(breaks or (), dtype=float)]))
+            return Quadrature.composite(joins, points or SPLINE_POINTS)
         n = points or max(48, 3 * self.flex_count + 32)
-        return Quadrature.gauss(0.0, self.length, n)
+        if breaks is None or len(breaks) <= 2:
+            return Quadrature.gauss(0.0, self.length, n)
+        return Quadrature.composite(breaks, n)
+
+
+def spline_knots(length: float, count: int, steps: tuple[float, ...], stations: tuple[float, ...]) -> np.ndarray:
+    """The knot vector [m] of ``count`` quintic B-splines on [0, length]: ends of multiplicity p + 1, the
+    interior ``steps`` of multiplicity p - 1 (C1), the interior ``stations`` of p - 2 (C2), and the knots left
+    (simple, C4) spread over the spans between those, each span's share by its length."""
+    p, tol = SPLINE_DEGREE, 1e-9 * max(length, 1.0)
+    joins: dict[float, int] = {}
+    for z, mult in [(z, p - 2) for z in stations] + [(z, p - 1) for z in steps]:
+        if tol < z < length - tol:
+            key = next((k for k in joins if abs(k - z) <= tol), float(z))
+            joins[key] = max(joins.get(key, 0), mult)
+    free = count - (p + 1) - sum(joins.values())
+    if free < 0:
+        raise ValueError(f"shaft mode count {count - 2} is too small for the spline basis of this shaft: its "
+                         f"{len(joins)} steps and stations need >= {count - 2 - free}")
+    ends = np.array([0.0] + sorted(joins) + [length])
+    spans, extra = np.diff(ends), np.zeros(len(ends) - 1, dtype=int)
+    for _ in range(free):
+        extra[int(np.argmax(spans / (extra + 1)))] += 1
+    inner = [z for z, k in joins.items() for _ in range(k)]
+    for a, b, k in zip(ends[:-1], ends[1:], extra):
+        inner += list(np.linspace(a, b, k + 2)[1:-1])
+    return np.concatenate([np.zeros(p + 1), np.sort(inner), np.full(p + 1, length)])
 
 
 BLADE_BASES = ("geometric", "tip_load")

@@ -21,10 +21,11 @@ def shaft_line(basis: ShaftBasis, shaft_coords: np.ndarray, z: np.ndarray, scale
     return np.column_stack([scale * u, scale * v, z])
 
 
-def disk_state(basis: ShaftBasis, shaft_coords: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Disk centre (u, v)(l) [m] and slopes (u', v')(l) [rad]."""
-    w = basis.evaluate(basis.length, 0)[:, 0]
-    w1 = basis.evaluate(basis.length, 1)[:, 0]
+def disk_state(basis: ShaftBasis, shaft_coords: np.ndarray, z: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The bladed disk's centre (u, v)(z_d) [m] and slopes (u', v')(z_d) [rad], at z_d = ``z`` [m] (None: l)."""
+    z = basis.length if z is None else z
+    w = basis.evaluate(z, 0)[:, 0]
+    w1 = basis.evaluate(z, 1)[:, 0]
     return np.array([shaft_coords[0::2] @ w, shaft_coords[1::2] @ w]), \
         np.array([shaft_coords[0::2] @ w1, shaft_coords[1::2] @ w1])
 
@@ -35,7 +36,7 @@ def disk_rim(rotor: Rotor, centre: np.ndarray, slope: np.ndarray, points: int = 
     r = rotor.disk.outer_radius
     x, y = r * np.cos(t), r * np.sin(t)
     axial = -scale * (slope[0] * x + slope[1] * y)
-    return np.column_stack([scale * centre[0] + x, scale * centre[1] + y, rotor.shaft.length + axial])
+    return np.column_stack([scale * centre[0] + x, scale * centre[1] + y, rotor.disk_position + axial])
 
 
 def blade_lines(rotor: Rotor, basis: BladeBasis, centre: np.ndarray, slope: np.ndarray, blade_coords: np.ndarray,
@@ -47,7 +48,7 @@ def blade_lines(rotor: Rotor, basis: BladeBasis, centre: np.ndarray, slope: np.n
     s = np.linspace(0.0, b.length, points)
     eta = blade_coords @ basis.evaluate(s, 0)  # (N, points)
     theta_j = blade_angle(theta, np.arange(b.count), b.count)
-    return blade_points(centre, slope, b.root_radius + s, eta, theta_j, b.stagger, rotor.shaft.length, scale)
+    return blade_points(centre, slope, b.root_radius + s, eta, theta_j, b.stagger, rotor.disk_position, scale)
 
 
 def exact_blade_lines(rotor: Rotor, forms: RodForms, centre: np.ndarray, slope: np.ndarray,
@@ -71,6 +72,6 @@ def exact_blade_lines(rotor: Rotor, forms: RodForms, centre: np.ndarray, slope: 
         omega = scale * np.array([-slope[1], slope[0], 0.0])
         p = rho + np.cross(omega, rho)
         p[:, :2] += scale * centre
-        p[:, 2] += rotor.shaft.length
+        p[:, 2] += rotor.disk_position
         out.append(p)
     return np.array(out)

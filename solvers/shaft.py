@@ -3,6 +3,9 @@
 Each function returns a scalar matrix over the shaft basis; ``solvers.xy`` turns it into
 the x-y pair. Derived from Lagrange's equations, so that mass and conservative stiffness
 come out symmetric (the paper's printed Galerkin forms are not, see docs/paper-notes.md).
+The section properties (rho A, I_d, I_p, EI) are taken at every quadrature point, so a stepped shaft
+(``Shaft.sections``) is integrated section by section on a rule that breaks at its steps
+(``ShaftBasis.quadrature(breaks=shaft.breaks)``).
 """
 
 from __future__ import annotations
@@ -13,14 +16,19 @@ from .bases import Quadrature, ShaftBasis
 from .params import Shaft
 
 
-def _values(basis: ShaftBasis, quad: Quadrature) -> list[np.ndarray]:
-    return [basis.evaluate(quad.nodes, d) for d in range(4)]
+def _weighted(quad: Quadrature, f: np.ndarray, g: np.ndarray, weight: np.ndarray) -> np.ndarray:
+    """int weight f g dz over the rule; a weight equal at every point (a uniform shaft) multiplies the plain
+    integral, as the paper's constant coefficients do."""
+    weight = np.asarray(weight, dtype=float)
+    if weight.ndim and np.all(weight == weight[0]):
+        return weight[0] * quad.integrate(f, g)
+    return quad.integrate(f, g, weight)
 
 
 def translational_mass(basis: ShaftBasis, shaft: Shaft, quad: Quadrature) -> np.ndarray:
     """int (rho A)_s W_m W_n dz [kg], from T = 1/2 int rho A (u_t^2 + v_t^2) dz."""
     w = basis.evaluate(quad.nodes, 0)
-    return shaft.mass_per_length * quad.integrate(w, w)
+    return _weighted(quad, w, w, shaft.properties_at(quad.nodes).mass_per_length)
 
 
 def rotary_mass(basis: ShaftBasis, shaft: Shaft, quad: Quadrature) -> np.ndarray:
@@ -29,7 +37,7 @@ def rotary_mass(basis: ShaftBasis, shaft: Shaft, quad: Quadrature) -> np.ndarray
     The paper prints -I_d int W_m'' W_n dz, which differs by the boundary term
     I_d W_m'(l) W_n(l) and is not symmetric."""
     w1 = basis.evaluate(quad.nodes, 1)
-    return shaft.diametral_inertia_per_length * quad.integrate(w1, w1)
+    return _weighted(quad, w1, w1, shaft.properties_at(quad.nodes).diametral_inertia_per_length)
 
 
 def gyroscopic(basis: ShaftBasis, shaft: Shaft, quad: Quadrature) -> np.ndarray:
@@ -38,13 +46,13 @@ def gyroscopic(basis: ShaftBasis, shaft: Shaft, quad: Quadrature) -> np.ndarray:
     From T_gyro = -I_p Omega int v_zt u_z dz: the u equation gets +I_p Omega int W'W' V_t
     (paper: -2 I_d Omega int W_m'' W_n, the same up to the boundary term)."""
     w1 = basis.evaluate(quad.nodes, 1)
-    return shaft.polar_inertia_per_length * quad.integrate(w1, w1)
+    return _weighted(quad, w1, w1, shaft.properties_at(quad.nodes).polar_inertia_per_length)
 
 
-def curvature(basis: ShaftBasis, quad: Quadrature) -> np.ndarray:
-    """int W_m'' W_n'' dz [1/m^3]: bending (times EI) and internal damping (times 2 zeta H)."""
+def curvature(basis: ShaftBasis, quad: Quadrature, weight: np.ndarray | float = 1.0) -> np.ndarray:
+    """int weight W_m'' W_n'' dz [weight/m^3]: bending (weight EI) and internal damping (weight 2 zeta H)."""
     w2 = basis.evaluate(quad.nodes, 2)
-    return quad.integrate(w2, w2)
+    return _weighted(quad, w2, w2, np.broadcast_to(np.asarray(weight, dtype=float), quad.nodes.shape))
 
 
 def bending_stiffness(basis: ShaftBasis, shaft: Shaft, quad: Quadrature) -> np.ndarray:
@@ -52,7 +60,7 @@ def bending_stiffness(basis: ShaftBasis, shaft: Shaft, quad: Quadrature) -> np.n
 
     Equals the paper's EI [int W_m'''' W_n - W_m'''(l) W_n(l) + W_m''(l) W_n'(l)] after
     integration by parts, for every function with W(0) = W'(0) = 0."""
-    return shaft.bending_stiffness * curvature(basis, quad)
+    return curvature(basis, quad, shaft.properties_at(quad.nodes).bending_stiffness)
 
 
 def internal_damping(basis: ShaftBasis, shaft: Shaft, quad: Quadrature) -> np.ndarray:
@@ -60,7 +68,7 @@ def internal_damping(basis: ShaftBasis, shaft: Shaft, quad: Quadrature) -> np.nd
 
     In the fixed frame it is a symmetric damping on u and v, and Omega times it is the
     circulatory (skew) stiffness coupling u and v (+ in the u equation on V)."""
-    return 2.0 * shaft.internal_damping_ratio * shaft.critical_damping * curvature(basis, quad)
+    return curvature(basis, quad, 2.0 * shaft.internal_damping_ratio * shaft.critical_damping_at(quad.nodes))
 
 
 def axial_load_stiffness(basis: ShaftBasis, quad: Quadrature) -> np.ndarray:

@@ -45,7 +45,7 @@ def with_full_rub(model: LinearModel, stiffness: float, friction: float, preload
     if model.tips is None:
         raise ValueError("the 360 deg rub needs a model with its blade tips (rigid blades, or the full set of "
                          "flexible ones)")
-    ring, ops = model.tips, disk_operators(model.basis)
+    ring, ops = model.tips, disk_operators(model.basis, model.disk_z)
     size = ops.centre.shape[1] + ring.count * ring.modes
     add = full_rub.fixed_frame_stiffness(ring, full_rub.RubContact(stiffness, friction, preload, complete),
                                          ops.centre, ops.slope, size, model.rotor_angle)

@@ -78,6 +78,13 @@ class LinearModel:
     #: the fixed-frame coordinates are taken (frozen, or of ``to_physical``)
     tips: TipRing | None = None
     rotor_angle: float = 0.0
+    #: z of the bladed disk [m] (None: the shaft's end), where the unbalance and the blades act
+    disk_position: float | None = None
+
+    @property
+    def disk_z(self) -> float:
+        """z of the bladed disk [m]."""
+        return self.basis.length if self.disk_position is None else self.disk_position
 
     def physical_blades(self, shapes: np.ndarray) -> np.ndarray:
         """Blade deflection coordinates X (N, n, modes) of each mode in the physical (per-blade)
@@ -113,9 +120,9 @@ class LinearModel:
         return op
 
     def disk_load(self, axial_offset: float = 0.0) -> np.ndarray:
-        """(2, n): generalized force of a unit lateral force (x, y) at the disk, applied
-        ``axial_offset`` [m] from its centre: W(l) + offset W'(l) (the D_L/2 term of Eq. 33)."""
-        return self.station(self.basis.length) + axial_offset * self.slope(self.basis.length)
+        """(2, n): generalized force of a unit lateral force (x, y) at the bladed disk (z_d), applied
+        ``axial_offset`` [m] from its centre: W(z_d) + offset W'(z_d) (the D_L/2 term of Eq. 33)."""
+        return self.station(self.disk_z) + axial_offset * self.slope(self.disk_z)
 
 
 def shaft_coordinate_names(basis: ShaftBasis) -> list[str]:
@@ -140,23 +147,24 @@ def assemble_shaft_disk(rotor: Rotor, basis: ShaftBasis, *, rigid_blades: bool =
     Returns:
         The ``LinearModel`` of Eq. (38) over the shaft coordinates, with its ``parts``."""
     s = rotor.shaft
-    q = basis.quadrature()
+    q = basis.quadrature(breaks=s.breaks)
     body = disk.lumped_disk(rotor.disk, rotor.blades if rigid_blades else None)
-    dk = disk.disk_forms(basis, body)
+    dk = disk.disk_forms(basis, body, rotor.disk_position)
+    others = disk.rigid_disks_forms(basis, rotor.disks)
     bearings = rotor.bearings if with_bearings else ()
     ri = 1.0 if shaft_rotary_inertia else 0.0
 
     parts = ShaftDiskParts(
         shaft_mass=xy.both_planes(shaft.translational_mass(basis, s, q)),
         shaft_rotary_mass=ri * xy.both_planes(shaft.rotary_mass(basis, s, q)),
-        disk_mass=xy.both_planes(dk["mass"]),
+        disk_mass=xy.both_planes(dk["mass"] + others["mass"]),
         bending=xy.both_planes(shaft.bending_stiffness(basis, s, q)),
         bearing_stiffness=brg.bearing_stiffness(basis, bearings),
         bearing_damping=brg.bearing_damping(basis, bearings),
         internal_damping=xy.both_planes(shaft.internal_damping(basis, s, q)),
         internal_circulatory=xy.cross_planes(shaft.internal_damping(basis, s, q)),
         shaft_gyroscopic=ri * xy.cross_planes(shaft.gyroscopic(basis, s, q)),
-        disk_gyroscopic=xy.cross_planes(dk["gyroscopic"]),
+        disk_gyroscopic=xy.cross_planes(dk["gyroscopic"] + others["gyroscopic"]),
         axial_geometric=xy.both_planes(shaft.axial_load_stiffness(basis, q)),
         torque=xy.cross_planes(shaft.torque_operator(basis, q)),
     )
@@ -175,6 +183,7 @@ def assemble_shaft_disk(rotor: Rotor, basis: ShaftBasis, *, rigid_blades: bool =
         torque=s.torque,
         parts=parts,
         tips=rigid_tip_ring(rotor) if rigid_blades else None,
+        disk_position=rotor.disk_position,
     )
 
 
@@ -292,7 +301,8 @@ class BladedRotor:
         p = self.parts(theta)
         full_set = self.index.count >= 3 and (self.present is None or all(self.present))
         common = dict(basis=self.base.basis, torque=self.base.torque, blade_count=self.index.count,
-                      blade_modes=self.index.per_blade, tips=self.tips if full_set else None, rotor_angle=theta)
+                      blade_modes=self.index.per_blade, tips=self.tips if full_set else None, rotor_angle=theta,
+                      disk_position=self.base.disk_position)
         if angles == "coleman":
             return LinearModel(**self._coleman(p, theta), **common,
                                to_physical=transform(self.index.shaft, self.index.per_blade, self.index.count, theta))
@@ -327,11 +337,12 @@ class BladedRotor:
         )
 
 
-def disk_operators(basis: ShaftBasis) -> DiskOperators:
-    """The disk centre's and slopes' (2, n_s) operators on the shaft coordinates, at the shaft's end."""
-    ell = basis.length
-    return DiskOperators(centre=brg.station_operator(basis, ell),
-                         slope=np.kron(basis.evaluate(ell, 1)[:, 0][None, :], np.eye(2)))
+def disk_operators(basis: ShaftBasis, position: float | None = None) -> DiskOperators:
+    """The bladed disk centre's and slopes' (2, n_s) operators on the shaft coordinates, at z = ``position``
+    [m] (None: the shaft's end)."""
+    z = basis.length if position is None else position
+    return DiskOperators(centre=brg.station_operator(basis, z),
+                         slope=np.kron(basis.evaluate(z, 1)[:, 0][None, :], np.eye(2)))
 
 
 def assemble_bladed_rotor(rotor: Rotor, basis: ShaftBasis, blade_basis: BladeBasis, *, spin_softening: bool = False,
@@ -350,7 +361,7 @@ def assemble_bladed_rotor(rotor: Rotor, basis: ShaftBasis, blade_basis: BladeBas
         The ``BladedRotor``: its ``parts(theta)`` at any rotor angle, its ``linear_model`` frozen or in
         multi-blade coordinates."""
     base = assemble_shaft_disk(rotor, basis, rigid_blades=False, shaft_rotary_inertia=shaft_rotary_inertia)
-    ops = disk_operators(basis)
+    ops = disk_operators(basis, rotor.disk_position)
     forms = blade_forms(rotor.blades, blade_basis)
     index = BladeIndex(shaft=2 * basis.size, per_blade=blade_basis.size, count=rotor.blades.count)
     tips = TipRing(count=rotor.blades.count, tip_radius=rotor.blades.tip_radius, stagger=rotor.blades.stagger,

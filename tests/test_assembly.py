@@ -70,7 +70,7 @@ def _rigid_disk_on_massless_cantilever(rotor):
     body = lumped_disk(rotor.disk, rotor.blades)
     disk = Disk(mass=body.mass, diametral_inertia=body.diametral_inertia, polar_inertia=body.polar_inertia,
                 axial_length=0.0, outer_radius=rotor.disk.outer_radius)
-    light = replace(rotor.shaft, density=rotor.shaft.density * 1e-10)
+    light = rotor.shaft.with_tube(density=rotor.shaft.density * 1e-10)
     r = Rotor(shaft=light, disk=disk, blades=rotor.blades, bearings=(), unbalance=rotor.unbalance)
     basis = ShaftBasis("legendre", light.length, 2, include_translation=False)  # spans the static cubics
     return assemble_shaft_disk(r, basis, rigid_blades=False, with_bearings=False), body

@@ -8,7 +8,7 @@ from solvers.beam_exact import cantilever_tip_body_xi
 from solvers.cantilever import tip_body_xi
 from solvers.params import Shaft
 
-SHAFT = Shaft(length=3.5, outer_radius=0.07, inner_radius=0.055, density=7833.0, youngs_modulus=200e9)
+SHAFT = Shaft.uniform(length=3.5, outer_radius=0.07, inner_radius=0.055, density=7833.0, youngs_modulus=200e9)
 
 
 def test_exact_reference_bare_cantilever():

@@ -33,7 +33,7 @@ NO_BLADES = Blades(count=1, mass=1.0, area=1.0, second_moment=1.0, youngs_modulu
 #: a bare disk (no mass, no inertia): the shaft alone
 NO_DISK = Disk(mass=0.0, diametral_inertia=0.0, polar_inertia=0.0, axial_length=0.0, outer_radius=1.0)
 #: a solid steel shaft, 2 m long, 0.1 m in diameter
-STEEL = Shaft(length=2.0, outer_radius=0.05, inner_radius=0.0, density=7800.0, youngs_modulus=2.0e11)
+STEEL = Shaft.uniform(length=2.0, outer_radius=0.05, inner_radius=0.0, density=7800.0, youngs_modulus=2.0e11)
 
 
 def _shaft_model(shaft: Shaft, basis: ShaftBasis, disk: Disk = NO_DISK, bearings=(), rotary_inertia=False):
@@ -87,7 +87,7 @@ def test_spinning_simply_supported_shaft_whirl_split():
     instead of 2 I_d): a spinning simply supported Rayleigh shaft without a disk (root slope free, exact
     pin supports) whirls at the closed form of ``_rayleigh_whirl``: forward rises, backward falls, by a
     split proportional to I_p. Flipping the sign swaps the senses, halving I_p halves the split."""
-    shaft = replace(STEEL, length=1.0, outer_radius=0.1)
+    shaft = STEEL.with_tube(length=1.0, outer_radius=0.1)
     model = _shaft_model(shaft, ShaftBasis("legendre", shaft.length, 10, root_slope="free"), rotary_inertia=True)
     z = _held(model, stations=(0.0, shaft.length))
     speed = 1.0e4
@@ -200,7 +200,7 @@ DISK_MASS = 100.0
 def _jeffcott(zeta: float = 0.0, bearing: Bearing | None = None):
     """A 100 kg disk (no rotary inertia) on a clamped-free shaft of 1 kg: (model, m, k) with the
     Jeffcott mass m = M_D + (33/140) m_s (Rayleigh's tip-mass correction) and stiffness k = 3 EI / l^3 [N/m]."""
-    shaft = replace(STEEL, density=STEEL.density / STEEL.mass, internal_damping_ratio=zeta)
+    shaft = STEEL.with_tube(density=STEEL.density / STEEL.mass, internal_damping_ratio=zeta)
     disk = replace(NO_DISK, mass=DISK_MASS)
     model = _shaft_model(shaft, ShaftBasis("legendre", shaft.length, 3, include_translation=False), disk,
                          () if bearing is None else (bearing,))
@@ -236,7 +236,7 @@ def test_internal_damping_onset_and_forward_whirl():
     _, m, k = _jeffcott()
     wn = np.sqrt(k / m)
     ci, ce = 0.05 * 2.0 * np.sqrt(k * m), 0.02 * 2.0 * np.sqrt(k * m)
-    shaft = replace(STEEL, density=STEEL.density / STEEL.mass)
+    shaft = STEEL.with_tube(density=STEEL.density / STEEL.mass)
     h = shaft.length**2 / np.pi**2 * np.sqrt(shaft.bending_stiffness * shaft.mass_per_length)
     zeta = ci * shaft.bending_stiffness / (2.0 * h * k)
     model, _, _ = _jeffcott(zeta, Bearing(position=STEEL.length, stiffness=np.zeros((2, 2)), damping=ce * np.eye(2)))
@@ -366,7 +366,7 @@ def test_compiled_kernel_matches_the_matrix_model_with_every_term_on(rotor, feat
     test_transient, where all are off); matrix_rhs's torque term is the modal model's T_0 K_T (whose sign
     the Greenhill test guards)."""
     changes, coupled, softening = FEATURES[feature]
-    r = replace(rotor, blades=replace(rotor.blades, count=4), shaft=replace(rotor.shaft, **changes))
+    r = replace(rotor, blades=replace(rotor.blades, count=4), shaft=rotor.shaft.with_tube(**changes))
     if coupled:
         r = r.with_bearings(_cross_coupled(r.bearings))
     br = assemble_bladed_rotor(r, ShaftBasis("paper", r.shaft.length, 3), BladeBasis("geometric", 1.0, 2),

@@ -20,7 +20,7 @@ BAD = [
     ("model.shaft_modes=2.5", "model.shaft_modes", "integer"),
     ("model.blade_modes=0", "model.blade_modes", ">= 1"),
     ("model.shaft_basis=chebyshev", "model.shaft_basis", "allowed: paper, legendre"),
-    ("model.root_slope=wobbly", "model.root_slope", "allowed"),
+    ("rotor.root=wobbly", "rotor.root", "allowed"),
     ("stage=spectral", "stage", "allowed: modal"),
     ("bearing.b2.position=4.0", "bearing.b2.position", "0 <= z <= rotor.shaft.length"),
     ("bearing.b1.position=-0.1", "bearing.b1.position", ">= 0"),

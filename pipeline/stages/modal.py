@@ -138,7 +138,7 @@ def unbalance(job: Job, settings: ModalSettings, model: LinearModel, rotor: Roto
     ub = rotor.unbalance
     f = modal.unbalance_response(model, speeds, ub.moment, ub.phase, ub.axial_offset)
     uv = f @ model.station(station.position).T
-    disk = f @ model.station(rotor.shaft.length).T
+    disk = f @ model.station(rotor.disk_position).T
     df = pd.DataFrame({
         "speed_rpm": grid_rpm(speeds), "station": station.name, "z": station.position,
         "u_amplitude": np.abs(uv[:, 0]), "u_phase_deg": np.degrees(np.angle(uv[:, 0])) - np.degrees(ub.phase),
@@ -206,11 +206,17 @@ def compute(job: Job, settings: ModalSettings, rotor: Rotor, disc: Discretisatio
     if cfg.fit_bearings:
         bar.advance("bearing fit")
         rotor, _ = fit(job, settings, rotor, disc)
+    uniform = rotor.shaft.is_uniform  # Tables 2-3, Fig. 7: the paper's checks on its uniform cantilever shaft
     for paper_table in (table2, table3, fig7, table4):
         bar.advance(paper_table.__name__)
-        paper_table(job, settings, rotor, disc)
+        if uniform or paper_table is table4:
+            paper_table(job, settings, rotor, disc)
     bar.advance("convergence")
-    convergence(job, settings, rotor)
+    if uniform:
+        convergence(job, settings, rotor)
+    else:
+        log.info("modal: Tables 2-3, Fig. 7 and their convergence table left out: they check the paper's uniform "
+                 "cantilever shaft, and this rotor's shaft is stepped")
     model = linear_model(rotor, disc)
     bar.advance("system modes")
     system_modes(job, settings, model, disc, rotor.speed)

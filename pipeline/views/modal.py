@@ -68,7 +68,7 @@ def log_mode_shapes(rec: rr.RecordingStream, model: LinearModel, rotor: Rotor, d
         phys = shape if model.to_physical is None else model.to_physical @ shape
         f_shaft = phys[:ns]
         line_c = geometry.shaft_line(model.basis, f_shaft, z)
-        c, sl = geometry.disk_state(model.basis, f_shaft)
+        c, sl = geometry.disk_state(model.basis, f_shaft, rotor.disk_position)
         peak = max(np.abs(line_c[:, :2]).max(), np.abs(sl).max() * rotor.blades.tip_radius)
         blades = model.physical_blades(shape[:, None])[:, :, 0] if flexible else None
         if flexible:
@@ -84,7 +84,7 @@ def log_mode_shapes(rec: rr.RecordingStream, model: LinearModel, rotor: Rotor, d
         rec.log(f"{base}/disk", rr.LineStrips3D([geometry.disk_rim(rotor, c.real, sl.real, scale=scale)],
                                                 colors=[[200, 200, 50]]), static=True)
         orbit = np.array([(scale * c * np.exp(1j * a)).real for a in t])
-        rec.log(f"{base}/disk_orbit", rr.LineStrips3D([np.column_stack([orbit, np.full(len(t), rotor.shaft.length)])],
+        rec.log(f"{base}/disk_orbit", rr.LineStrips3D([np.column_stack([orbit, np.full(len(t), rotor.disk_position)])],
                                                       colors=[[255, 140, 0]]), static=True)
         if flexible:
             lines = geometry.blade_lines(rotor, bb, c.real, sl.real, blades.real, 0.0, scale=scale)

@@ -83,7 +83,7 @@ def log_orbit_and_case(rec: rr.RecordingStream, res: TransientResult, rotor: Rot
                                                  / rotor.blades.tip_radius], colors=[[200, 60, 60]]), static=True)
     case_r = rotor.blades.tip_radius + clearance
     case = rr.LineStrips3D([np.column_stack([case_r * np.cos(ring), case_r * np.sin(ring),
-                                             np.full(ring.size, rotor.shaft.length)])], colors=[[150, 150, 150]])
+                                             np.full(ring.size, rotor.disk_position)])], colors=[[150, 150, 150]])
     for origin in ("replay", "replay_true_scale"):
         rec.log(f"{origin}/case", case, static=True)
 
@@ -110,13 +110,13 @@ def replay_frames(res: TransientResult, rotor: Rotor, disc: Discretisation, fram
     bb = blade_basis_for(disc, rotor)
     ns, nb, count = res.model.ns, res.model.modes, res.model.count
     z = np.linspace(0.0, rotor.shaft.length, 40)
-    shaft_basis = disc.shaft_basis_for(rotor.shaft.length)
+    shaft_basis = disc.shaft_basis_for(rotor)
     load_scale = max(float(res.tips.force.max()), 1.0)
     shaft, disk, blades = [], [], []
     for fi in picks:
         f = res.state[fi, :ns]
         x = res.state[fi, ns:ns + count * nb].reshape(count, nb)
-        cen, sl = geometry.disk_state(shaft_basis, f)
+        cen, sl = geometry.disk_state(shaft_basis, f, rotor.disk_position)
         shaft.append(geometry.shaft_line(shaft_basis, f, z, scale))
         disk.append(geometry.disk_rim(rotor, cen, sl, scale=scale))
         theta = float(res.state[fi, -2])

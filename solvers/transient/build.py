@@ -163,7 +163,8 @@ def series_stiffness(case: RubCase, rotor: Rotor) -> float:
 
 
 def rotor_polar_inertia(br: BladedRotor, rotor: Rotor) -> float:
-    """The polar inertia of the spin: the blades' N int rhoA (r+s)^2, the disk's J_pD and the shaft's.
+    """The polar inertia of the spin: the blades' N int rhoA (r+s)^2, the disk's J_pD, the other disks' and the
+    shaft's.
 
     Args:
         br: the bladed rotor (its blade forms).
@@ -171,7 +172,8 @@ def rotor_polar_inertia(br: BladedRotor, rotor: Rotor) -> float:
 
     Returns:
         J [kg m^2]."""
-    return br.index.count * br.forms.radius_second + (rotor.disk.polar_inertia + rotor.shaft.polar_inertia)
+    others = sum(d.polar_inertia for d in rotor.disks)
+    return br.index.count * br.forms.radius_second + (rotor.disk.polar_inertia + rotor.shaft.polar_inertia + others)
 
 
 def speed_law(speed: SpeedProfile, br: BladedRotor, rotor: Rotor) -> SpeedLaw:

@@ -1,0 +1,169 @@
+"""Your own rotor (issue 18): the Galerkin model of both shipped rotors against an independent finite-element
+model written for the tests (``tests/fe_rotor.py``: Hermite-cubic Rayleigh beam elements from the textbook
+matrices), which is itself checked against closed forms first.
+
+Both rotors with their blades rigid (lumped into the bladed disk, as the FE model lumps them): the paper's
+(``sinha_fan``: a uniform shaft, guided root on bearing b1, the overhung disk) on its default Legendre basis
+(m = 12), and ``overhung_fan`` (three stepped sections, a free root, two bearings, two disks inside the span
+and the fan overhung) on its spline basis (m = 32). The FE model has 60 elements (converged: 120 elements
+give the same frequencies to 1e-6)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq, minimize_scalar
+
+from pipeline.build import discretisation_from, linear_model, rotor_from
+from solvers import modal
+from tests import fe_rotor as fe
+from tests.conftest import compose_config
+
+ROTORS = ("sinha_fan", "overhung_fan")
+#: the acceptance of issue 18 [-]
+TOLERANCE = 5e-3
+RPM = np.pi / 30.0
+#: the FE model's elements (converged: ``test_fe_reference_is_converged``)
+ELEMENTS = 60
+
+
+def _forward(fe_model: fe.FeRotor, vec: np.ndarray, z: float) -> np.ndarray:
+    """Whether each mode whirls forward at z: its forward circle larger than its backward one."""
+    uv = fe_model.station(z) @ vec
+    return abs(uv[0] + 1j * uv[1]) > abs(uv[0] - 1j * uv[1])
+
+
+@pytest.fixture(scope="module", params=ROTORS)
+def shipped(request):
+    """(name, rotor, the Galerkin model with rigid blades, the FE model, the top speed [rad/s])."""
+    cfg = compose_config([f"rotor={request.param}", "model.blades=rigid"])
+    rotor = rotor_from(cfg)
+    return (request.param, rotor, linear_model(rotor, discretisation_from(cfg)), fe.of_rotor(rotor, ELEMENTS),
+            float(cfg.modal.campbell_max_rpm) * RPM)
+
+
+# ---------------------------------------------------------------------------------------------------------
+# the FE reference itself
+# ---------------------------------------------------------------------------------------------------------
+
+def test_fe_reference_matches_the_euler_bernoulli_beam():
+    """Free-free and clamped-free slender beams: (beta_n L)^2 sqrt(EI / rho A) / L^2 with beta_n L = 4.730,
+    7.853, 10.996 (free-free) and 1.875, 4.694, 7.855 (cantilever); the rotary inertia of a 1 mm rod moves
+    them by less than 1e-5 (of a 5 mm rod by up to 1.5e-4, which the test sees)."""
+    sec = fe.Section(0.0, 2.0, 0.001, 0.0, 7800.0, 2.0e11)
+    scale = np.sqrt(sec.youngs_modulus * sec.second_moment / (sec.density * sec.area)) / 2.0**2
+    for root, roots in (("free", [4.7300408, 7.8532046, 10.9956078]), ("clamped", [1.8751041, 4.6940911, 7.8547574])):
+        lam, _ = fe.eigenvalues(fe.assemble([sec], [], [], root, 80), 0.0)
+        w = np.unique(np.round(lam.imag[lam.imag > 1.0], 6))[:3]
+        np.testing.assert_allclose(w, np.array(roots) ** 2 * scale, rtol=2e-5)
+
+
+def test_fe_reference_forward_whirl_of_an_overhung_disk_rises_with_speed():
+    """A disk with polar inertia at the tip of a cantilever: the gyroscopic moment stiffens forward whirl and
+    softens backward whirl, and the two split symmetrically in the limit of small speed."""
+    sec = fe.Section(0.0, 1.0, 0.02, 0.0, 7800.0, 2.0e11)
+    model = fe.assemble([sec], [fe.Disk(1.0, 20.0, 0.5, 1.0)], [], "clamped", 40)
+    lam0, _ = fe.eigenvalues(model, 0.0)
+    lam, vec = fe.eigenvalues(model, 200.0)
+    fwd = _forward(model, vec, 1.0)
+    w0 = lam0.imag[0]
+    assert lam.imag[fwd][0] > w0 > lam.imag[~fwd][0]
+
+
+def test_fe_reference_is_converged(shipped):
+    """60 and 120 elements give the same whirl frequencies at the top speed to 1e-6."""
+    _, rotor, _, coarse, top = shipped
+    fine = fe.of_rotor(rotor, 2 * ELEMENTS)
+    np.testing.assert_allclose(fe.eigenvalues(coarse, top)[0].imag[:8], fe.eigenvalues(fine, top)[0].imag[:8],
+                               rtol=1e-6)
+
+
+# ---------------------------------------------------------------------------------------------------------
+# the Galerkin model against it
+# ---------------------------------------------------------------------------------------------------------
+
+def test_whirl_frequencies_match_the_fe_model(shipped):
+    """The first four whirl modes: at rest (each a pair) and at the top of the Campbell diagram, forward and
+    backward apart (the whirl at the bladed disk; the gyroscopic moments split them), within 0.5 % of the FE
+    model."""
+    name, rotor, model, fe_model, top = shipped
+    rest = modal.modes(model, 0.0, min_shaft_share=0.0).frequency[:8]
+    np.testing.assert_allclose(rest, fe.eigenvalues(fe_model, 0.0)[0].imag[:8] / (2 * np.pi), rtol=TOLERANCE,
+                               err_msg=f"{name} at rest")
+    ms = modal.modes(model, top, min_shaft_share=0.0)
+    lam, vec = fe.eigenvalues(fe_model, top)
+    fe_forward = _forward(fe_model, vec, rotor.disk_position)
+    for family, ours, ref in (("forward", ms.frequency[ms.whirl > 0], lam.imag[fe_forward]),
+                              ("backward", ms.frequency[ms.whirl < 0], lam.imag[~fe_forward])):
+        np.testing.assert_allclose(ours[:4], ref[:4] / (2 * np.pi), rtol=TOLERANCE, err_msg=f"{name} {family}")
+
+
+def _fe_critical_speeds(fe_model: fe.FeRotor, z: float, top: float, count: int = 2) -> list[float]:
+    """Speeds [rad/s] where the k-th forward whirl frequency of the FE model equals the spin (k = 1..count)."""
+    def forward_frequency(w: float, k: int) -> float:
+        lam, vec = fe.eigenvalues(fe_model, w)
+        return float(lam.imag[_forward(fe_model, vec, z)][k])
+
+    grid = np.linspace(1.0, top, 25)
+    out = []
+    for k in range(count):
+        g = np.array([forward_frequency(w, k) - w for w in grid])
+        i = np.flatnonzero(g[:-1] * g[1:] < 0)
+        if i.size:
+            out.append(brentq(lambda w, k=k: forward_frequency(w, k) - w, grid[i[0]], grid[i[0] + 1], xtol=1e-8))
+    return out
+
+
+def test_critical_speeds_match_the_fe_model(shipped):
+    """The first two forward 1X critical speeds (up to four times the operating speed), within 0.5 % of the FE
+    model's."""
+    name, rotor, model, fe_model, _ = shipped
+    top = 4.0 * rotor.speed
+    ours = [w for _, w in modal.critical_speeds(model, np.linspace(0.0, top, 41), family="forward", count=2)]
+    ref = _fe_critical_speeds(fe_model, rotor.disk_position, top)
+    assert len(ref) == 2 and len(ours) == 2, (name, ours, ref)
+    np.testing.assert_allclose(sorted(ours), ref, rtol=TOLERANCE, err_msg=name)
+
+
+def _peak(amplitude, lo: float, hi: float) -> tuple[float, float]:
+    """(speed [rad/s], amplitude [m]) of the largest amplitude on [lo, hi], bracketed on a grid and refined."""
+    grid = np.linspace(lo, hi, 200)
+    i = int(np.argmax([amplitude(w) for w in grid]))
+    res = minimize_scalar(lambda w: -amplitude(w), bounds=(grid[max(i - 1, 0)], grid[min(i + 1, 199)]),
+                          method="bounded", options={"xatol": 1e-6})
+    return float(res.x), -float(res.fun)
+
+
+def test_unbalance_response_peak_matches_the_fe_model(shipped):
+    """The bladed disk's orbit (major semi-axis) under the rotor's unbalance, at its largest over the Campbell
+    range, within 0.5 % of the FE model's in amplitude and in speed."""
+    name, rotor, model, fe_model, top = shipped
+    ub, z = rotor.unbalance, rotor.disk_position
+
+    def ours(w: float) -> float:
+        f = modal.unbalance_response(model, np.array([w]), ub.moment, 0.0, ub.axial_offset)[0]
+        return fe.orbit_major_axis(model.station(z) @ f)
+
+    def ref(w: float) -> float:
+        load = fe_model.station(z, ub.axial_offset)
+        dyn = fe_model.stiffness - w**2 * fe_model.mass + 1j * w * (fe_model.damping + w * fe_model.gyroscopic)
+        x = np.linalg.solve(dyn, ub.moment * w**2 * (load[0] - 1j * load[1]))
+        return fe.orbit_major_axis(fe_model.station(z) @ x)
+
+    w_ours, a_ours = _peak(ours, 0.05 * top, top)
+    w_ref, a_ref = _peak(ref, 0.05 * top, top)
+    assert a_ours == pytest.approx(a_ref, rel=TOLERANCE), (name, a_ours, a_ref)
+    assert w_ours == pytest.approx(w_ref, rel=TOLERANCE), (name, w_ours, w_ref)
+
+
+@pytest.mark.parametrize("name", ROTORS)
+def test_spline_basis_converges_to_the_fe_model(name):
+    """The spline basis holds the exact shapes' jumps (of W'' at the steps and disks, of W''' at the bearings):
+    at m = 32 its whirl frequencies at the top speed agree with the FE model's to 1e-6 on both rotors (a knot
+    only C2 at the disks leaves 2e-3 on overhung_fan; the Legendre basis at m = 32 1e-2)."""
+    cfg = compose_config([f"rotor={name}", "model.blades=rigid", "model.shaft_basis=spline", "model.shaft_modes=32"])
+    rotor = rotor_from(cfg)
+    top = float(cfg.modal.campbell_max_rpm) * RPM
+    ours = modal.modes(linear_model(rotor, discretisation_from(cfg)), top, min_shaft_share=0.0).frequency[:8]
+    ref = fe.eigenvalues(fe.of_rotor(rotor, ELEMENTS), top)[0].imag[:8] / (2 * np.pi)
+    np.testing.assert_allclose(ours, ref, rtol=1e-6)
