@@ -404,6 +404,16 @@ def check_relations(cfg: DictConfig, stages: list[str], bearings: dict[str, Any]
            "stability.blade_angles=frozen)")
 
 
+def check_basis(cfg: DictConfig) -> None:
+    """The shaft basis can be built for this rotor (the spline basis needs enough functions for its joins)."""
+    from .build import discretisation_from, rotor_from
+
+    try:
+        discretisation_from(cfg).shaft_basis_for(rotor_from(cfg))
+    except ValueError as err:
+        raise ConfigError(f"model.shaft_modes = {cfg.model.shaft_modes!r}: {err}", ["model.shaft_modes"]) from err
+
+
 def check_step(cfg: DictConfig, stages: list[str]) -> None:
     """The transient's step (``solvers.transient.stepping``): a fixed integrator.step beyond the method's
     stability limit for the model is refused (unless debug.skip_step_check), and with the step fixed or
@@ -448,4 +458,5 @@ def check_config(cfg: DictConfig) -> None:
     bearings = check_rotor(cfg)
     check_sections(cfg)
     check_relations(cfg, stages, bearings)
+    check_basis(cfg)
     check_step(cfg, stages)

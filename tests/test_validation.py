@@ -82,6 +82,34 @@ BAD = [
     ("bearing.b2.cxx=-1e4", "bearing.b2.cxx", ">= 0 [N s/m]"),
     ("~bearing", "bearing", "not in struct"),
     ("rub.name=${oc.env:TIPRUB_SURELY_UNSET}", "rub.name", "TIPRUB_SURELY_UNSET"),
+    ("+model.root_slope=free", "model.root_slope", "renamed rotor.root"),
+    ("bearing.b2.position=0.0", "bearing.b2.position", "bearing.b1 is at the same z"),
+    ("rotor.disk.position=4.0", "rotor.disk.position", "must lie on the shaft, 0 <= z <= rotor.shaft.length = 3.5"),
+]
+
+#: a rotor file of your own gone wrong (issue 18), on the shipped overhung_fan: (overrides, key, rule)
+BAD_ROTOR = [
+    (["rotor.shaft.sections.core.start=0.3"], "rotor.shaft.sections.core.start",
+     "must equal the end of rotor.shaft.sections.aft = 0.35 m"),
+    (["rotor.shaft.sections.core.start=0.4"], "rotor.shaft.sections.core.start", "no gap and no overlap"),
+    (["rotor.shaft.sections.aft.start=0.1"], "rotor.shaft.sections.aft.start", "the shaft's root, z = 0"),
+    (["rotor.shaft.sections.fan.end=1.2"], "rotor.shaft.sections.fan.end", "must be > rotor.shaft.sections.fan.start"),
+    (["rotor.shaft.sections.core.inner_radius=0.07"], "rotor.shaft.sections.core.inner_radius",
+     "< rotor.shaft.sections.core.outer_radius"),
+    (["+rotor.shaft.length=2.0"], "rotor.shaft.length", "either as rotor.shaft.sections or as one tube"),
+    (["+rotor.shaft.sections.fan.colour=red"], "rotor.shaft.sections.fan.colour", "unknown key"),
+    (["~rotor.shaft.sections.core.density"], "rotor.shaft.sections.core.density", "missing"),
+    (["rotor.disks.turbine.position=2.5"], "rotor.disks.turbine.position",
+     "must lie on the shaft, 0 <= z <= rotor.shaft.sections.fan.end = 1.9"),
+    (["rotor.disks.compressor.mass=-1"], "rotor.disks.compressor.mass", ">= 0 [kg]"),
+    (["bearing.b2.position=2.5"], "bearing.b2.position", "must lie on the shaft"),
+    (["bearing.b2.position=0.4"], "bearing.b2.position", "bearing.b1 is at the same z"),
+    (["bearing.b2.kxx=0", "bearing.b2.kyy=0"], "rotor.root", "the bearings do not hold the rotor"),
+    (["rotor.root=pinned", "bearing.b1.position=0.0", "bearing.b2.kxx=0", "bearing.b2.kyy=0"], "rotor.root",
+     "a pinned root needs"),
+    (["rotor.root=hinged"], "rotor.root", "allowed: clamped, pinned, guided, free"),
+    (["rotor.blades.tip_radius=0.9"], "rotor.blades.tip_radius", "must equal rotor.disk.outer_radius"),
+    (["model.shaft_modes=12"], "model.shaft_modes", "too small for the spline basis"),
 ]
 
 
@@ -103,6 +131,25 @@ def test_bad_value_names_key_and_rule(override, key, rule):
     msg = str(err.value)
     assert msg.startswith(key), msg
     assert rule in msg, msg
+
+
+@pytest.mark.parametrize("overrides,key,rule", BAD_ROTOR, ids=[" ".join(b[0]) for b in BAD_ROTOR])
+def test_a_bad_rotor_file_names_key_and_rule(overrides, key, rule):
+    """Sections with a gap or an overlap, a disk or a bearing off the shaft, two bearings at one z, a rotor its
+    bearings do not hold, a bladed disk that does not fit its blades, a basis too small for the joins: each
+    refused before any work, naming the key."""
+    cfg = compose_config(["rotor=overhung_fan", "stage=modal", *overrides])
+    with pytest.raises(ConfigError) as err:
+        validate(cfg)
+    msg = str(err.value)
+    assert msg.startswith(key), msg
+    assert rule in msg, msg
+
+
+def test_the_shipped_rotors_are_valid():
+    """Both shipped rotors pass the rules, every stage on (the transient's step checked too)."""
+    for name in ("sinha_fan", "overhung_fan"):
+        validate(compose_config([f"rotor={name}", "stage=[modal,stability,transient]"]))
 
 
 def test_a_model_that_asks_for_days_of_steps_is_refused():
@@ -165,10 +212,14 @@ def test_cli_exits_nonzero_fast_and_writes_nothing(tmp_path, override, key):
 
 
 def _group_options():
+    """Each option of each group (a bearing set named after a rotor with that rotor: its stations are that
+    rotor's) and each experiment."""
     conf = ROOT / "conf"
+    rotors = {p.stem for p in (conf / "rotor").glob("*.yaml")}
     for group in ("rotor", "bearing", "rub", "speed", "integrator"):
         for path in sorted((conf / group).glob("*.yaml")):
-            yield f"{group}={path.stem}"
+            own = group == "bearing" and path.stem in rotors
+            yield f"{group}={path.stem}" + (f" rotor={path.stem}" if own else "")
     for path in sorted((conf / "experiment").glob("*.yaml")):
         yield f"+experiment={path.stem}"
 
@@ -177,7 +228,7 @@ def _group_options():
 def test_every_shipped_config_composes_and_validates(override):
     """Every option of every config group and every named experiment composes with the main config
     and passes validation (a shipped config with a bad value would stop a user's first run)."""
-    validate(compose_config([override]))
+    validate(compose_config(override.split()))
 
 
 # -- keys of earlier versions: refused with a message naming the new key ------------------------------

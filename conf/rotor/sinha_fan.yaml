@@ -18,6 +18,7 @@ disk:                         # the bladed disk, at the shaft's end (the paper's
   outer_radius: 0.5           # r [m] = blade root radius (50 cm)
   diametral_inertia: 10.156   # J_D [kg m^2]; not given: solid disk M_D (3 r^2 + D_L^2) / 12
   polar_inertia: 18.75        # J_pD [kg m^2]; not given: solid disk M_D r^2 / 2
+  position: null              # z [m] of the bladed disk (null: the shaft's end, z = l)
 disks: {}                     # other rigid disks: name: {position [m], mass [kg], diametral_inertia, polar_inertia
                               # [kg m^2], axial_offset [m]} (none on the paper's rotor)
 blades:
