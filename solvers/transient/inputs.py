@@ -17,7 +17,7 @@ import math
 from dataclasses import dataclass
 
 from ..params import Rotor
-from ..rules import DEG, RPM, Choice, Flag, ListOf, Number, Text, check, param
+from ..rules import DEG, RPM, Choice, Either, Flag, ListOf, Number, Text, check, param
 
 #: the tip's reach on the case: the complete second-order position, or the paper's gap (blade_kinematics)
 TIP_POSITIONS = ("complete", "paper")
@@ -119,19 +119,25 @@ class SpeedProfile:
 @dataclass(frozen=True)
 class RunOptions:
     """duration [s] simulated; every ``decimate``-th step recorded; a run whose disk-centre radius
-    exceeds ``divergence_limit`` [m] (or whose state is not finite) stops as diverged; with
+    exceeds ``divergence_limit`` [m] ('auto': a third of the blades' tip radius R, 0.5 m on the paper's
+    rotor; ``divergence_radius``), or whose state is not finite, stops as diverged; with
     ``bearing_failure`` a bearing whose load exceeds its capacity fails and is removed; ``chunks``
     kernel calls (the granularity of progress reports and of the partial result of a stopped run)."""
 
     duration: float = param(1.2, Number("s", gt=0, le=600))
     decimate: int = param(10, Number("-", ge=1, integer=True))
-    divergence_limit: float = param(0.5, Number("m", gt=0))
+    divergence_limit: float | str = param("auto", Either((Choice(("auto",)), Number("m", gt=0))))
     bearing_failure: bool = param(True, Flag())
     chunks: int = param(50, Number("-", ge=1, integer=True), config=False)
 
     def __post_init__(self) -> None:
         check(self)
         Number("-", ge=1, integer=True).check("chunks", self.chunks)
+
+    def divergence_radius(self, tip_radius: float) -> float:
+        """The divergence limit [m] for blades of tip radius R [m]: the given one, or R / 3 ('auto': the disk
+        centre a third of R off the axis is no rotor any more)."""
+        return tip_radius / 3.0 if self.divergence_limit == "auto" else float(self.divergence_limit)
 
 
 @dataclass(frozen=True)

@@ -46,9 +46,10 @@ def steps_of(options: RunOptions, step: float) -> int:
     return nsteps
 
 
-def guards_of(options: RunOptions, step: float, nsteps: int) -> Guards:
-    return Guards(step=step, steps=nsteps, decimate=int(options.decimate),
-                  divergence_limit=float(options.divergence_limit), bearing_failure=bool(options.bearing_failure))
+def guards_of(model: TransientModel, options: RunOptions, step: float, nsteps: int) -> Guards:
+    radius = options.divergence_radius(float(model.kernel.blades.tip_radius))
+    return Guards(step=step, steps=nsteps, decimate=int(options.decimate), divergence_limit=radius,
+                  bearing_failure=bool(options.bearing_failure))
 
 
 @dataclass
@@ -117,7 +118,7 @@ def fixed_plan(model: TransientModel, options: RunOptions, integrator: Integrato
     nsteps = steps_of(options, choice.step)
     per_chunk = max(1, -(-nsteps // max(options.chunks, 1)))
     per_chunk = max(options.decimate, (per_chunk // options.decimate) * options.decimate)
-    return FixedPlan(guards=guards_of(options, choice.step, nsteps), tableau=integrator.tableau.arrays(),
+    return FixedPlan(guards=guards_of(model, options, choice.step, nsteps), tableau=integrator.tableau.arrays(),
                      nsteps=nsteps, per_chunk=per_chunk, rows=nsteps // options.decimate + 2, turns=nsteps + 2,
                      ring=int(model.kernel.contact.transit_time / choice.step) + 3)
 
@@ -145,7 +146,7 @@ def adaptive_plan(model: TransientModel, options: RunOptions, integrator: Integr
                           choice.contact_step, interval, options.duration, integrator.tableau.embedded_order)
     tableau = integrator.tableau.arrays()
     stepper = Stepper(tableau, control, np.zeros((tableau.b.shape[0] + 2, 2 * model.size + 2)))
-    return AdaptivePlan(guards=guards_of(options, ceiling, estimate), stepper=stepper, duration=options.duration,
+    return AdaptivePlan(guards=guards_of(model, options, ceiling, estimate), stepper=stepper, duration=options.duration,
                         chunk=chunk, rows=samples + 3, turns=4 * estimate + 2,
                         ring=max(int(model.kernel.contact.transit_time / ceiling) + 3, ADAPTIVE_RING))
 

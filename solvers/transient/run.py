@@ -225,11 +225,11 @@ def ending(model: TransientModel, rec: Recorder, state: RunState, at: Counters, 
     if at.status == UNSTABLE or beyond:
         why = ("a non-finite state, a tenfold jump of the disk-centre radius in one step or an error-controlled "
                "step driven to nothing" if at.status == UNSTABLE
-               else f"the disk-centre radius beyond {options.divergence_limit} m")
+               else f"the disk-centre radius beyond {plan.guards.divergence_limit:g} m")
         reason = (f"numerically unstable at t = {at.time:.6g} s: {why} with the step {choice.step:.3g} s (the "
                   f"stability limit of the linearised rotor with the tips on the case: {choice.limit:.3g} s)")
         raise TransientFailed(result_of(model, rec, state, at, "failed", reason, choice, plan))
-    return result_of(model, rec, state, at, "diverged", f"disk-centre radius beyond {options.divergence_limit} m",
+    return result_of(model, rec, state, at, "diverged", f"disk-centre radius beyond {plan.guards.divergence_limit:g} m",
                      choice, plan)
 
 
