@@ -101,6 +101,8 @@ transient:
   loss_angle: 180.0           # fixed-frame angle of the lost blade's unbalance at the loss [deg] (Fig. 12: 9 o'clock)
   remove_blade: false         # true: remove the lost blade's mass and stiffness instead of adding m_r
   residual_unbalance: 0.1     # nominal unbalance before the loss [kg m] (steady state of Eq. 47 at the start)
+  blade_loss: true            # false: no blade is lost; the rotor's unbalance (rotor.unbalance) acts from the start,
+                              # a plain unbalance run-down (with rub=none: no case)
   divergence_limit: auto      # disk-centre radius [m] beyond which the run stops as diverged (auto: R / 3, 0.5 m here)
   bearing_failure: true       # a bearing whose load exceeds its capacity fails and is removed
 

@@ -352,7 +352,7 @@ class TransientSetup:
         """The steady unbalance response at the operating speed, before the blade is lost (the exact blades
         at their centrifugal equilibrium with the modal blades' deflection carried over)."""
         ub = self.rotor.unbalance
-        y0 = transient.steady_unbalance_state(self.bladed, self.rotor.speed, self.loss.residual_unbalance,
+        y0 = transient.steady_unbalance_state(self.bladed, self.rotor.speed, self.loss.initial_unbalance(self.rotor),
                                               ub.phase, ub.axial_offset)
         if self.model.rod is None:
             return y0

@@ -34,8 +34,8 @@ def transient_findings(out_dir: Path) -> list[Finding]:
     s = df.iloc[0]
     rows = [("transient", "status", f"{s.get('status')} at {float(s.get('time_end', np.nan)):.4g} s")]
     rows.append(("transient", "peak disk-centre movement",
-                 f"{_cm(s.peak_disk_radial)} at {s.time_at_peak:.4g} s ({s.speed_at_peak_rpm:.0f} rpm); clearance "
-                 f"{_cm(s.clearance)}"))
+                 f"{_cm(s.peak_disk_radial)} at {s.time_at_peak:.4g} s ({s.speed_at_peak_rpm:.0f} rpm); "
+                 + (f"clearance {_cm(s.clearance)}" if s.clearance == s.clearance else "no case (rub=none)")))
     load = f"{s.peak_contact_load / 1e6:.3g} MN at {s.time_at_peak_contact:.4g} s"
     if "peak_transit_contact_load" in s:
         load += f" (over the blade's transit: {s.peak_transit_contact_load / 1e6:.3g} MN)"

@@ -393,7 +393,7 @@ def check_relations(cfg: DictConfig, stages: list[str], bearings: dict[str, Any]
            "model.blades = 'rigid': the transient needs the flexible blades (the tips' contact, buckling and "
            "friction act through them); use model.blades=rigid with stage=modal or stage=stability")
     loss, duration = cfg.transient.loss_time, cfg.transient.duration
-    _check(not ("transient" in stages and loss >= duration),
+    _check(not ("transient" in stages and cfg.transient.blade_loss and loss >= duration),
            f"transient.loss_time = {loss!r}: must be < transient.duration = {duration!r} [s] (the blade is lost "
            "during the run)")
     _check(not ("transient" in stages and count < 3),

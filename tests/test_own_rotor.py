@@ -99,18 +99,19 @@ def test_whirl_frequencies_match_the_fe_model(shipped):
 
 
 def _fe_critical_speeds(fe_model: fe.FeRotor, z: float, top: float, count: int = 2) -> list[float]:
-    """Speeds [rad/s] where the k-th forward whirl frequency of the FE model equals the spin (k = 1..count)."""
-    def forward_frequency(w: float, k: int) -> float:
+    """Speeds [rad/s] where the k-th forward whirl frequency of the FE model equals the spin (k = 1..count):
+    bracketed on a grid of speeds, each located by Brent's method."""
+    def forward_frequencies(w: float) -> np.ndarray:
         lam, vec = fe.eigenvalues(fe_model, w)
-        return float(lam.imag[_forward(fe_model, vec, z)][k])
+        return lam.imag[_forward(fe_model, vec, z)][:count]
 
-    grid = np.linspace(1.0, top, 25)
+    grid = np.linspace(1.0, top, 13)
+    gaps = np.array([forward_frequencies(w) for w in grid]) - grid[:, None]
     out = []
     for k in range(count):
-        g = np.array([forward_frequency(w, k) - w for w in grid])
-        i = np.flatnonzero(g[:-1] * g[1:] < 0)
+        i = np.flatnonzero(gaps[:-1, k] * gaps[1:, k] < 0)
         if i.size:
-            out.append(brentq(lambda w, k=k: forward_frequency(w, k) - w, grid[i[0]], grid[i[0] + 1], xtol=1e-8))
+            out.append(brentq(lambda w, k=k: forward_frequencies(w)[k] - w, grid[i[0]], grid[i[0] + 1], rtol=1e-7))
     return out
 
 
@@ -119,7 +120,7 @@ def test_critical_speeds_match_the_fe_model(shipped):
     model's."""
     name, rotor, model, fe_model, _ = shipped
     top = 4.0 * rotor.speed
-    ours = [w for _, w in modal.critical_speeds(model, np.linspace(0.0, top, 41), family="forward", count=2)]
+    ours = [w for _, w in modal.critical_speeds(model, np.linspace(0.0, top, 25), family="forward", count=2)]
     ref = _fe_critical_speeds(fe_model, rotor.disk_position, top)
     assert len(ref) == 2 and len(ours) == 2, (name, ours, ref)
     np.testing.assert_allclose(sorted(ours), ref, rtol=TOLERANCE, err_msg=name)
@@ -167,3 +168,65 @@ def test_spline_basis_converges_to_the_fe_model(name):
     ours = modal.modes(linear_model(rotor, discretisation_from(cfg)), top, min_shaft_share=0.0).frequency[:8]
     ref = fe.eigenvalues(fe.of_rotor(rotor, ELEMENTS), top)[0].imag[:8] / (2 * np.pi)
     np.testing.assert_allclose(ours, ref, rtol=1e-6)
+
+
+# ---------------------------------------------------------------------------------------------------------
+# a plain unbalance run-down (rub=none, transient.blade_loss=false) against the FE model in time
+# ---------------------------------------------------------------------------------------------------------
+
+#: the paper's rotor run down from 3000 rpm at 1000 rpm/s through its first forward critical (about 2300 rpm)
+#: with its own unbalance (10 kg m), no case and no blade loss; the blades made rigid for the FE model's sake
+#: (E_b x 1e4, one blade mode: their first frequency 4.3 kHz); the spin prescribed
+RUN_DOWN = ["rotor=sinha_fan", "stage=transient", "rub=none", "transient.blade_loss=false",
+            "speed=constant_deceleration", "speed.spin_reaction=false", "model.blade_modes=1",
+            "rotor.blades.youngs_modulus=1.17e15", "transient.duration=1.2"]
+
+
+def _fe_run_down(rotor, deceleration: float, duration: float) -> tuple[float, float]:
+    """(peak disk-centre radius [m], its time [s]) of the FE model run down at ``deceleration`` [rad/s^2] from
+    the rotor's speed, from its steady unbalance response there: the FE model reduced to its undamped modes
+    at rest below 2 kHz (damping and gyroscopic terms projected whole) and integrated by scipy's DOP853
+    (rtol 1e-9), the disk read every 10 us of the dense output."""
+    from scipy.integrate import solve_ivp
+    from scipy.linalg import eigh
+
+    f = fe.of_rotor(rotor, ELEMENTS)
+    w0, ub, z = rotor.speed, rotor.unbalance, rotor.disk_position
+    lam, phi = eigh(f.stiffness, f.mass)
+    p = phi[:, np.sqrt(np.clip(lam, 0.0, None)) < 2 * np.pi * 2000.0]
+    m, c, g, k = (p.T @ x @ p for x in (f.mass, f.damping, f.gyroscopic, f.stiffness))
+    minv, load, r = np.linalg.inv(m), f.station(z, ub.axial_offset) @ p, m.shape[0]
+
+    def rhs(t, y):
+        w, th = w0 - deceleration * t, w0 * t - 0.5 * deceleration * t * t
+        fx = ub.moment * (w * w * np.cos(th) - deceleration * np.sin(th))
+        fy = ub.moment * (w * w * np.sin(th) + deceleration * np.cos(th))
+        q, qd = y[:r], y[r:]
+        return np.concatenate([qd, minv @ (load[0] * fx + load[1] * fy - c @ qd - w * (g @ qd) - k @ q)])
+
+    at_disk = f.station(z, ub.axial_offset)
+    dyn = f.stiffness - w0**2 * f.mass + 1j * w0 * (f.damping + w0 * f.gyroscopic)
+    steady = np.linalg.solve(dyn, ub.moment * w0**2 * (at_disk[0] - 1j * at_disk[1]))
+    q0 = np.linalg.lstsq(p, steady, rcond=None)[0]
+    sol = solve_ivp(rhs, (0.0, duration), np.concatenate([q0.real, (1j * w0 * q0).real]), method="DOP853",
+                    rtol=1e-9, atol=1e-12, dense_output=True)
+    t = np.linspace(0.0, duration, int(duration / 1e-5) + 1)
+    uv = f.station(z) @ p @ sol.sol(t)[:r]
+    radius = np.hypot(uv[0], uv[1])
+    return float(radius.max()), float(t[np.argmax(radius)])
+
+
+def test_unbalance_run_down_matches_the_fe_model_in_time():
+    """The transient kernel's run-down (error-controlled, its peak from every step) against the FE model's: the
+    peak disk-centre radius within 3 % (measured -0.27 %) and its time within 1 % (flipping the reference's
+    gyroscopic sign moves its peak by 52 %)."""
+    from pipeline.build import transient_setup_from
+    from solvers import transient
+
+    cfg = compose_config(RUN_DOWN)
+    setup = transient_setup_from(cfg)
+    res = transient.run(setup.model, setup.initial_state(), setup.options, setup.integrator)
+    assert res.status == "ok"
+    peak, at = _fe_run_down(setup.rotor, float(cfg.speed.deceleration) * RPM, setup.options.duration)
+    assert float(res.peaks.disk_radius[0]) == pytest.approx(peak, rel=0.03)
+    assert float(res.peaks.disk_time[0]) == pytest.approx(at, rel=0.01)

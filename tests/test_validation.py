@@ -83,7 +83,7 @@ BAD = [
     ("~bearing", "bearing", "not in struct"),
     ("rub.name=${oc.env:TIPRUB_SURELY_UNSET}", "rub.name", "TIPRUB_SURELY_UNSET"),
     ("+model.root_slope=free", "model.root_slope", "renamed rotor.root"),
-    ("transient.divergence_limit=-1", "transient.divergence_limit", "> 0 [m]"),
+    ("transient.divergence_limit=-1", "transient.divergence_limit", "must be auto or a number [m] > 0"),
     ("bearing.b2.position=0.0", "bearing.b2.position", "bearing.b1 is at the same z"),
     ("rotor.disk.position=4.0", "rotor.disk.position", "must lie on the shaft, 0 <= z <= rotor.shaft.length = 3.5"),
 ]

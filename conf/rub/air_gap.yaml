@@ -2,6 +2,7 @@
 # rub option extends. Air gap: no lining (K_rub = 0, Fig. 3); the rigid case sits `clearance` [cm]
 # (top-level key) from the tips.
 name: air_gap
+casing: true                  # false: no case at all, the tips never touch (rub=none)
 filler_stiffness: 0.0         # K_rub [N/m] of the lining (each of the N tips sees 2 K_rub / N: K_rub for a full circle, Eq. 20); 0 = air gap
 filler_gap: 0.0               # radial gap from the blade tips to the lining's surface [m] (negative: interference, the 360 deg rub)
 shear_strength: 5.0e6         # tau [Pa] of the lining: a tip skates if 2 K_rub / N < 2 tau c, cuts it otherwise (Section 4); not in the paper

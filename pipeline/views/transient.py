@@ -188,6 +188,7 @@ def record(job: Job, sim: Simulation, ts: pd.DataFrame, events: pd.DataFrame, di
     with recording(path, "tiprub", job.recording_id, blueprint(display.replay_magnification), job.meta) as rec:
         log_series(rec, res, ts)
         log_events(rec, events)
-        log_orbit_and_case(rec, res, sim.rotor, sim.case.clearance)
+        if sim.case.casing:
+            log_orbit_and_case(rec, res, sim.rotor, sim.case.clearance)
         log_replay(rec, res, sim.rotor, sim.disc, display)
     job.written.append(path)

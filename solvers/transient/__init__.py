@@ -16,7 +16,7 @@ the second method the kernel is checked against.
 Typical use::
 
     model = build(br, rotor, case, speed, unbalances_of(loss, rotor))
-    y0 = steady_unbalance_state(br, rotor.speed, loss.residual_unbalance, rotor.unbalance.phase,
+    y0 = steady_unbalance_state(br, rotor.speed, loss.initial_unbalance(rotor), rotor.unbalance.phase,
                                 rotor.unbalance.axial_offset)
     result = run(model, y0, RunOptions(duration=1.2), Integrator(step="auto"))  # result.step: the step chosen
 """

@@ -130,6 +130,7 @@ def contact_law(case: RubCase, rotor: Rotor, exact: bool = False, euler_load: fl
 
     derived = ("chord", "complete_tip", "tip_stiffness", "disk_stiffness", "euler_load", "transit_time")
     values = {name: typed(getattr(case, name)) for name in ContactLaw._fields if name not in derived}
+    values["clearance"] = float(case.reach)  # no casing: tips that never reach the case
     series = series_stiffness(case, rotor)
     return ContactLaw(**values, chord=float(rotor.blades.chord), complete_tip=case.tip_position == "complete",
                       tip_stiffness=float(case.case_stiffness if exact else series), disk_stiffness=float(series),

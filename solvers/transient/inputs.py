@@ -47,7 +47,8 @@ class RubCase:
     on the case and the loads that follow from it: 'complete', the second-order position of the tip of
     the deflected blade on the displaced, tilted disk against the circular case, with the normal force's
     and the friction's moments on the disk and on the spin, or 'paper', the paper's gap c . e_r -
-    1/2 int eta'^2 with the forces at the disk centre (``blade_kinematics``)."""
+    1/2 int eta'^2 with the forces at the disk centre (``blade_kinematics``). Without ``casing`` there is
+    no case at all (rub=none: the tips never touch; the clearance unused)."""
 
     clearance: float = param(0.05, Number("m", ge=0), config=False)
     name: str = param("air_gap", Text())
@@ -65,10 +66,17 @@ class RubCase:
     blade_compliance: bool = param(True, Flag())
     wear_bins: int = param(360, Number("-", ge=1, le=100000, integer=True))
     tip_position: str = param("complete", Choice(TIP_POSITIONS))
+    casing: bool = param(True, Flag())
 
     def __post_init__(self) -> None:
         check(self)
         Number("m", ge=0).check("clearance", self.clearance)
+
+    @property
+    def reach(self) -> float:
+        """How far the tips reach before they touch the case [m]: the clearance, or inf without a ``casing``
+        (rub=none: no case at all, the tips never touch)."""
+        return self.clearance if self.casing else float("inf")
 
     def relations(self):
         return [(self.friction_dynamic <= self.friction_static,
@@ -147,15 +155,22 @@ class BladeLoss:
     unbalance m_r of ``rotor.unbalance`` there or, with ``remove_blade``, by removing that blade's mass
     and stiffness (its unbalance then appears by itself); before and after it a residual unbalance
     ``residual_unbalance`` [kg m] at the rotor's unbalance phase acts (the steady state of Eq. 47 at
-    the start)."""
+    the start). Without ``blade_loss`` no blade goes: the rotor's own unbalance m_r acts from the start
+    at its phase (a plain unbalance run-down; ``residual_unbalance`` and the loss keys unused)."""
 
     loss_time: float = param(0.0, Number("s", ge=0))
     loss_angle: float = param(math.pi, Number("deg"), scale=DEG)
     remove_blade: bool = param(False, Flag())
     residual_unbalance: float = param(0.1, Number("kg m", ge=0))
+    blade_loss: bool = param(True, Flag())
 
     def __post_init__(self) -> None:
         check(self)
+
+    def initial_unbalance(self, rotor: Rotor) -> float:
+        """The unbalance [kg m] of the steady state at the start: the residual before a blade loss, the rotor's
+        own without one."""
+        return self.residual_unbalance if self.blade_loss else rotor.unbalance.moment
 
 
 @dataclass(frozen=True)
@@ -194,6 +209,8 @@ def unbalances_of(loss: BladeLoss, rotor: Rotor) -> Unbalances:
     turning at the operating speed ``rotor.speed``, and the residual unbalance at the rotor's unbalance
     phase, both at the unbalance's axial offset."""
     ub = rotor.unbalance
+    if not loss.blade_loss:  # the rotor's own unbalance from the start, no loss
+        return Unbalances(residual_moment=ub.moment, residual_angle=ub.phase, axial_offset=ub.axial_offset)
     remove = loss.remove_blade
     return Unbalances(loss_time=loss.loss_time, loss_moment=0.0 if remove else ub.moment,
                       loss_angle=loss.loss_angle - rotor.speed * loss.loss_time,

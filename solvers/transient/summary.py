@@ -115,7 +115,8 @@ def summarise(res: TransientResult, case: RubCase, rotor: Rotor, forms: BladeFor
     deflection = float(p.tip_deflection.max())
     names = res.model.bearing_names
     return RunSummary(
-        status=res.status, clearance=float(case.clearance), filler_stiffness=float(case.filler_stiffness),
+        status=res.status, clearance=float(case.clearance) if case.casing else float("nan"),
+        filler_stiffness=float(case.filler_stiffness),
         rub=str(case.name), time_end=float(res.time[-1]),
         disk_radial=Peak(float(p.disk_radius[0]), float(p.disk_time[0]), float(p.disk_speed[0])),
         first_disk_radial=first_peak(p),
