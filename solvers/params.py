@@ -111,12 +111,11 @@ class Shaft:
 
     @classmethod
     def uniform(cls, length: float, outer_radius: float, inner_radius: float, density: float,
-                youngs_modulus: float, internal_damping_ratio: float = 0.0, axial_load: float = 0.0,
-                torque: float = 0.0) -> Shaft:
+                youngs_modulus: float, **loads: float) -> Shaft:
         """The uniform hollow shaft of the paper: one section on [0, length] [m] (radii [m], density
-        [kg/m^3], modulus [Pa])."""
+        [kg/m^3], modulus [Pa]); ``loads`` internal_damping_ratio, axial_load [N], torque [N m]."""
         section = ShaftSection(0.0, length, outer_radius, inner_radius, density, youngs_modulus)
-        return cls((section,), internal_damping_ratio, axial_load, torque)
+        return cls((section,), **loads)
 
     def with_tube(self, **changes) -> Shaft:
         """A copy of a uniform shaft with some of ``uniform``'s arguments changed (length [m], radii [m], density

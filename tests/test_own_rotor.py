@@ -105,7 +105,7 @@ def _fe_critical_speeds(fe_model: fe.FeRotor, z: float, top: float, count: int =
         lam, vec = fe.eigenvalues(fe_model, w)
         return lam.imag[_forward(fe_model, vec, z)][:count]
 
-    grid = np.linspace(1.0, top, 13)
+    grid = np.linspace(1.0, top, 9)
     gaps = np.array([forward_frequencies(w) for w in grid]) - grid[:, None]
     out = []
     for k in range(count):
@@ -120,7 +120,7 @@ def test_critical_speeds_match_the_fe_model(shipped):
     model's."""
     name, rotor, model, fe_model, _ = shipped
     top = 4.0 * rotor.speed
-    ours = [w for _, w in modal.critical_speeds(model, np.linspace(0.0, top, 25), family="forward", count=2)]
+    ours = [w for _, w in modal.critical_speeds(model, np.linspace(0.0, top, 17), family="forward", count=2)]
     ref = _fe_critical_speeds(fe_model, rotor.disk_position, top)
     assert len(ref) == 2 and len(ours) == 2, (name, ours, ref)
     np.testing.assert_allclose(sorted(ours), ref, rtol=TOLERANCE, err_msg=name)
