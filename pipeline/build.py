@@ -170,24 +170,20 @@ ROTOR_RULES: dict[str, Any] = {
     "rotor.unbalance.axial_offset": Number("m"),
 }
 
-#: the uniform shaft's keys (a rotor without ``rotor.shaft.sections``: the paper's one tube)
-UNIFORM_SHAFT_RULES: dict[str, Any] = {
-    "rotor.shaft.length": POS_M,
-    "rotor.shaft.outer_radius": POS_M,
-    "rotor.shaft.inner_radius": Number("m", ge=0),
-    "rotor.shaft.density": DENSITY,
-    "rotor.shaft.youngs_modulus": MODULUS,
-}
-
-#: the fields of a shaft section (``rotor.shaft.sections.<name>``: a tube from start to end along z)
-SECTION_RULES: dict[str, Number] = {
-    "start": Number("m", ge=0),
-    "end": POS_M,
+#: a tube's fields (of the uniform shaft, and of each section of a stepped one)
+TUBE_RULES: dict[str, Number] = {
     "outer_radius": POS_M,
     "inner_radius": Number("m", ge=0),
     "density": DENSITY,
     "youngs_modulus": MODULUS,
 }
+
+#: the uniform shaft's keys (a rotor without ``rotor.shaft.sections``: the paper's one tube)
+UNIFORM_SHAFT_RULES: dict[str, Any] = {"rotor.shaft.length": POS_M,
+                                       **{f"rotor.shaft.{k}": rule for k, rule in TUBE_RULES.items()}}
+
+#: the fields of a shaft section (``rotor.shaft.sections.<name>``: a tube from start to end along z)
+SECTION_RULES: dict[str, Number] = {"start": Number("m", ge=0), "end": POS_M, **TUBE_RULES}
 
 #: the fields of a rigid disk without blades (``rotor.disks.<name>``)
 DISK_RULES: dict[str, Number] = {
