@@ -33,6 +33,8 @@ model:                        # the converged, physically complete model; +exper
   spin_softening: true        # -rho A Omega^2 cos^2(beta) eta^2 of the in-plane part (the paper leaves it out: false)
   shaft_basis: legendre       # legendre (carries the overhung disk's tip moment) | paper (1 - cos alpha_m z, Eqs. 26-27)
   shaft_rotary_inertia: true  # shaft I_d, I_p terms (Rayleigh beam); false = Euler-Bernoulli shaft
+  shaft_cutoff_hz: null       # reduce the shaft basis to its modes below this [Hz] plus the static shapes at the
+                              # bearings and the disk (solvers.reduction; null: the basis as it is)
   blade_model: modal          # the transient's blade: modal (blade_modes functions, linear with second-order
                               # shortening) | exact (geometrically exact, axially extensible: large rotations and
                               # stretch, the tip on the case exact; ~7x slower, see README)

@@ -29,8 +29,9 @@ from solvers.params import (
     ShaftSection,
     Unbalance,
 )
+from solvers.reduction import ReducedBasis, reduced_shaft_basis
 from solvers.rk import Integrator
-from solvers.rules import RPM, Choice, Flag, InputError, Number, check, from_mapping, param
+from solvers.rules import RPM, Choice, Flag, InputError, Maybe, Number, check, from_mapping, param
 from solvers.system import BladedRotor, LinearModel, assemble_bladed_rotor, assemble_shaft_disk
 
 from .settings import ModalSettings, ParametricSettings, StabilitySettings, TransientDisplay
@@ -61,6 +62,7 @@ class Discretisation:
     blade_modes: int = param(rule=Number("-", ge=1, le=20, integer=True))
     shaft_basis: str = param(rule=Choice(SHAFT_BASES))
     shaft_rotary_inertia: bool = param(rule=Flag())
+    shaft_cutoff_hz: float | None = param(None, Maybe(Number("Hz", gt=0)))
     blades: str = param("flexible", Choice(("flexible", "rigid")))
     blade_basis: str = param("geometric", Choice(BLADE_BASES))
     blade_angles: str = param("coleman", Choice(BLADE_ANGLE_TREATMENTS))
@@ -86,11 +88,15 @@ class Discretisation:
         return modal_rod_forms(rotor.blades, self.exact_bending_modes, self.exact_axial_modes, self.exact_points,
                                self.spin_softening)
 
-    def shaft_basis_for(self, rotor: Rotor, *, kind: str | None = None, modes: int | None = None) -> ShaftBasis:
-        """The shaft basis of ``rotor`` (its length and root condition) with this discretisation's kind and m."""
+    def shaft_basis_for(self, rotor: Rotor, *, kind: str | None = None,
+                        modes: int | None = None) -> ShaftBasis | ReducedBasis:
+        """The shaft basis of ``rotor`` (its length and root condition) with this discretisation's kind and m,
+        reduced to its modes below ``shaft_cutoff_hz`` and the static shapes at the bearings and the disk
+        (``solvers.reduction``) when that is set."""
         steps, stations = rotor.joins
-        return ShaftBasis.for_root(kind or self.shaft_basis, rotor.shaft.length, modes or self.shaft_modes, rotor.root,
-                                   steps=steps, stations=stations)
+        basis = ShaftBasis.for_root(kind or self.shaft_basis, rotor.shaft.length, modes or self.shaft_modes,
+                                    rotor.root, steps=steps, stations=stations)
+        return basis if self.shaft_cutoff_hz is None else reduced_shaft_basis(rotor, basis, self.shaft_cutoff_hz)
 
 
 def basis_warnings(rotor: Rotor, disc: Discretisation) -> list[str]:

@@ -5,10 +5,13 @@ matrices), which is itself checked against closed forms first.
 Both rotors with their blades rigid (lumped into the bladed disk, as the FE model lumps them): the paper's
 (``sinha_fan``: a uniform shaft, guided root on bearing b1, the overhung disk) on its default Legendre basis
 (m = 12), and ``overhung_fan`` (three stepped sections, a free root, two bearings, two disks inside the span
-and the fan overhung) on its spline basis (m = 32). The FE model has 60 elements (converged: 120 elements
-give the same frequencies to 1e-6)."""
+and the fan overhung) on its spline basis (m = 32) reduced to its modes below 3 kHz with the static shapes
+at the bearings and the disk (``solvers.reduction``: 11 functions a plane). The FE model has 60 elements
+(converged: 120 elements give the same frequencies to 1e-6)."""
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -162,7 +165,8 @@ def test_spline_basis_converges_to_the_fe_model(name):
     """The spline basis holds the exact shapes' jumps (of W'' at the steps and disks, of W''' at the bearings):
     at m = 32 its whirl frequencies at the top speed agree with the FE model's to 1e-6 on both rotors (a knot
     only C2 at the disks leaves 2e-3 on overhung_fan; the Legendre basis at m = 32 1e-2)."""
-    cfg = compose_config([f"rotor={name}", "model.blades=rigid", "model.shaft_basis=spline", "model.shaft_modes=32"])
+    cfg = compose_config([f"rotor={name}", "model.blades=rigid", "model.shaft_basis=spline", "model.shaft_modes=32",
+                          "model.shaft_cutoff_hz=null"])
     rotor = rotor_from(cfg)
     top = float(cfg.modal.campbell_max_rpm) * RPM
     ours = modal.modes(linear_model(rotor, discretisation_from(cfg)), top, min_shaft_share=0.0).frequency[:8]
@@ -174,12 +178,16 @@ def test_spline_basis_converges_to_the_fe_model(name):
 # a plain unbalance run-down (rub=none, transient.blade_loss=false) against the FE model in time
 # ---------------------------------------------------------------------------------------------------------
 
-#: the paper's rotor run down from 3000 rpm at 1000 rpm/s through its first forward critical (about 2300 rpm)
-#: with its own unbalance (10 kg m), no case and no blade loss; the blades made rigid for the FE model's sake
-#: (E_b x 1e4, one blade mode: their first frequency 4.3 kHz); the spin prescribed
-RUN_DOWN = ["rotor=sinha_fan", "stage=transient", "rub=none", "transient.blade_loss=false",
-            "speed=constant_deceleration", "speed.spin_reaction=false", "model.blade_modes=1",
-            "rotor.blades.youngs_modulus=1.17e15", "transient.duration=1.2"]
+#: each rotor run down from its operating speed through its first forward critical with its own unbalance, no
+#: case and no blade loss, the spin prescribed; the blades made rigid for the FE model's sake (E_b x 1e4, one
+#: blade mode: their first frequency 4.3 kHz on sinha_fan, 12 kHz on overhung_fan): sinha_fan from 3000 rpm
+#: at 1000 rpm/s (its critical about 2300 rpm), overhung_fan from 5000 rpm at 2000 rpm/s (about 2800 rpm;
+#: 0.05 kg m, a residual unbalance: its full blade's 1.65 kg m carries the disk past a third of R)
+RUN_DOWN = ["stage=transient", "rub=none", "transient.blade_loss=false", "speed=constant_deceleration",
+            "speed.spin_reaction=false", "model.blade_modes=1"]
+RUN_DOWNS = {"sinha_fan": ["rotor.blades.youngs_modulus=1.17e15", "transient.duration=1.2"],
+             "overhung_fan": ["rotor.blades.youngs_modulus=1.1e15", "transient.duration=1.3",
+                              "speed.deceleration=2000", "rotor.unbalance.moment=0.05"]}
 
 
 def _fe_run_down(rotor, deceleration: float, duration: float) -> tuple[float, float]:
@@ -216,17 +224,33 @@ def _fe_run_down(rotor, deceleration: float, duration: float) -> tuple[float, fl
     return float(radius.max()), float(t[np.argmax(radius)])
 
 
-def test_unbalance_run_down_matches_the_fe_model_in_time():
+@pytest.mark.parametrize("name", ROTORS)
+def test_unbalance_run_down_matches_the_fe_model_in_time(name):
     """The transient kernel's run-down (error-controlled, its peak from every step) against the FE model's: the
-    peak disk-centre radius within 3 % (measured -0.27 %) and its time within 1 % (flipping the reference's
-    gyroscopic sign moves its peak by 52 %)."""
+    peak disk-centre radius within 3 % and its time within 1 % (measured: sinha_fan -0.27 % and -0.24 %,
+    overhung_fan -1.1 % and -0.08 %; on sinha_fan, flipping the reference's gyroscopic sign moves its peak by
+    52 %)."""
     from pipeline.build import transient_setup_from
     from solvers import transient
 
-    cfg = compose_config(RUN_DOWN)
+    cfg = compose_config([f"rotor={name}", *RUN_DOWN, *RUN_DOWNS[name]])
     setup = transient_setup_from(cfg)
     res = transient.run(setup.model, setup.initial_state(), setup.options, setup.integrator)
     assert res.status == "ok"
     peak, at = _fe_run_down(setup.rotor, float(cfg.speed.deceleration) * RPM, setup.options.duration)
     assert float(res.peaks.disk_radius[0]) == pytest.approx(peak, rel=0.03)
     assert float(res.peaks.disk_time[0]) == pytest.approx(at, rel=0.01)
+
+
+def test_the_reduced_basis_keeps_the_low_modes_and_drops_the_stiff_ones():
+    """overhung_fan's spline basis (m = 32) reduced to its modes below 3 kHz and the static shapes: the first
+    eight whirl frequencies at the top speed within 1e-4 of the FE model, where the spline basis alone has
+    modes up to 190 kHz and the reduced one none beyond twice its cut-off (the transient's step follows)."""
+    cfg = compose_config(["rotor=overhung_fan", "model.blades=rigid"])
+    rotor, disc = rotor_from(cfg), discretisation_from(cfg)
+    top = float(cfg.modal.campbell_max_rpm) * RPM
+    reduced = modal.modes(linear_model(rotor, disc), top, min_shaft_share=0.0).frequency
+    full = modal.modes(linear_model(rotor, replace(disc, shaft_cutoff_hz=None)), top, min_shaft_share=0.0).frequency
+    ref = fe.eigenvalues(fe.of_rotor(rotor, ELEMENTS), top)[0].imag[:8] / (2 * np.pi)
+    np.testing.assert_allclose(reduced[:8], ref, rtol=1e-4)
+    assert full.max() > 1e5 and reduced.max() < 2.0 * disc.shaft_cutoff_hz

@@ -470,7 +470,8 @@ def test_energy_balance_of_the_full_model(rotor):
     np.testing.assert_allclose(change, work, atol=1e-2 * np.abs(change).max())
 
 
-@pytest.mark.parametrize("k, exponent, method", [(1e9, 1.0, "rk4"), (1e9, 1.0, "rk43"),
+@pytest.mark.parametrize("k, exponent, method", [pytest.param(1e9, 1.0, "rk4", marks=pytest.mark.slow),
+                                                 (1e9, 1.0, "rk43"),
                                                  pytest.param(2e10, 1.5, "rk4", marks=pytest.mark.slow)])
 def test_energy_balance_with_contact_and_friction(rotor, k, exponent, method):
     """The same with the rigid case 1 cm from the tips (a linear 1 GN/m or a Hertzian 2e10 N/m^1.5

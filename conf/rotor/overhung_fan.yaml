@@ -49,7 +49,8 @@ rotor:
 
 model:                         # a stepped shaft with disks inside the span: the spline basis carries the jumps of
   shaft_basis: spline          # W'' at its steps and disks (legendre at m = 12 is off by 1-3 %; spline at m = 32
-  shaft_modes: 32              # agrees with tests/fe_rotor.py to 1e-8)
+  shaft_modes: 32              # agrees with tests/fe_rotor.py to 1e-8), reduced to its modes below 3 kHz with the
+  shaft_cutoff_hz: 3000.0      # static shapes (its short spans' modes reach 190 kHz: the transient's step, rounding)
 
 modal:                         # this rotor's speed range and stations (the command line still overrides)
   campbell_max_rpm: 8000.0

@@ -1,0 +1,83 @@
+"""The shaft reduced to its low modes (a Ritz basis over a finer one), for a rotor whose fine basis has stiff
+modes that no result needs (the spline basis's short spans between a step and a bearing: modes up to
+190 kHz on ``overhung_fan``, which set the transient's explicit step and the rounding of its eigenvalues).
+
+The Ritz vectors are the undamped modes of the shaft-disk-bearing model at rest, blades lumped rigidly,
+one plane (the two planes' mean stiffness), below a cut-off frequency, and the static shapes of unit loads
+at the bearings and at the bladed disk (a force and a moment: the loads the contact and the bearings put
+there), made mass-orthonormal and ordered by frequency. Any such set is a Galerkin basis like the others:
+every form is assembled from it by the same quadrature (``ReducedBasis.evaluate``)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg as sla
+
+from .bases import Quadrature, ShaftBasis
+from .params import Rotor
+
+
+@dataclass(frozen=True, eq=False)
+class ReducedBasis:
+    """Functions W~_j = sum_k T_kj W_k of a finer shaft basis ``parent`` (``transform`` T: parent.size x r)."""
+
+    parent: ShaftBasis
+    transform: np.ndarray
+
+    kind = "reduced"
+
+    @property
+    def length(self) -> float:
+        return self.parent.length
+
+    @property
+    def size(self) -> int:
+        return self.transform.shape[1]
+
+    @property
+    def labels(self) -> list[str]:
+        """'r1'..'rN', ascending in frequency."""
+        return [f"r{j}" for j in range(1, self.size + 1)]
+
+    def evaluate(self, z: np.ndarray | float, derivative: int = 0) -> np.ndarray:
+        """Array (size, len(z)) of the ``derivative``-th derivative of every W~_j at z [m]."""
+        return self.transform.T @ self.parent.evaluate(z, derivative)
+
+    def quadrature(self, points: int | None = None, breaks: tuple[float, ...] | None = None) -> Quadrature:
+        return self.parent.quadrature(points, breaks)
+
+
+def one_plane(rotor: Rotor, basis: ShaftBasis) -> tuple[np.ndarray, np.ndarray]:
+    """(M, K) of one plane of the shaft-disk-bearing model at rest with the blades lumped rigidly [kg, N/m]: the
+    x plane's mass and the mean of the x and y planes' symmetric stiffness."""
+    from .system import assemble_shaft_disk
+
+    model = assemble_shaft_disk(rotor, basis, rigid_blades=True)
+    k = 0.5 * (model.stiffness[::2, ::2] + model.stiffness[1::2, 1::2])
+    return model.mass[::2, ::2], 0.5 * (k + k.T)
+
+
+def static_loads(rotor: Rotor, basis: ShaftBasis) -> np.ndarray:
+    """(size, loads): the generalized forces of a unit force at each bearing and of a unit force and a unit
+    moment at the bladed disk."""
+    z = rotor.disk_position
+    cols = [basis.evaluate(b.position, 0)[:, 0] for b in rotor.bearings]
+    cols += [basis.evaluate(z, 0)[:, 0], basis.evaluate(z, 1)[:, 0]]
+    return np.array(cols).T
+
+
+def reduced_shaft_basis(rotor: Rotor, basis: ShaftBasis, cutoff_hz: float) -> ReducedBasis:
+    """The Ritz basis of ``basis`` for ``rotor``: its modes below ``cutoff_hz`` [Hz] and the static shapes of
+    ``static_loads``, mass-orthonormal (shapes already in the span dropped), ordered by frequency."""
+    m, k = one_plane(rotor, basis)
+    w2, phi = sla.eigh(k, m)
+    kept = phi[:, np.sqrt(np.clip(w2, 0.0, None)) < 2.0 * np.pi * cutoff_hz]
+    shapes = np.linalg.solve(k, static_loads(rotor, basis))
+    v = np.hstack([kept, shapes])
+    gram_w, gram_v = sla.eigh(v.T @ m @ v)
+    keep = gram_w > 1e-12 * gram_w.max()
+    q = v @ gram_v[:, keep] / np.sqrt(gram_w[keep])
+    _, rot = sla.eigh(q.T @ k @ q)
+    return ReducedBasis(parent=basis, transform=q @ rot)
