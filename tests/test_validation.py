@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 
@@ -198,18 +199,15 @@ CLI_BAD = ["rotor.shaft.length=-1.0", "rotor.shaft.density=nan", "rotor.shaft.le
 @pytest.mark.parametrize("override,key", [(b[0], b[1]) for b in BAD if b[0] in CLI_BAD] + MALFORMED,
                          ids=[b[0] for b in BAD if b[0] in CLI_BAD] + [m[0] for m in MALFORMED])
 def test_cli_exits_nonzero_fast_and_writes_nothing(tmp_path, override, key):
-    """Bad input through the real command line: non-zero exit in under 5 s, the key in the message, and
-    no run folder left (Hydra makes it before the job starts; it held only Hydra's files and the log)."""
-    import time
-
+    """Bad input through the real command line: non-zero exit before any work (no stage starts), the key in
+    the message, and no run folder left (Hydra makes it before the job starts; it held only Hydra's files and
+    the log). Not timed: it takes about 2 s alone, more on a loaded machine."""
     run_dir = tmp_path / "run"
-    t0 = time.perf_counter()
     out = subprocess.run([sys.executable, "-m", "pipeline", override, f"hydra.run.dir={run_dir}"], cwd=ROOT,
                          capture_output=True, text=True, timeout=120)
-    elapsed = time.perf_counter() - t0
     assert out.returncode != 0
     assert key in out.stderr
-    assert elapsed < 5.0, f"took {elapsed:.1f} s"
+    assert not re.search(r"stage \w+: start", out.stderr + out.stdout), "a refused config starts no stage"
     assert not run_dir.exists(), "a refused run leaves no folder (it held only Hydra's files and the log)"
 
 
