@@ -254,3 +254,23 @@ def test_the_reduced_basis_keeps_the_low_modes_and_drops_the_stiff_ones():
     ref = fe.eigenvalues(fe.of_rotor(rotor, ELEMENTS), top)[0].imag[:8] / (2 * np.pi)
     np.testing.assert_allclose(reduced[:8], ref, rtol=1e-4)
     assert full.max() > 1e5 and reduced.max() < 2.0 * disc.shaft_cutoff_hz
+
+
+def test_the_reduced_basis_gives_the_blade_loss_transient_of_the_full_one():
+    """overhung_fan's first 0.03 s after a blade loss at 5 cm (the first contacts): its reduced shaft basis (11
+    functions a plane, steps of 13 us) gives the peak contact load and disk movement of the unreduced spline
+    basis (34 functions, steps of 2 us) within 1 % (measured +0.13 % and 0.00 %; cut at 150 Hz instead of
+    3 kHz the peak load is 35 % off)."""
+    from pipeline.build import transient_setup_from
+    from solvers import transient
+
+    peaks = []
+    for cutoff in ("3000", "null"):
+        setup = transient_setup_from(compose_config(["rotor=overhung_fan", "stage=transient", "transient.duration=0.03",
+                                                     f"model.shaft_cutoff_hz={cutoff}"]))
+        res = transient.run(setup.model, setup.initial_state(), setup.options, setup.integrator)
+        peaks.append((float(res.peaks.contact_load[0]), float(res.peaks.disk_radius[0]), res.step.step))
+    (load, disk, step), (load_full, disk_full, step_full) = peaks
+    assert step > 4 * step_full
+    assert load == pytest.approx(load_full, rel=0.01)
+    assert disk == pytest.approx(disk_full, rel=0.01)
