@@ -55,6 +55,9 @@ modal:
   campbell_max_rpm: 3000.0    # top of the Campbell diagram [rpm]
   campbell_points: 61         # speeds in the Campbell diagram
   campbell_modes: 2           # forward and backward modes shown
+  critical_max_rpm: auto      # top of the critical-speed search [rpm]; auto: beyond the Campbell diagram until the
+                              # first campbell_modes forward and backward branches have crossed 1X (at most 4x the
+                              # higher of campbell_max_rpm and the operating speed)
   unbalance_max_rpm: 3000.0   # top of the unbalance-response sweep [rpm]
   unbalance_points: 601       # grid points over 0..unbalance_max_rpm (the 0 rpm point, no unbalance force, left out)
   unbalance_station: b3       # bearing whose (u, v) response is tabulated (Fig. 6: bearing 3)

@@ -127,18 +127,28 @@ def blade_basis_for(disc: Discretisation, rotor: Rotor, tip_force: float = 0.0) 
                       tip_force)
 
 
+def rigid_blade_basis(rotor: Rotor) -> BladeBasis:
+    """No blade functions: the blades rigid, each a body of its own (``model.blades=rigid`` in the transient)."""
+    return BladeBasis("geometric", rotor.blades.length, 0)
+
+
 def linear_model(rotor: Rotor, disc: Discretisation) -> LinearModel:
     """The time-invariant model for eigen-analysis: blades rigid (lumped) or flexible
-    (frozen angles or multi-blade coordinates)."""
+    (frozen angles or multi-blade coordinates); the shaft-disk model without a blade row."""
     basis = disc.shaft_basis_for(rotor)
-    if disc.blades == "rigid":
+    if disc.blades == "rigid" or not rotor.has_blades:
         return assemble_shaft_disk(rotor, basis, rigid_blades=True, shaft_rotary_inertia=disc.shaft_rotary_inertia)
     return bladed_rotor(rotor, disc).linear_model(disc.blade_angles)
 
 
 def bladed_rotor(rotor: Rotor, disc: Discretisation) -> BladedRotor:
-    """The fixed-frame (time-periodic) bladed rotor."""
-    return assemble_bladed_rotor(rotor, disc.shaft_basis_for(rotor), blade_basis_for(disc, rotor),
+    """The fixed-frame (time-periodic) bladed rotor: the blades flexible, or rigid bodies of their own
+    (``model.blades=rigid``), or none (a rotor without a blade row)."""
+    if not rotor.has_blades:
+        blade_basis = None
+    else:
+        blade_basis = blade_basis_for(disc, rotor) if disc.blades == "flexible" else rigid_blade_basis(rotor)
+    return assemble_bladed_rotor(rotor, disc.shaft_basis_for(rotor), blade_basis,
                                  spin_softening=disc.spin_softening, shaft_rotary_inertia=disc.shaft_rotary_inertia)
 
 
@@ -307,19 +317,33 @@ def disks_from(cfg: DictConfig) -> tuple[RigidDisk, ...]:
     return tuple(sorted(out, key=lambda d: d.position))
 
 
+def has_blade_row(cfg: DictConfig) -> bool:
+    """The rotor carries a blade row (``rotor.blades`` is not null)."""
+    return OmegaConf.select(cfg, "rotor.blades") is not None
+
+
+def blades_from(cfg: DictConfig) -> Blades | None:
+    """The blade row of a validated config (None: ``rotor.blades: null``, a rotor without one), its root at the
+    bladed disk's outer radius."""
+    if not has_blade_row(cfg):
+        return None
+    b = cfg.rotor.blades
+    return Blades(count=int(b.count), mass=b.mass, area=b.area, second_moment=b.second_moment,
+                  youngs_modulus=b.youngs_modulus, length=b.length, root_radius=cfg.rotor.disk.outer_radius,
+                  stagger=np.radians(b.stagger_deg), damping_ratio=b.damping_ratio, chord=b.chord)
+
+
 def rotor_from(cfg: DictConfig) -> Rotor:
     """The physical rotor of a validated config, in SI."""
     r = cfg.rotor
-    d, b, u = r.disk, r.blades, r.unbalance
+    d, u = r.disk, r.unbalance
     position = OmegaConf.select(cfg, "rotor.disk.position")
     return Rotor(
         shaft=shaft_from(cfg),
         disk=Disk(mass=d.mass, diametral_inertia=d.diametral_inertia, polar_inertia=d.polar_inertia,
                   axial_length=d.axial_length, outer_radius=d.outer_radius,
                   position=None if position is None else float(position)),
-        blades=Blades(count=int(b.count), mass=b.mass, area=b.area, second_moment=b.second_moment,
-                      youngs_modulus=b.youngs_modulus, length=b.length, root_radius=d.outer_radius,
-                      stagger=np.radians(b.stagger_deg), damping_ratio=b.damping_ratio, chord=b.chord),
+        blades=blades_from(cfg),
         bearings=bearings_from(cfg),
         unbalance=Unbalance(moment=u.moment, phase=np.radians(u.phase_deg), axial_offset=u.axial_offset),
         speed=float(r.speed_rpm) * RPM,

@@ -33,6 +33,7 @@ from .build import (
     UNIFORM_SHAFT_RULES,
     Discretisation,
     bearing_entries,
+    has_blade_row,
     has_sections,
     named_entries,
     section,
@@ -181,6 +182,7 @@ def known_keys() -> tuple[frozenset[str], frozenset[str]]:
     keys: set[str] = set()
     fields = set(BEARING_RULES)
     keys.update(_leaves(OmegaConf.to_container(OmegaConf.load(CONF_DIR / "config.yaml"))))
+    keys.add("rotor.blades")  # null: a rotor without a blade row
     for group in GROUPS:
         for path in sorted((CONF_DIR / group).glob("*.yaml")):
             data = OmegaConf.to_container(OmegaConf.load(path)) or {}
@@ -275,14 +277,19 @@ def check_stiffness_stage(cfg: DictConfig, stages: list[str]) -> None:
 
 def check_rotor(cfg: DictConfig) -> dict[str, Any]:
     """The rotor's rules, its relations, and its bearing stations; returns the stations."""
+    blades = OmegaConf.select(cfg, "rotor.blades")
+    _check(blades is None or isinstance(blades, DictConfig),
+           f"rotor.blades = {blades!r}: must be the blade row's mapping (count, mass, ...) or null (no blade row)")
     for key, rule in ROTOR_RULES.items():
-        rule.check(key, _get(cfg, key))
+        if blades is not None or not key.startswith("rotor.blades."):
+            rule.check(key, _get(cfg, key))
     r = cfg.rotor
     length = check_shaft(cfg)
-    tip = r.disk.outer_radius + r.blades.length
-    _check(abs(r.blades.tip_radius - tip) <= 1e-9 * max(1.0, tip),
-           f"rotor.blades.tip_radius = {r.blades.tip_radius!r}: must equal rotor.disk.outer_radius + "
-           f"rotor.blades.length = {tip!r} [m] (R = r + L)")
+    if blades is not None:
+        tip = r.disk.outer_radius + r.blades.length
+        _check(abs(r.blades.tip_radius - tip) <= 1e-9 * max(1.0, tip),
+               f"rotor.blades.tip_radius = {r.blades.tip_radius!r}: must equal rotor.disk.outer_radius + "
+               f"rotor.blades.length = {tip!r} [m] (R = r + L)")
     position = OmegaConf.select(cfg, "rotor.disk.position")
     if position is not None:
         Number("m", ge=0).check("rotor.disk.position", position)
@@ -385,13 +392,16 @@ def check_relations(cfg: DictConfig, stages: list[str], bearings: dict[str, Any]
     """The rules that relate sections."""
     Choice(tuple(bearings)).check("modal.unbalance_station", _get(cfg, "modal.unbalance_station"))
     ListOf(Choice(tuple(bearings)), min_len=0).check("modal.fit_free", _get(cfg, "modal.fit_free"))
+    if not has_blade_row(cfg):
+        check_bladeless(cfg, stages)
+        return
     count = cfg.rotor.blades.count
     _check(not (cfg.model.blade_angles == "coleman" and cfg.model.blades == "flexible" and count < 3),
            f"rotor.blades.count = {count!r}: model.blade_angles = 'coleman' needs >= 3 blades (or model.blade_angles="
            "frozen)")
-    _check(not ("transient" in stages and cfg.model.blades == "rigid"),
-           "model.blades = 'rigid': the transient needs the flexible blades (the tips' contact, buckling and "
-           "friction act through them); use model.blades=rigid with stage=modal or stage=stability")
+    _check(not ("transient" in stages and cfg.model.blades == "rigid" and cfg.model.blade_model == "exact"),
+           "model.blade_model = 'exact' with model.blades = 'rigid': the exact blade is a flexible one; use "
+           "model.blade_model=modal with rigid blades")
     loss, duration = cfg.transient.loss_time, cfg.transient.duration
     _check(not ("transient" in stages and cfg.transient.blade_loss and loss >= duration),
            f"transient.loss_time = {loss!r}: must be < transient.duration = {duration!r} [s] (the blade is lost "
@@ -402,6 +412,21 @@ def check_relations(cfg: DictConfig, stages: list[str], bearings: dict[str, Any]
     _check(not ("stability" in stages and cfg.stability.blade_angles == "coleman" and count < 3),
            f"rotor.blades.count = {count!r}: stability.blade_angles = 'coleman' needs >= 3 blades (or "
            "stability.blade_angles=frozen)")
+
+
+def check_bladeless(cfg: DictConfig, stages: list[str]) -> None:
+    """A rotor without a blade row (``rotor.blades: null``): nothing may ask for blades or their tips."""
+    needs = "this rotor has no blade row (rotor.blades: null)"
+    if "transient" in stages:
+        _check(not cfg.rub.casing, f"rub.casing = true: {needs}, so no tip can touch a case; use rub=none")
+        _check(not cfg.transient.blade_loss, f"transient.blade_loss = true: {needs}, so no blade can be lost; use "
+               "transient.blade_loss=false (the rotor's own unbalance from the start)")
+        _check(cfg.model.blade_model == "modal", f"model.blade_model = {cfg.model.blade_model!r}: {needs}")
+    if "stability" in stages:
+        parameter, kind = cfg.stability.parameter, cfg.stability.parametric.kind
+        _check(parameter not in ("friction", "rub_stiffness"),
+               f"stability.parameter = {parameter!r}: the 360 deg rub acts on the blade tips, and {needs}")
+        _check(kind != "case_load", f"stability.parametric.kind = {kind!r}: the case load acts on a blade, and {needs}")
 
 
 def check_basis(cfg: DictConfig) -> None:

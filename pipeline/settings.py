@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from solvers.params import BLADE_ANGLE_TREATMENTS
-from solvers.rules import Choice, Flag, ListOf, Maybe, Number, Text, check, param
+from solvers.rules import Choice, Either, Flag, ListOf, Maybe, Number, Text, check, param
 from solvers.stability import PARAMETERS as STABILITY_PARAMETERS
 
 PARAMETRIC_KINDS = ("axial_load", "torque", "case_load")
@@ -56,6 +56,7 @@ class ModalSettings:
     min_shaft_share: float = param(rule=Number("-", gt=0, le=1))
     fit_targets_hz: tuple[float, ...] = param(rule=ListOf(Number("Hz", gt=0), min_len=2))
     fit_free: tuple[str, ...] = param(rule=ListOf(Text(), min_len=0))
+    critical_max_rpm: float | str = param("auto", Either((Choice(("auto",)), Number("rpm", gt=0))))
 
     def __post_init__(self) -> None:
         check(self)

@@ -197,7 +197,8 @@ class BladeBasis:
     ``geometric``: a_1n = 0, a_2n = beta_n^2 sin(beta_n L)/2, a_3n = -beta_n (Y(0) = Y'(0) = 0,
     and also Y''(L) = 0). ``tip_load``: the full form, whose a_1n, a_2n also satisfy the tip
     shear condition EI Y'''(L) - F_a Y'(L) = 0 for the signed tip force ``tip_force`` F_a [N]
-    (tension +, compression -); at F_a = 0 both forms coincide.
+    (tension +, compression -); at F_a = 0 both forms coincide. ``count`` 0: no functions (rigid blades,
+    each still a body with its own mass and inertia in the bladed rotor).
     """
 
     kind: str
@@ -209,8 +210,8 @@ class BladeBasis:
     def __post_init__(self) -> None:
         if self.kind not in BLADE_BASES:
             raise ValueError(f"blade basis {self.kind!r} unknown; allowed: {BLADE_BASES}")
-        if self.count < 1:
-            raise ValueError(f"blade mode count must be >= 1, got {self.count}")
+        if self.count < 0:
+            raise ValueError(f"blade mode count must be >= 0 (0: rigid blades), got {self.count}")
 
     def coefficients(self) -> np.ndarray:
         """(count, 4) array of (a_1n, a_2n, a_3n, beta_n)."""
@@ -227,7 +228,7 @@ class BladeBasis:
                 a1 = b * fa * (ell * b * sn - 1.0) / den
             a2 = -3.0 * a1 * ell + 0.5 * b**2 * sn
             out.append((a1, a2, -b, b))
-        return np.array(out)
+        return np.array(out).reshape(self.count, 4)
 
     def evaluate(self, s: np.ndarray | float, derivative: int = 0) -> np.ndarray:
         """Array (count, len(s)) of the ``derivative``-th derivative of every Y_n at s [m]."""
@@ -238,7 +239,7 @@ class BladeBasis:
             trig = [np.sin(b * s), b * np.cos(b * s), -(b**2) * np.sin(b * s), -(b**3) * np.cos(b * s),
                     b**4 * np.sin(b * s)][derivative]
             rows.append(poly(s) + trig)
-        return np.array(rows)
+        return np.array(rows).reshape(self.count, s.size)
 
     @property
     def size(self) -> int:

@@ -82,6 +82,14 @@ def implied_bending_stiffness(first_load: float, length: float) -> float:
     return first_load * (2 * length / np.pi) ** 2
 
 
+def no_blade_forms() -> BladeForms:
+    """The forms of a rotor without a blade row: no coordinates, no mass."""
+    return BladeForms(mass=np.zeros((0, 0)), first_moment=np.zeros(0), radius_moment=np.zeros(0),
+                      bending=np.zeros((0, 0)), geometric=np.zeros((0, 0)), centrifugal=np.zeros((0, 0)),
+                      damping=np.zeros((0, 0)), tip=np.zeros(0), total_mass=0.0, radius_first=0.0, radius_second=0.0,
+                      stagger=0.0)
+
+
 def critical_damping(blades: Blades) -> float:
     """C_c = L^2/pi^2 sqrt(EI rho A)_b [kg m^3/s] (Eq. 2)."""
     return blades.length**2 / np.pi**2 * np.sqrt(blades.bending_stiffness * blades.mass_per_length)
@@ -155,9 +163,17 @@ def critical_tip_loads(forms: BladeForms, speed: float, spin_softening: bool = F
         spin_softening: keep the in-plane spin softening.
 
     Returns:
-        (n,) loads P [N], ascending."""
+        (n,) loads P [N], ascending (none for rigid blades)."""
+    if forms.size == 0:
+        return np.zeros(0)
     k0 = clamped_blade_stiffness(forms, speed, 0.0, spin_softening)
     return np.sort(sla.eigh(k0, forms.geometric, eigvals_only=True))
+
+
+def first_critical_tip_load(forms: BladeForms, speed: float, spin_softening: bool = False) -> float:
+    """The lowest of ``critical_tip_loads`` [N]; inf for rigid blades (no functions: they never buckle)."""
+    loads = critical_tip_loads(forms, speed, spin_softening)
+    return float(loads[0]) if loads.size else float("inf")
 
 
 def critical_tip_loads_tipload_basis(blades: Blades, count: int, speed: float, spin_softening: bool = False,

@@ -4,6 +4,7 @@ Campbell diagram, critical speeds and the steady unbalance response (Eq. 47)."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import scipy.linalg as sla
@@ -299,6 +300,31 @@ def campbell(model: LinearModel, speeds: np.ndarray, count: int = 2, min_shaft_s
     return {k: np.array(v) for k, v in rows.items()}
 
 
+class Crossings(NamedTuple):
+    """Branch ``mode`` of a whirl family on a speed grid: its mode's ``index`` in each ModeSet, and the grid
+    intervals i (``brackets``) whose ends [speeds[i], speeds[i + 1]] bracket a crossing of the order x spin line."""
+
+    mode: int
+    index: np.ndarray
+    brackets: np.ndarray
+
+
+def crossing_brackets(model: LinearModel, speeds: np.ndarray, sets: list[ModeSet], family: str, count: int,
+                      order: float = 1.0) -> list[Crossings]:
+    """Where the branches 1..count of a whirl family cross the ``order`` x spin line on the grid ``speeds``
+    [rad/s] (its ``sets``), for each branch the family has (``Crossings``)."""
+    br = track_branches(model, sets, count)
+    out = []
+    for mode in range(1, count + 1):
+        col = br.select(family, mode)
+        if col is None:
+            continue
+        idx = br.index[:, col]
+        vals = np.array([TWO_PI * ms.frequency[k] - order * w for w, ms, k in zip(speeds, sets, idx)])
+        out.append(Crossings(mode, idx, np.flatnonzero(vals[:-1] * vals[1:] < 0)))
+    return out
+
+
 def critical_speeds(model: LinearModel, speeds: np.ndarray | float, family: str = "forward", count: int = 2,
                     order: float = 1.0, min_shaft_share: float = 0.5,
                     sets: list[ModeSet] | None = None) -> list[tuple[int, float]]:
@@ -321,15 +347,9 @@ def critical_speeds(model: LinearModel, speeds: np.ndarray | float, family: str 
         speeds, sets = np.linspace(0.0, float(speeds), 61), None
     speeds = np.asarray(speeds, dtype=float)
     sets = sets if sets is not None else mode_sets(model, speeds, min_shaft_share)
-    br = track_branches(model, sets, count)
     out = []
-    for mode in range(1, count + 1):
-        col = br.select(family, mode)
-        if col is None:
-            continue
-        idx = br.index[:, col]
-        vals = np.array([TWO_PI * ms.frequency[k] - order * w for w, ms, k in zip(speeds, sets, idx)])
-        for i in np.flatnonzero(vals[:-1] * vals[1:] < 0):
+    for mode, idx, brackets in crossing_brackets(model, speeds, sets, family, count, order):
+        for i in brackets:
             lo, hi = speeds[i], speeds[i + 1]
             ends = [(sets[j], idx[j]) for j in (i, i + 1)]
             f_ends = [abs(tracking.signed_frequency(m)[k]) for m, k in ends]

@@ -307,11 +307,13 @@ class Rotor:
     """The whole rotor: shaft, bladed disk, blades, bearings and unbalance (at the bladed disk), its
     operating speed [rad/s] (the steady speed before a blade loss, the reference of the gas torque), any
     further rigid ``disks``, and the ``root`` condition at z = 0 (``ROOTS``): clamped (u = u' = 0), pinned
-    (u = 0), guided (u' = 0: the paper's shaft, its root's translation held by bearing 1) or free."""
+    (u = 0), guided (u' = 0: the paper's shaft, its root's translation held by bearing 1) or free.
+    ``blades`` None: a rotor without a blade row (``disk`` is then a rigid disk like the others, the one
+    that carries the unbalance)."""
 
     shaft: Shaft
     disk: Disk
-    blades: Blades
+    blades: Blades | None
     bearings: tuple[Bearing, ...]
     unbalance: Unbalance
     speed: float = 0.0
@@ -331,6 +333,16 @@ class Rotor:
         moment += [b.position for b in self.bearings if any(b.moment_stiffness)]
         force = [b.position for b in self.bearings if not any(b.moment_stiffness)]
         return tuple(sorted(set(map(float, moment)))), tuple(sorted(set(map(float, force))))
+
+    @property
+    def has_blades(self) -> bool:
+        """Whether the rotor carries a blade row."""
+        return self.blades is not None
+
+    @property
+    def outer_radius(self) -> float:
+        """The rotor's outer radius [m]: the blade tips' R, or the disk's radius without blades."""
+        return self.blades.tip_radius if self.blades is not None else self.disk.outer_radius
 
     @property
     def disk_position(self) -> float:

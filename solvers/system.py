@@ -19,7 +19,7 @@ import numpy as np
 from . import bearings as brg
 from . import disk, shaft, xy
 from .bases import BladeBasis, ShaftBasis
-from .blades import BladeForms, blade_forms
+from .blades import BladeForms, blade_forms, no_blade_forms
 from .coupling import BladeIndex, DiskOperators, periodic_blade_terms
 from .full_rub import TipRing
 from .multiblade import harmonic_labels, transform
@@ -187,9 +187,11 @@ def assemble_shaft_disk(rotor: Rotor, basis: ShaftBasis, *, rigid_blades: bool =
     )
 
 
-def rigid_tip_ring(rotor: Rotor) -> TipRing:
-    """The tips of rigid (lumped) blades: no blade coordinates."""
+def rigid_tip_ring(rotor: Rotor) -> TipRing | None:
+    """The tips of rigid (lumped) blades: no blade coordinates (None: no blade row)."""
     b = rotor.blades
+    if b is None:
+        return None
     return TipRing(count=b.count, tip_radius=b.tip_radius, stagger=b.stagger, tip=np.zeros(0),
                    geometric=np.zeros((0, 0)))
 
@@ -295,7 +297,8 @@ class BladedRotor:
         """Time-invariant model for eigen-analysis: the fixed-frame equations frozen at rotor angle
         ``theta`` (the paper's way: the blade angles are parameters, so the dM/dt and dN/dt terms of
         their motion are dropped and the model stays conservative), or exact in multi-blade
-        coordinates (``coleman``, N >= 3), which keeps every term."""
+        coordinates (``coleman``, N >= 3), which keeps every term. Without a blade row both are the
+        shaft-disk model."""
         if angles not in BLADE_ANGLE_TREATMENTS:
             raise ValueError(f"blade angle treatment {angles!r} unknown; allowed: {BLADE_ANGLE_TREATMENTS}")
         p = self.parts(theta)
@@ -303,7 +306,7 @@ class BladedRotor:
         common = dict(basis=self.base.basis, torque=self.base.torque, blade_count=self.index.count,
                       blade_modes=self.index.per_blade, tips=self.tips if full_set else None, rotor_angle=theta,
                       disk_position=self.base.disk_position)
-        if angles == "coleman":
+        if angles == "coleman" and self.index.count > 0:
             return LinearModel(**self._coleman(p, theta), **common,
                                to_physical=transform(self.index.shaft, self.index.per_blade, self.index.count, theta))
         decoupling = transform(self.index.shaft, self.index.per_blade, self.index.count, theta) if full_set else None
@@ -345,15 +348,17 @@ def disk_operators(basis: ShaftBasis, position: float | None = None) -> DiskOper
                          slope=np.kron(basis.evaluate(z, 1)[:, 0][None, :], np.eye(2)))
 
 
-def assemble_bladed_rotor(rotor: Rotor, basis: ShaftBasis, blade_basis: BladeBasis, *, spin_softening: bool = False,
-                          shaft_rotary_inertia: bool = True) -> BladedRotor:
+def assemble_bladed_rotor(rotor: Rotor, basis: ShaftBasis, blade_basis: BladeBasis | None, *,
+                          spin_softening: bool = False, shaft_rotary_inertia: bool = True) -> BladedRotor:
     """The linear bladed rotor: the shaft and disk (blades not lumped) and N flexible blades in the
     fixed frame (time-periodic; Sections 2 and 5, Eqs. 4-12, 33-36 re-derived from the energies).
 
     Args:
-        rotor: the physical rotor (SI).
+        rotor: the physical rotor (SI); without a blade row (``rotor.blades`` None) the model has no blade
+            and is the shaft-disk model.
         basis: the shaft basis W_1..W_m (Eqs. 26-27) with the translation W_0.
-        blade_basis: the blade basis Y_1..Y_n (Eq. 13).
+        blade_basis: the blade basis Y_1..Y_n (Eq. 13); no functions: rigid blades, each a body of its own
+            (lost one by one, touching the case at its rigid tip).
         spin_softening: keep the in-plane -Omega^2 cos^2(beta) rhoA eta^2 term (the paper leaves it out).
         shaft_rotary_inertia: keep the shaft's I_d, I_p terms (Rayleigh beam).
 
@@ -362,6 +367,9 @@ def assemble_bladed_rotor(rotor: Rotor, basis: ShaftBasis, blade_basis: BladeBas
         multi-blade coordinates."""
     base = assemble_shaft_disk(rotor, basis, rigid_blades=False, shaft_rotary_inertia=shaft_rotary_inertia)
     ops = disk_operators(basis, rotor.disk_position)
+    if rotor.blades is None:
+        index = BladeIndex(shaft=2 * basis.size, per_blade=0, count=0)
+        return BladedRotor(base=base, ops=ops, forms=no_blade_forms(), index=index, spin_softening=spin_softening)
     forms = blade_forms(rotor.blades, blade_basis)
     index = BladeIndex(shaft=2 * basis.size, per_blade=blade_basis.size, count=rotor.blades.count)
     tips = TipRing(count=rotor.blades.count, tip_radius=rotor.blades.tip_radius, stagger=rotor.blades.stagger,

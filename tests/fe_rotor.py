@@ -188,11 +188,13 @@ def orbit_major_axis(uv: np.ndarray) -> float:
 def of_rotor(rotor, elements: int = 120) -> FeRotor:
     """The FE model of a ``solvers.params.Rotor`` with its blades rigid: the blade row lumped into the bladed disk
     as N straight radial rods of uniform mass from r to R (mass N M_b, polar inertia N (M_b/L) (R^3 - r^3)/3,
-    diametral inertia half of it for N >= 3 evenly spaced), written here, not taken from ``solvers.disk``."""
+    diametral inertia half of it for N >= 3 evenly spaced), written here, not taken from ``solvers.disk``; a rotor
+    without a blade row has its disk alone."""
     b, d = rotor.blades, rotor.disk
-    polar = b.count * b.mass / b.length * (b.tip_radius**3 - b.root_radius**3) / 3.0
+    polar = 0.0 if b is None else b.count * b.mass / b.length * (b.tip_radius**3 - b.root_radius**3) / 3.0
+    row_mass = 0.0 if b is None else b.count * b.mass
     z_disk = rotor.shaft.length if d.position is None else d.position
-    disks = [Disk(z_disk, d.mass + b.count * b.mass, d.diametral_inertia + 0.5 * polar, d.polar_inertia + polar)]
+    disks = [Disk(z_disk, d.mass + row_mass, d.diametral_inertia + 0.5 * polar, d.polar_inertia + polar)]
     disks += [Disk(x.position, x.mass, x.diametral_inertia, x.polar_inertia, x.axial_offset) for x in rotor.disks]
     sections = [Section(s.start, s.end, s.outer_radius, s.inner_radius, s.density, s.youngs_modulus)
                 for s in rotor.shaft.sections]

@@ -30,6 +30,43 @@ def test_rigid_blade_limit_is_the_lumped_disk(rotor, angles, speed):
     np.testing.assert_allclose(ours, theirs, rtol=1e-3)
 
 
+@pytest.mark.parametrize("count", [3, 28])
+@pytest.mark.parametrize("theta", [0.0, 0.37])
+def test_rigid_blades_of_their_own_are_the_lumped_disk(rotor, count, theta):
+    """Blades with no functions (``model.blades=rigid`` in the transient), each a rigid body summed by the blade
+    kinematics at the rotor angle theta, give exactly the matrices of the disk with the blade row lumped into it
+    by the closed form (N M_b, J_p = N int rhoA (r+s)^2, J_d = J_p / 2 for N >= 3): the mass, gyroscopic and
+    stiffness, frozen at any angle and in multi-blade coordinates, with no spin load of the full set."""
+    r = replace(rotor, blades=replace(rotor.blades, count=count))
+    basis = ShaftBasis("legendre", r.shaft.length, 6)
+    lump = assemble_shaft_disk(r, basis)
+    br = assemble_bladed_rotor(r, basis, BladeBasis("geometric", r.blades.length, 0))
+    assert br.index.size == lump.size
+    scale = np.abs(lump.mass).max()
+    for angles in ("frozen", "coleman"):
+        own = br.linear_model(angles, theta)
+        for name in ("mass", "gyroscopic", "stiffness", "damping", "spin_stiffness"):
+            np.testing.assert_allclose(getattr(own, name), getattr(lump, name), rtol=0,
+                                       atol=1e-12 * max(np.abs(getattr(lump, name)).max(), scale), err_msg=name)
+    assert np.abs(br.parts(theta).spin_load).max() <= 1e-12 * r.blades.count * r.blades.mass * r.blades.tip_radius
+
+
+def test_a_rotor_without_blades_is_the_shaft_disk_model(rotor):
+    """No blade row (``rotor.blades`` None): the bladed rotor has the shaft's coordinates only and is the
+    shaft-disk model of the disk alone."""
+    bare = replace(rotor, blades=None)
+    basis = ShaftBasis("legendre", bare.shaft.length, 6)
+    br = assemble_bladed_rotor(bare, basis, None)
+    lump = assemble_shaft_disk(bare, basis)
+    assert br.names == lump.names
+    for angles in ("frozen", "coleman"):
+        np.testing.assert_array_equal(br.linear_model(angles).mass, lump.mass)
+    with_row = assemble_shaft_disk(rotor, basis)
+    extra = with_row.mass - lump.mass
+    np.testing.assert_allclose(extra[0, 0], rotor.blades.count * rotor.blades.mass * basis.evaluate(
+        bare.shaft.length)[0, 0] ** 2, rtol=1e-12)
+
+
 def test_coordinate_names_follow_the_paper(rotor):
     small = replace(rotor, blades=replace(rotor.blades, count=3))
     names = _bladed(small, m=1, n=2).names

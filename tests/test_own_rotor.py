@@ -23,6 +23,10 @@ from tests import fe_rotor as fe
 from tests.conftest import compose_config
 
 ROTORS = ("sinha_fan", "overhung_fan")
+#: the rotors the FE model checks: the shipped ones with their blades rigid, and overhung_fan without its blade
+#: row (its fan disk alone: a rotor with no blades)
+CHECKED = {"sinha_fan": ["rotor=sinha_fan"], "overhung_fan": ["rotor=overhung_fan"],
+           "bare_overhung_fan": ["rotor=overhung_fan", "rotor.blades=null"]}
 #: the acceptance of issue 18 [-]
 TOLERANCE = 5e-3
 RPM = np.pi / 30.0
@@ -36,10 +40,10 @@ def _forward(fe_model: fe.FeRotor, vec: np.ndarray, z: float) -> np.ndarray:
     return abs(uv[0] + 1j * uv[1]) > abs(uv[0] - 1j * uv[1])
 
 
-@pytest.fixture(scope="module", params=ROTORS)
+@pytest.fixture(scope="module", params=list(CHECKED))
 def shipped(request):
     """(name, rotor, the Galerkin model with rigid blades, the FE model, the top speed [rad/s])."""
-    cfg = compose_config([f"rotor={request.param}", "model.blades=rigid"])
+    cfg = compose_config([*CHECKED[request.param], "model.blades=rigid"])
     rotor = rotor_from(cfg)
     return (request.param, rotor, linear_model(rotor, discretisation_from(cfg)), fe.of_rotor(rotor, ELEMENTS),
             float(cfg.modal.campbell_max_rpm) * RPM)
@@ -179,15 +183,16 @@ def test_spline_basis_converges_to_the_fe_model(name):
 # ---------------------------------------------------------------------------------------------------------
 
 #: each rotor run down from its operating speed through its first forward critical with its own unbalance, no
-#: case and no blade loss, the spin prescribed; the blades made rigid for the FE model's sake (E_b x 1e4, one
-#: blade mode: their first frequency 4.3 kHz on sinha_fan, 12 kHz on overhung_fan): sinha_fan from 3000 rpm
-#: at 1000 rpm/s (its critical about 2300 rpm), overhung_fan from 5000 rpm at 2000 rpm/s (about 2800 rpm;
-#: 0.05 kg m, a residual unbalance: its full blade's 1.65 kg m carries the disk past a third of R)
+#: case and no blade loss, the spin prescribed, the blades rigid (``model.blades=rigid``: each blade a rigid
+#: body of its own in the transient, as the FE model lumps them): sinha_fan from 3000 rpm at 1000 rpm/s (its
+#: critical about 2300 rpm), overhung_fan from 5000 rpm at 2000 rpm/s (about 2800 rpm; 0.05 kg m, a residual
+#: unbalance: its full blade's 1.65 kg m carries the disk past a third of R), and without its blade row (about
+#: 3750 rpm)
 RUN_DOWN = ["stage=transient", "rub=none", "transient.blade_loss=false", "speed=constant_deceleration",
-            "speed.spin_reaction=false", "model.blade_modes=1"]
-RUN_DOWNS = {"sinha_fan": ["rotor.blades.youngs_modulus=1.17e15", "transient.duration=1.2"],
-             "overhung_fan": ["rotor.blades.youngs_modulus=1.1e15", "transient.duration=1.3",
-                              "speed.deceleration=2000", "rotor.unbalance.moment=0.05"]}
+            "speed.spin_reaction=false", "model.blades=rigid"]
+OVERHUNG_RUN_DOWN = ["transient.duration=1.3", "speed.deceleration=2000", "rotor.unbalance.moment=0.05"]
+RUN_DOWNS = {"sinha_fan": ["transient.duration=1.2"], "overhung_fan": OVERHUNG_RUN_DOWN,
+             "bare_overhung_fan": OVERHUNG_RUN_DOWN}
 
 
 def _fe_run_down(rotor, deceleration: float, duration: float) -> tuple[float, float]:
@@ -224,7 +229,7 @@ def _fe_run_down(rotor, deceleration: float, duration: float) -> tuple[float, fl
     return float(radius.max()), float(t[np.argmax(radius)])
 
 
-@pytest.mark.parametrize("name", ROTORS)
+@pytest.mark.parametrize("name", list(CHECKED))
 def test_unbalance_run_down_matches_the_fe_model_in_time(name):
     """The transient kernel's run-down (error-controlled, its peak from every step) against the FE model's: the
     peak disk-centre radius within 3 % and its time within 1 % (measured: sinha_fan -0.27 % and -0.24 %,
@@ -233,7 +238,7 @@ def test_unbalance_run_down_matches_the_fe_model_in_time(name):
     from pipeline.build import transient_setup_from
     from solvers import transient
 
-    cfg = compose_config([f"rotor={name}", *RUN_DOWN, *RUN_DOWNS[name]])
+    cfg = compose_config([*CHECKED[name], *RUN_DOWN, *RUN_DOWNS[name]])
     setup = transient_setup_from(cfg)
     res = transient.run(setup.model, setup.initial_state(), setup.options, setup.integrator)
     assert res.status == "ok"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import shutil
 import subprocess
 import sys
@@ -55,6 +56,36 @@ def test_critical_speed_is_on_the_campbell_curve(modal_job):
     curve = camp[(camp.family == "forward") & (camp["mode"] == 1)]
     f_at = np.interp(fw.speed_rpm, curve.speed_rpm, curve.frequency_hz)
     assert f_at == pytest.approx(fw.speed_rpm / 60.0, rel=2e-3)
+
+
+def test_critical_speeds_are_searched_beyond_the_campbell_diagram(modal_job):
+    """The paper rotor's second forward critical (4208 rpm) lies above its Campbell diagram (3000 rpm): the
+    search goes on beyond it, and at the speed it reports a forward whirl frequency of the model equals the spin
+    (the definition, checked on the eigenvalues, not on the search); a search capped at the diagram's top
+    names the branch it did not find."""
+    from dataclasses import replace
+
+    from pipeline.build import discretisation_from, linear_model, modal_settings_from, rotor_from
+    from pipeline.stages.modal import critical_search_grid
+    from solvers import modal
+
+    cfg = compose_config(["stage=modal"])
+    crit = pd.read_parquet(modal_job / "critical_speeds.parquet")
+    second = crit[(crit.family == "forward") & (crit["mode"] == 2)]
+    assert len(second) == 1 and float(second.speed_rpm.iloc[0]) > float(cfg.modal.campbell_max_rpm)
+    meta = read_metadata(modal_job / "critical_speeds.parquet")
+    assert json.loads(meta["not_found"]) == [] and float(meta["search_max_rpm"]) >= float(second.speed_rpm.iloc[0])
+    rotor, disc = rotor_from(cfg), discretisation_from(cfg)
+    model = linear_model(rotor, disc)
+    w = float(second.speed_rpm.iloc[0]) * np.pi / 30.0
+    ms = modal.modes(model, w, min_shaft_share=0.5)
+    forward = ms.frequency[(ms.whirl > 0) & (ms.shaft_share >= 0.5)] * 2 * np.pi
+    assert np.min(np.abs(forward - w)) <= 1e-6 * w
+    capped = replace(modal_settings_from(cfg), critical_max_rpm=float(cfg.modal.campbell_max_rpm))
+    speeds = np.linspace(0.0, capped.campbell_max_rpm * np.pi / 30.0, 11)
+    grid, sets, top = critical_search_grid(capped, model, rotor.speed, speeds, modal.mode_sets(model, speeds, 0.5))
+    assert grid[-1] == top == speeds[-1]
+    assert [c.brackets.size for c in modal.crossing_brackets(model, grid, sets, "forward", 2)] == [1, 0]
 
 
 @pytest.mark.skipif(shutil.which("rerun") is None, reason="rerun CLI not installed")

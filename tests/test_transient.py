@@ -40,8 +40,15 @@ def _matrix_rhs(br, t, y, wdot, loss_moment=0.0, loss_angle=0.0, offset=0.0):
     return matrix_rhs(br, y, wdot, [(loss_moment, loss_angle, offset)] if loss_moment else [])
 
 
-def test_compiled_equations_match_the_matrix_model(rotor):
-    br = assemble_bladed_rotor(rotor, ShaftBasis("paper", rotor.shaft.length, 4), BladeBasis("geometric", 1.0, 3))
+@pytest.mark.parametrize("blades", ["flexible", "rigid", "none"])
+def test_compiled_equations_match_the_matrix_model(rotor, blades):
+    """The compiled closed-form equations against the fixed-frame matrices of the blades' Lagrangian, at a random
+    state during a run-down with an unbalance: flexible blades (three functions each), rigid ones (no functions:
+    each blade a rigid body of its own) and a rotor without a blade row."""
+    r = replace(rotor, blades=None) if blades == "none" else rotor
+    basis = None if blades == "none" else BladeBasis("geometric", 1.0, 3 if blades == "flexible" else 0)
+    br = assemble_bladed_rotor(r, ShaftBasis("paper", rotor.shaft.length, 4), basis)
+    rotor = r
     decel = 25.0
     unb = transient.Unbalances(loss_moment=10.0, loss_angle=1.1, axial_offset=0.125)
     tm = _model(br, rotor, transient.SpeedProfile("constant_deceleration", deceleration=decel), unbalances=unb)
@@ -470,10 +477,10 @@ def test_energy_balance_of_the_full_model(rotor):
     np.testing.assert_allclose(change, work, atol=1e-2 * np.abs(change).max())
 
 
-@pytest.mark.parametrize("k, exponent, method", [pytest.param(1e9, 1.0, "rk4", marks=pytest.mark.slow),
-                                                 (1e9, 1.0, "rk43"),
-                                                 pytest.param(2e10, 1.5, "rk4", marks=pytest.mark.slow)])
-def test_energy_balance_with_contact_and_friction(rotor, k, exponent, method):
+@pytest.mark.parametrize("k, exponent, method, modes", [pytest.param(1e9, 1.0, "rk4", 2, marks=pytest.mark.slow),
+                                                        (1e9, 1.0, "rk43", 2), (1e9, 1.0, "rk43", 0),
+                                                        pytest.param(2e10, 1.5, "rk4", 2, marks=pytest.mark.slow)])
+def test_energy_balance_with_contact_and_friction(rotor, k, exponent, method, modes):
     """The same with the rigid case 1 cm from the tips (a linear 1 GN/m or a Hertzian 2e10 N/m^1.5
     penalty: the tips hit it hard, up to 8-10 MN, the contact load enters the blades' geometric stiffness)
     and Coulomb friction (mu 0.1 static, 0.01 dynamic), the tips on the complete position (the tilted,
@@ -482,8 +489,9 @@ def test_energy_balance_with_contact_and_friction(rotor, k, exponent, method):
     and 7e-6, every step sampled: the trapezoid rule over the kinks of the contact sets the residual);
     the friction work on the lateral motion is not zero, and the contact is the conservative -grad V of
     the penalty potential. The same with the error-controlled rk43 (its ceiling the same step, its samples
-    every step ceiling by dense output, so that the trapezoid rule sees the same points)."""
-    r, br = _damped_small(rotor, blade_modes=2)
+    every step ceiling by dense output, so that the trapezoid rule sees the same points), and with rigid blades
+    (no blade functions: ``model.blades=rigid``), whose rigid tips hit the case."""
+    r, br = _damped_small(rotor, blade_modes=modes)
     mr, phi, clearance = 10.0, 0.4, 0.01
     unb = transient.Unbalances(loss_moment=mr, loss_angle=phi)
     case = dict(clearance=clearance, case_stiffness=k, case_exponent=exponent)
@@ -493,7 +501,7 @@ def test_energy_balance_with_contact_and_friction(rotor, k, exponent, method):
     y0[-1] = W0
     res = _run(tm, y0, 0.04, 2.5e-6, method, decimate=1)
     loads = res.tips.force.sum(axis=1)
-    assert res.status == "ok" and loads.max() > 5e6
+    assert res.status == "ok" and loads.max() > (5e6 if modes else 2e6)  # rigid tips: 3.5 MN
     applied = tm.kernel.contact.tip_stiffness  # the case in series with the blade's axial stiffness (linear law)
     change, work, friction = _energy_balance(br, tm, res, mr, phi, free, clearance, applied, exponent)
     np.testing.assert_allclose(change, work, atol=1e-4 * np.abs(change).max())

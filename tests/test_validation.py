@@ -149,6 +149,38 @@ def test_a_bad_rotor_file_names_key_and_rule(overrides, key, rule):
     assert rule in msg, msg
 
 
+#: a rotor without a blade row (overhung_fan with ``rotor.blades=null``): what asks for blades is refused
+BARE = ["rotor=overhung_fan", "rotor.blades=null"]
+BAD_BARE = [
+    (["stage=transient"], "rub.casing", "no tip can touch a case; use rub=none"),
+    (["stage=transient", "rub=none"], "transient.blade_loss", "no blade can be lost"),
+    (["stage=transient", "rub=none", "transient.blade_loss=false", "model.blade_model=exact"], "model.blade_model",
+     "no blade row"),
+    (["stage=stability", "stability.parameter=rub_stiffness"], "stability.parameter", "the 360 deg rub"),
+    (["stage=stability", "stability.parametric.kind=case_load"], "stability.parametric.kind", "acts on a blade"),
+    (["rotor.disk.outer_radius=-0.3"], "rotor.disk.outer_radius", "> 0"),
+]
+
+
+@pytest.mark.parametrize("overrides,key,rule", BAD_BARE, ids=[" ".join(b[0]) for b in BAD_BARE])
+def test_a_rotor_without_blades_refuses_what_needs_them(overrides, key, rule):
+    """No case to rub, no blade to lose, no exact blade, no 360 deg rub or case load in the stability stage:
+    refused before any work, naming the key."""
+    with pytest.raises(ConfigError) as err:
+        validate(compose_config([*BARE, *overrides]))
+    msg = str(err.value)
+    assert msg.startswith(key), msg
+    assert rule in msg, msg
+
+
+def test_a_rotor_without_blades_is_valid_for_every_stage():
+    """The bare rotor with rub=none and no blade loss passes every stage's rules (the transient's step checked);
+    a blade row that is neither a mapping nor null is refused."""
+    validate(compose_config([*BARE, "stage=[modal,stability,transient]", "rub=none", "transient.blade_loss=false"]))
+    with pytest.raises(ConfigError, match="rotor.blades = 5: must be the blade row's mapping"):
+        validate(compose_config(["rotor=overhung_fan", "rotor.blades=5", "stage=modal"]))
+
+
 def test_the_shipped_rotors_are_valid():
     """Both shipped rotors pass the rules, every stage on (the transient's step checked too)."""
     for name in ("sinha_fan", "overhung_fan"):

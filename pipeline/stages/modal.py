@@ -81,9 +81,10 @@ def unstable_branches(camp: pd.DataFrame) -> list[str]:
     return out
 
 
-def campbell(job: Job, settings: ModalSettings, model: LinearModel, disc: Discretisation) -> pd.DataFrame:
+def campbell(job: Job, settings: ModalSettings, model: LinearModel, disc: Discretisation,
+             speed: float) -> pd.DataFrame:
     """The Campbell diagram (branches of the shaft-dominated modes, every mode below campbell_max_hz) and
-    the critical speeds on its grid."""
+    the critical speeds from its grid (``speed`` the operating speed [rad/s])."""
     top = settings.campbell_max_rpm * RPM
     speeds = np.linspace(0.0, top, settings.campbell_points)
     share = settings.min_shaft_share
@@ -112,22 +113,66 @@ def campbell(job: Job, settings: ModalSettings, model: LinearModel, disc: Discre
     job.table("campbell_all", pd.DataFrame(allrows), units=MODE_UNITS,
               description="Every mode below modal.campbell_max_hz at each Campbell speed, named (shaft bending / "
                           "blade kND), for the full Campbell diagram of the bladed rotor.")
-    critical_speeds(job, settings, model, speeds, sets)
+    critical_speeds(job, settings, model, speeds, sets, speed)
     return df
 
 
+#: the 'auto' critical-speed search goes at most this many times the higher of the Campbell diagram's top and the
+#: operating speed
+CRITICAL_SEARCH_CAP = 4.0
+#: the search grid's spacing beyond the Campbell diagram, in the Campbell grid's (a crossing is bracketed on it and
+#: located by Brent's method, the branch followed inside the bracket: the grid need not be fine)
+SEARCH_SPACING = 4.0
+
+
+def all_crossed(model: LinearModel, speeds: np.ndarray, sets: list[modal.ModeSet], count: int) -> bool:
+    """Whether the first ``count`` forward and backward branches all cross 1X on the grid."""
+    found = [c for fam in ("forward", "backward") for c in modal.crossing_brackets(model, speeds, sets, fam, count)]
+    return len(found) == 2 * count and all(c.brackets.size for c in found)
+
+
+def critical_search_grid(settings: ModalSettings, model: LinearModel, speed: float, speeds: np.ndarray,
+                         sets: list[modal.ModeSet]) -> tuple[np.ndarray, list[modal.ModeSet], float]:
+    """The speed grid [rad/s], its ModeSets and the top [rad/s] of the critical-speed search: the Campbell grid
+    ``speeds`` extended at SEARCH_SPACING times its spacing to ``modal.critical_max_rpm``, or ('auto') doubling its range until the first
+    ``campbell_modes`` forward and backward branches have all crossed 1X, at most CRITICAL_SEARCH_CAP times the
+    higher of its top and the operating ``speed`` [rad/s]."""
+    auto = settings.critical_max_rpm == "auto"
+    top = CRITICAL_SEARCH_CAP * max(speeds[-1], speed) if auto else float(settings.critical_max_rpm) * RPM
+    step = SEARCH_SPACING * (speeds[1] - speeds[0])
+    while speeds[-1] < top * (1 - 1e-12) and not (auto and all_crossed(model, speeds, sets, settings.campbell_modes)):
+        end = min(top, 2.0 * speeds[-1]) if auto else top
+        more = np.linspace(speeds[-1], end, max(int(np.ceil((end - speeds[-1]) / step)), 1) + 1)[1:]
+        speeds = np.concatenate([speeds, more])
+        sets = sets + modal.mode_sets(model, more, settings.min_shaft_share)
+    return speeds, sets, (speeds[-1] if auto else top)
+
+
 def critical_speeds(job: Job, settings: ModalSettings, model: LinearModel, speeds: np.ndarray,
-                    sets: list[modal.ModeSet]) -> pd.DataFrame:
-    """The 1X crossings of the Campbell branches, root-found between the grid points ``speeds`` [rad/s]."""
+                    sets: list[modal.ModeSet], speed: float) -> pd.DataFrame:
+    """The 1X crossings of the first ``campbell_modes`` forward and backward branches, root-found between the
+    points of the Campbell grid ``speeds`` [rad/s], extended beyond it (``critical_search_grid``; ``speed`` the
+    operating speed [rad/s])."""
+    speeds, sets, top = critical_search_grid(settings, model, speed, speeds, sets)
     crit = []
     for fam in ("forward", "backward"):
         for mode, w in modal.critical_speeds(model, speeds, fam, settings.campbell_modes,
                                              min_shaft_share=settings.min_shaft_share, sets=sets):
-            crit.append({"family": fam, "mode": mode, "speed_rpm": w / RPM, "frequency_hz": w / (2 * np.pi)})
+            if w <= top:
+                crit.append({"family": fam, "mode": mode, "speed_rpm": w / RPM, "frequency_hz": w / (2 * np.pi)})
     cdf = pd.DataFrame(crit, columns=["family", "mode", "speed_rpm", "frequency_hz"])
+    missing = [f"{fam} {m}" for fam in ("forward", "backward") for m in range(1, settings.campbell_modes + 1)
+               if not ((cdf.family == fam) & (cdf["mode"] == m)).any()]
+    if missing:
+        log.info("modal: no 1X crossing of %s below %.0f rpm (modal.critical_max_rpm)", ", ".join(missing), top / RPM)
     job.table("critical_speeds", cdf, units={"family": "-", "mode": "-", "speed_rpm": "rpm", "frequency_hz": "Hz"},
-              description="Speeds where a whirl frequency crosses the 1X line, root-found (Brent) between "
-                          "Campbell grid points, within the Campbell speed range.")
+              description="Speeds where a whirl frequency of the first modal.campbell_modes forward and backward "
+                          "branches crosses the 1X line, root-found (Brent) between grid points (the Campbell "
+                          "grid's, then 4x its spacing beyond it), from rest to search_max_rpm "
+                          "(modal.critical_max_rpm; auto: beyond the Campbell diagram until every branch has "
+                          "crossed, or 4x the higher of its top and the operating speed); not_found lists the "
+                          "branches that do not cross below it.",
+              extra={"search_max_rpm": float(top / RPM), "not_found": missing})
     return cdf
 
 
@@ -209,8 +254,10 @@ def compute(job: Job, settings: ModalSettings, rotor: Rotor, disc: Discretisatio
     uniform = rotor.shaft.is_uniform  # Tables 2-3, Fig. 7: the paper's checks on its uniform cantilever shaft
     for paper_table in (table2, table3, fig7, table4):
         bar.advance(paper_table.__name__)
-        if uniform or paper_table is table4:
+        if (uniform and paper_table is not table4) or (rotor.has_blades and paper_table is table4):
             paper_table(job, settings, rotor, disc)
+    if not rotor.has_blades:
+        log.info("modal: Table 4 left out: it checks the blades, and this rotor has no blade row")
     bar.advance("convergence")
     if uniform:
         convergence(job, settings, rotor)
@@ -221,7 +268,7 @@ def compute(job: Job, settings: ModalSettings, rotor: Rotor, disc: Discretisatio
     bar.advance("system modes")
     system_modes(job, settings, model, disc, rotor.speed)
     bar.advance("Campbell diagram")
-    camp = campbell(job, settings, model, disc)
+    camp = campbell(job, settings, model, disc, rotor.speed)
     bar.advance("unbalance response")
     unb = unbalance(job, settings, model, rotor)
     bar.advance("recording")

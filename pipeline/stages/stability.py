@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from solvers import stability
-from solvers.blades import blade_forms
+from solvers.blades import blade_forms, no_blade_forms
 from solvers.params import Rotor
 
 from ..build import (
@@ -128,7 +128,8 @@ def parametric_problem(rotor: Rotor, disc: Discretisation, p: ParametricSettings
     model = linear_model(rotor, replace(disc, blades="rigid"))
     return stability.Parametric(
         kind=p.kind, model=model, basis=stability.modal_reduction(model.mass, model.stiffness, p.reduced_modes),
-        forms=blade_forms(rotor.blades, blade_basis_for(disc, rotor)), order=p.order, case_modes=p.case_modes,
+        forms=blade_forms(rotor.blades, blade_basis_for(disc, rotor)) if rotor.has_blades else no_blade_forms(),
+        order=p.order, case_modes=p.case_modes,
         harmonics=p.harmonics, max_harmonics=p.max_harmonics, spin_softening=disc.spin_softening)
 
 

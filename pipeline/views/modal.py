@@ -69,7 +69,7 @@ def log_mode_shapes(rec: rr.RecordingStream, model: LinearModel, rotor: Rotor, d
         f_shaft = phys[:ns]
         line_c = geometry.shaft_line(model.basis, f_shaft, z)
         c, sl = geometry.disk_state(model.basis, f_shaft, rotor.disk_position)
-        peak = max(np.abs(line_c[:, :2]).max(), np.abs(sl).max() * rotor.blades.tip_radius)
+        peak = max(np.abs(line_c[:, :2]).max(), np.abs(sl).max() * rotor.outer_radius)
         blades = model.physical_blades(shape[:, None])[:, :, 0] if flexible else None
         if flexible:
             peak = max(peak, np.abs(blades @ bb.evaluate(np.linspace(0, rotor.blades.length, 12))).max())

@@ -15,7 +15,7 @@ from solvers import geometry
 from solvers.params import Rotor
 from solvers.transient import TransientResult
 
-from ..build import Discretisation, blade_basis_for
+from ..build import Discretisation, blade_basis_for, rigid_blade_basis
 from ..context import Job
 from ..io.recording import recording, send_series
 from ..settings import TransientDisplay
@@ -77,11 +77,11 @@ def log_series(rec: rr.RecordingStream, res: TransientResult, ts: pd.DataFrame) 
 def log_orbit_and_case(rec: rr.RecordingStream, res: TransientResult, rotor: Rotor, clearance: float) -> None:
     """The disk-centre orbit in per cent of R with the clearance circle, and the case [m] in 3D."""
     c = res.disk_centre()
-    rec.log("orbit/path", rr.LineStrips2D([c * 100.0 / rotor.blades.tip_radius]), static=True)
+    rec.log("orbit/path", rr.LineStrips2D([c * 100.0 / rotor.outer_radius]), static=True)
     ring = np.linspace(0, 2 * np.pi, 181)
     rec.log("orbit/clearance", rr.LineStrips2D([np.column_stack([np.cos(ring), np.sin(ring)]) * clearance * 100
-                                                 / rotor.blades.tip_radius], colors=[[200, 60, 60]]), static=True)
-    case_r = rotor.blades.tip_radius + clearance
+                                                 / rotor.outer_radius], colors=[[200, 60, 60]]), static=True)
+    case_r = rotor.outer_radius + clearance
     case = rr.LineStrips3D([np.column_stack([case_r * np.cos(ring), case_r * np.sin(ring),
                                              np.full(ring.size, rotor.disk_position)])], colors=[[150, 150, 150]])
     for origin in ("replay", "replay_true_scale"):
@@ -107,11 +107,11 @@ def replay_frames(res: TransientResult, rotor: Rotor, disc: Discretisation, fram
     blades' own deflections at true scale (they are large already)."""
     t = res.time
     picks = np.unique(np.linspace(0, len(t) - 1, frames).astype(int))
-    bb = blade_basis_for(disc, rotor)
     ns, nb, count = res.model.ns, res.model.modes, res.model.count
+    bb = None if count == 0 else blade_basis_for(disc, rotor) if nb else rigid_blade_basis(rotor)
     z = np.linspace(0.0, rotor.shaft.length, 40)
     shaft_basis = disc.shaft_basis_for(rotor)
-    load_scale = max(float(res.tips.force.max()), 1.0)
+    load_scale = max(float(res.tips.force.max(initial=0.0)), 1.0)
     shaft, disk, blades = [], [], []
     for fi in picks:
         f = res.state[fi, :ns]
@@ -120,13 +120,15 @@ def replay_frames(res: TransientResult, rotor: Rotor, disc: Discretisation, fram
         shaft.append(geometry.shaft_line(shaft_basis, f, z, scale))
         disk.append(geometry.disk_rim(rotor, cen, sl, scale=scale))
         theta = float(res.state[fi, -2])
-        if res.model.rod is None:  # blade_points scales every displacement: its eta given / scale is true
+        if count == 0:  # no blade row
+            blades.append(np.zeros((0, 2, 3)))
+        elif res.model.rod is None:  # blade_points scales every displacement: its eta given / scale is true
             blades.append(geometry.blade_lines(rotor, bb, cen, sl, x / scale, theta, scale=scale))
         else:
             blades.append(geometry.exact_blade_lines(rotor, res.model.rod, cen, sl, x, theta, scale))
     return ReplayFrames(time=t[picks], shaft=np.array(shaft), disk=np.array(disk), blades=np.array(blades),
                         colours=load_colours(res.tips.force[picks], load_scale),
-                        orbit=res.disk_centre()[picks] * 100.0 / rotor.blades.tip_radius)
+                        orbit=res.disk_centre()[picks] * 100.0 / rotor.outer_radius)
 
 
 def send_replay(rec: rr.RecordingStream, origin: str, frames: ReplayFrames) -> None:
@@ -138,6 +140,8 @@ def send_replay(rec: rr.RecordingStream, origin: str, frames: ReplayFrames) -> N
     rec.send_columns(f"{origin}/disk", indexes=times, columns=rr.LineStrips3D.columns(
         strips=list(frames.disk), colors=np.tile([200, 200, 50, 255], (n, 1)).astype(np.uint8)).partition([1] * n))
     blades = frames.blades.shape[1]
+    if blades == 0:  # no blade row
+        return
     rec.send_columns(f"{origin}/blades", indexes=times, columns=rr.LineStrips3D.columns(
         strips=list(frames.blades.reshape(n * blades, -1, 3)),
         colors=frames.colours.reshape(n * blades, 4)).partition([blades] * n))

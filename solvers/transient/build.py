@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..blade_kinematics import blade_angle
-from ..blades import critical_tip_loads
+from ..blades import first_critical_tip_load
 from ..exact_blade import RodForms
 from ..params import Rotor
 from ..system import BladedRotor
@@ -99,7 +99,7 @@ def blade_arrays(br: BladedRotor, rotor: Rotor, modes: int | None = None) -> Bla
     """The modal blades' arrays; ``modes`` the coordinates per blade of the state (default the modal
     blade's n; the exact blade's n_a + n_e, whose kernel reads only the rigid-blade numbers here)."""
     f = br.forms
-    if not np.allclose(f.damping, f.damping.T, rtol=0.0, atol=1e-12 * max(np.abs(f.damping).max(), 1e-300)):
+    if not np.allclose(f.damping, f.damping.T, rtol=0.0, atol=1e-12 * max(np.abs(f.damping).max(initial=0.0), 1e-300)):
         raise ValueError("blade damping C_b is not symmetric (the kernel reads its columns as rows)")
     minv = np.linalg.inv(f.mass)
     schur = np.array([[f.first_moment @ minv @ f.first_moment, f.first_moment @ minv @ f.radius_moment],
@@ -109,7 +109,7 @@ def blade_arrays(br: BladedRotor, rotor: Rotor, modes: int | None = None) -> Bla
         cos_stagger=float(np.cos(f.stagger)), sin_stagger=float(np.sin(f.stagger)), total_mass=float(f.total_mass),
         radius_first=float(f.radius_first),
         radius_second=float(f.radius_second), spin_softening=bool(br.spin_softening),
-        tip_radius=float(rotor.blades.tip_radius), mass=f.mass.copy(), mass_inv=minv,
+        tip_radius=float(rotor.outer_radius), mass=f.mass.copy(), mass_inv=minv,
         first_moment=f.first_moment.copy(), radius_moment=f.radius_moment.copy(), bending=f.bending.copy(),
         centrifugal=f.centrifugal.copy(), geometric=f.geometric.copy(), damping=f.damping.copy(), tip=f.tip.copy(),
         schur=schur, solved_first=minv @ f.first_moment, solved_radius=minv @ f.radius_moment,
@@ -132,15 +132,18 @@ def contact_law(case: RubCase, rotor: Rotor, exact: bool = False, euler_load: fl
     values = {name: typed(getattr(case, name)) for name in ContactLaw._fields if name not in derived}
     values["clearance"] = float(case.reach)  # no casing: tips that never reach the case
     series = series_stiffness(case, rotor)
-    return ContactLaw(**values, chord=float(rotor.blades.chord), complete_tip=case.tip_position == "complete",
+    chord = rotor.blades.chord if rotor.has_blades else 0.0
+    return ContactLaw(**values, chord=float(chord), complete_tip=case.tip_position == "complete",
                       tip_stiffness=float(case.case_stiffness if exact else series), disk_stiffness=float(series),
                       euler_load=float(euler_load), transit_time=transit_time(rotor))
 
 
 def transit_time(rotor: Rotor) -> float:
     """2 L / c_b [s]: the time an axial wave takes from a blade's tip to its root and back, c_b =
-    sqrt(E_b / rho_b) (0.26 ms for the paper's blade)."""
+    sqrt(E_b / rho_b) (0.26 ms for the paper's blade; 0 without a blade row)."""
     b = rotor.blades
+    if b is None:
+        return 0.0
     return float(2.0 * b.length * np.sqrt(b.density / b.youngs_modulus))
 
 
@@ -156,7 +159,7 @@ def series_stiffness(case: RubCase, rotor: Rotor) -> float:
     Returns:
         The stiffness [N/m^e]."""
     k = case.case_stiffness
-    if not case.blade_compliance or case.case_exponent != 1.0:
+    if not case.blade_compliance or case.case_exponent != 1.0 or not rotor.has_blades:
         return float(k)
     b = rotor.blades
     axial = b.youngs_modulus * b.area / b.length
@@ -231,13 +234,13 @@ def build(br: BladedRotor, rotor: Rotor, case: RubCase, speed: SpeedProfile, unb
     ns, count = br.index.shaft, br.index.count
     modes = br.index.per_blade if rod is None else rod.size
     kernel = Kernel(shaft=shaft_arrays(br), bearings=bearing_arrays(br, rotor), blades=blade_arrays(br, rotor, modes),
-                    contact=contact_law(case, rotor, rod is not None, critical_tip_loads(br.forms, rotor.speed)[0]),
+                    contact=contact_law(case, rotor, rod is not None, first_critical_tip_load(br.forms, rotor.speed)),
                     speed=speed_law(speed, br, rotor),
                     unbalance=unbalance_terms(unbalances), scratch=scratch(ns, modes, count),
                     rods=rod_arrays(rod, count, disk_operator(br)))
     names = br.names if rod is None else exact_names(br, rod)
     return TransientModel(kernel=kernel, names=names, bearing_names=tuple(b.name for b in rotor.bearings),
-                          lumped_mass=rotor.disk.mass + count * rotor.blades.mass, rod=rod)
+                          lumped_mass=rotor.disk.mass + count * br.forms.total_mass, rod=rod)
 
 
 def disk_operator(br: BladedRotor) -> np.ndarray:

@@ -124,6 +124,8 @@ def tip_forces(speed, kernel, state):
     force, filler, cutting = tips.force, tips.filler, tips.cutting
     friction, plough = tips.friction_torque, tips.plough_torque
     present, wear, reach, rate, slide, angle = state.present, state.wear, s.reach, s.reach_rate, s.slide, s.blade_angle
+    if blades.count == 0:  # no blade row
+        return 0.0
     lining = lining_stiffness_per_tip(law.filler_stiffness, blades.count)
     torque = 0.0
     for j in range(blades.count):

@@ -127,9 +127,9 @@ class SpeedProfile:
 @dataclass(frozen=True)
 class RunOptions:
     """duration [s] simulated; every ``decimate``-th step recorded; a run whose disk-centre radius
-    exceeds ``divergence_limit`` [m] ('auto': a third of the blades' tip radius R, 0.5 m on the paper's
-    rotor; ``divergence_radius``), or whose state is not finite, stops as diverged; with
-    ``bearing_failure`` a bearing whose load exceeds its capacity fails and is removed; ``chunks``
+    exceeds ``divergence_limit`` [m] ('auto': a third of the rotor's outer radius R, the blade tips' or
+    without blades the disk's, 0.5 m on the paper's rotor; ``divergence_radius``), or whose state is not
+    finite, stops as diverged; with ``bearing_failure`` a bearing whose load exceeds its capacity fails and is removed; ``chunks``
     kernel calls (the granularity of progress reports and of the partial result of a stopped run)."""
 
     duration: float = param(1.2, Number("s", gt=0, le=600))
@@ -143,7 +143,7 @@ class RunOptions:
         Number("-", ge=1, integer=True).check("chunks", self.chunks)
 
     def divergence_radius(self, tip_radius: float) -> float:
-        """The divergence limit [m] for blades of tip radius R [m]: the given one, or R / 3 ('auto': the disk
+        """The divergence limit [m] for a rotor of outer radius R [m]: the given one, or R / 3 ('auto': the disk
         centre a third of R off the axis is no rotor any more)."""
         return tip_radius / 3.0 if self.divergence_limit == "auto" else float(self.divergence_limit)
 

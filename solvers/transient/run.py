@@ -237,7 +237,8 @@ def steady_unbalance_state(br: BladedRotor, speed: float, moment: float, phase: 
                            axial_offset: float = 0.0) -> np.ndarray:
     """The initial state y0 = (f, X, f', X', theta = 0, Omega): the exact steady response to a rotating
     unbalance at constant speed (Eq. 47), solved in multi-blade coordinates where the bladed rotor is
-    time-invariant (N >= 3 identical blades, isotropic rotor), then mapped to the blades.
+    time-invariant (N >= 3 identical blades, isotropic rotor), then mapped to the blades (none: the
+    shaft-disk model).
 
     Args:
         br: the bladed rotor.
@@ -258,8 +259,11 @@ def steady_unbalance_state(br: BladedRotor, speed: float, moment: float, phase: 
         return y0
     lm = br.linear_model("coleman", 0.0)
     p_hat = unbalance_response(lm, np.array([speed]), moment, phase, axial_offset)[0]
-    t0 = transform(br.index.shaft, br.index.per_blade, br.index.count, 0.0, 0)
-    t1 = transform(br.index.shaft, br.index.per_blade, br.index.count, 0.0, 1)
+    if br.index.count == 0:  # no blade row: the shaft-disk model, time-invariant as it is
+        t0, t1 = np.eye(n), np.zeros((n, n))
+    else:
+        t0 = transform(br.index.shaft, br.index.per_blade, br.index.count, 0.0, 0)
+        t1 = transform(br.index.shaft, br.index.per_blade, br.index.count, 0.0, 1)
     p0, pd0 = p_hat.real, (1j * speed * p_hat).real
     y0[:n] = t0 @ p0
     y0[n:2 * n] = t0 @ pd0 + speed * (t1 @ p0)

@@ -85,6 +85,8 @@ def contact_tangent(law: ContactLaw, count: int, stiffness: float) -> float:
     (Eqs. 20, 23), whichever is the smaller."""
     e = law.case_exponent
     case = e * stiffness ** (1.0 / e) * REFERENCE_TIP_LOAD ** (1.0 - 1.0 / e)
+    if count == 0:  # no blade row: no tip to touch the lining
+        return case
     lining = min(lining_stiffness_per_tip(law.filler_stiffness, count), 2.0 * law.shear_strength * law.chord)
     return case + lining
 
@@ -183,7 +185,8 @@ def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check
     Returns:
         The ``StepChoice``."""
     limit = integrator.tableau.stable_step(basis.eigenvalues, duration, GROWTH)
-    contact_step = 2.0 * math.pi / (STEPS_PER_CONTACT_PERIOD * basis.contact_frequency)
+    contact_step = (2.0 * math.pi / (STEPS_PER_CONTACT_PERIOD * basis.contact_frequency)
+                    if basis.contact_frequency > 0 else math.inf)  # 0: no blade row, nothing to touch the case
     top = float(np.abs(basis.eigenvalues).max())
     if basis.tip_contact:
         contact_step = min(contact_step, 2.0 * math.pi / (STEPS_PER_TIP_PERIOD * top))

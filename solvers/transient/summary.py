@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..blades import BladeForms, critical_tip_loads
+from ..blades import BladeForms, first_critical_tip_load
 from ..params import Rotor
 from .inputs import RubCase
 from .run import TransientResult
@@ -111,8 +111,9 @@ def summarise(res: TransientResult, case: RubCase, rotor: Rotor, forms: BladeFor
         The run's ``RunSummary``."""
     p = res.peaks
     first, duration = first_contact(p, float(res.time[-1]))
-    p_cr = critical_tip_loads(forms, rotor.speed)[0]
-    deflection = float(p.tip_deflection.max())
+    p_cr = first_critical_tip_load(forms, rotor.speed)
+    deflection = float(p.tip_deflection.max(initial=0.0))
+    length = rotor.blades.length if rotor.has_blades else float("nan")
     names = res.model.bearing_names
     return RunSummary(
         status=res.status, clearance=float(case.clearance) if case.casing else float("nan"),
@@ -123,11 +124,11 @@ def summarise(res: TransientResult, case: RubCase, rotor: Rotor, forms: BladeFor
         contact_load=Peak(float(p.contact_load[0]), float(p.contact_time[0]), float(p.contact_speed[0])),
         transit_contact_load=Peak(max(float(p.transit_load[0]), 0.0), float(p.transit_time[0]),
                                   float(p.transit_speed[0])),
-        max_tip_load=float(p.tip_load.max()), first_contact_time=first, first_contact_duration=duration,
+        max_tip_load=float(p.tip_load.max(initial=0.0)), first_contact_time=first, first_contact_duration=duration,
         blades_beyond_critical_load=int((p.tip_load > p_cr).sum()), critical_tip_load_rotating=float(p_cr),
-        max_tip_deflection=deflection, max_tip_deflection_ratio=float(deflection / rotor.blades.length),
+        max_tip_deflection=deflection, max_tip_deflection_ratio=float(deflection / length),
         bearings_failed=int((~res.bearings_alive).sum()),
-        unbalance_force=float(rotor.unbalance.moment * rotor.speed**2), tip_radius=float(rotor.blades.tip_radius),
+        unbalance_force=float(rotor.unbalance.moment * rotor.speed**2), tip_radius=float(rotor.outer_radius),
         peak_bearing_load={n: float(p.bearing_load[j]) for j, n in enumerate(names)},
         peak_bearing_displacement={n: float(p.bearing_displacement[j]) for j, n in enumerate(names)},
         blade_model=res.model.blade_model)
