@@ -134,9 +134,9 @@ def all_crossed(model: LinearModel, speeds: np.ndarray, sets: list[modal.ModeSet
 def critical_search_grid(settings: ModalSettings, model: LinearModel, speed: float, speeds: np.ndarray,
                          sets: list[modal.ModeSet]) -> tuple[np.ndarray, list[modal.ModeSet], float]:
     """The speed grid [rad/s], its ModeSets and the top [rad/s] of the critical-speed search: the Campbell grid
-    ``speeds`` extended at SEARCH_SPACING times its spacing to ``modal.critical_max_rpm``, or ('auto') doubling its range until the first
-    ``campbell_modes`` forward and backward branches have all crossed 1X, at most CRITICAL_SEARCH_CAP times the
-    higher of its top and the operating ``speed`` [rad/s]."""
+    ``speeds`` extended at SEARCH_SPACING times its spacing to ``modal.critical_max_rpm``, or ('auto') doubling
+    its range until the first ``campbell_modes`` forward and backward branches have all crossed 1X, at most
+    CRITICAL_SEARCH_CAP times the higher of its top and the operating ``speed`` [rad/s]."""
     auto = settings.critical_max_rpm == "auto"
     top = CRITICAL_SEARCH_CAP * max(speeds[-1], speed) if auto else float(settings.critical_max_rpm) * RPM
     step = SEARCH_SPACING * (speeds[1] - speeds[0])
