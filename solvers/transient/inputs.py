@@ -130,7 +130,8 @@ class RunOptions:
     exceeds ``divergence_limit`` [m] ('auto': a third of the rotor's outer radius R, the blade tips' or
     without blades the disk's, 0.5 m on the paper's rotor; ``divergence_radius``), or whose state is not
     finite, stops as diverged; with ``bearing_failure`` a bearing whose load exceeds its capacity fails and
-    is removed; ``chunks`` kernel calls (the granularity of progress reports and of the partial result of a stopped run)."""
+    is removed; ``chunks`` kernel calls (the granularity of progress reports and of the partial result of a
+    stopped run)."""
 
     duration: float = param(1.2, Number("s", gt=0, le=600))
     decimate: int = param(10, Number("-", ge=1, integer=True))
