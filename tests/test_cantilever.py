@@ -58,10 +58,12 @@ def test_table3_paper_basis_converges_slowly():
 
 @pytest.mark.parametrize("basis", ["paper", "legendre"])
 def test_convergence_with_mode_count(basis):
-    """Errors of modes 1-2 fall monotonically as the shaft mode count grows."""
+    """Errors of modes 1-2 fall monotonically as the shaft mode count grows, from above (Rayleigh-Ritz) to the
+    round-off of the eigenproblem (the Legendre basis at m = 12 is 1e-11 from the exact root, of either sign
+    with the machine's BLAS: 1e-10 is the floor both checks allow)."""
     exact = cantilever_tip_body_xi(1.0, 0.0, 2)
     errs = np.array([tip_body_xi(SHAFT, 1.0, 0.0, basis=basis, modes=m, count=2) / exact - 1 for m in (3, 6, 12)])
-    assert np.all(errs >= -1e-12)
+    assert np.all(errs >= -1e-10)
     assert np.all(np.diff(errs, axis=0) <= 1e-10)
     assert errs[-1].max() < (2e-4 if basis == "paper" else 1e-9)
 
