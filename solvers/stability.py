@@ -168,6 +168,9 @@ def track(model_at: Callable[[float], LinearModel], speeds: Sequence[float], cou
 #: |log decrement| below which a mode counts as neutral: an undamped mode (e.g. a blade mode that no
 #: damping reaches) computes to about 1e-11, and its sign is rounding noise
 NEUTRAL_LOG_DECREMENT = 1e-8
+#: growth rate [1/s] below which a parametric state counts as neutral (an undamped one computes to about
+#: 1e-13 1/s, of either sign)
+NEUTRAL_GROWTH_RATE = 1e-9
 
 
 def least_damped(log_decrement: np.ndarray) -> tuple[float, int]:

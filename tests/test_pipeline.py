@@ -58,6 +58,19 @@ def test_critical_speed_is_on_the_campbell_curve(modal_job):
     assert f_at == pytest.approx(fw.speed_rpm / 60.0, rel=2e-3)
 
 
+def test_modes_of_one_frequency_are_listed_by_nodal_diameter(modal_job):
+    """At rest the 28 identical blades' modes of every nodal diameter share one frequency (42.80 Hz): the
+    system-modes table lists such a cluster by nodal diameter, forward before backward, not in the eigen-solver's
+    order (which is round-off, and differs from machine to machine)."""
+    modes = pd.read_parquet(modal_job / "system_modes.parquet")
+    rest = modes[modes.speed_rpm == 0.0]
+    cluster = rest[np.isclose(rest.frequency_hz, 42.8005, rtol=1e-5)]
+    assert len(cluster) >= 20
+    assert np.all(np.diff(cluster.frequency_hz) >= -1e-9 * 42.8)
+    keys = list(zip(cluster.nodal_diameter, -cluster.whirl, strict=True))
+    assert keys == sorted(keys) and cluster.nodal_diameter.nunique() >= 10
+
+
 def test_critical_speeds_are_searched_beyond_the_campbell_diagram(modal_job):
     """The paper rotor's second forward critical (4208 rpm) lies above its Campbell diagram (3000 rpm): the
     search goes on beyond it, and at the speed it reports a forward whirl frequency of the model equals the spin

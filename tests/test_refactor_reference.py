@@ -3,16 +3,21 @@ tests/reference/make_pre_refactor.py with the config keys of that time) against 
 keys mapped to the new ones by ``pipeline.schema.RENAMED``.
 
 Tolerances (relative, with an absolute floor of the same factor times the column's largest value, so
-that quantities at rounding level, such as the log decrement of an undamped mode, compare by scale):
-the modal and stability tables 1e-10, the transient samples 1e-9 (the first 0.05 s of the default job
-at 5 cm and at 0.5 cm), the default job's summary and a 3-job sweep's tables 0.5 %. The other code
-paths of the kernel (speed laws, RK6, spin reaction, blade removal, bearing failure, Hertz, filler
-cutting, ...) compare their samples before the first contact at 1e-9 (those whose tips press a soft
-lining from the start, all samples: at 1e-9, 1e-7 and, for the lining that the tips cut, 1e-4; the
-same code with one BLAS thread and with two differs there by 1e-5) and their status: once a tip
-grazes the case the run amplifies round-off (the same code with one BLAS thread and with two moves
-single tip loads by 100 % and the time of the peak contact by a revolution in some of them), so a
-contact transient is compared where it is well conditioned.
+that quantities at rounding level compare by scale; a relative error's floor is 1e-8, a log decrement's or
+a growth rate's at least the solver's neutral threshold, below which an undamped mode's value is rounding
+noise): the modal tables 1e-9 (the paper basis's sixth mode in Table 2, an ill-conditioned eigenproblem,
+moves by 1.2e-10 between machines), the stability map 1e-10 and its boundaries 1e-3 (a boundary is where
+the least decrement crosses -1e-8, a value whose round-off, 1e-12, moves the root by 1e-4 of itself), the
+tracked and listed modes' own columns only where they are defined (``well_defined_modes``); the transient
+samples 1e-9 (the first 0.05 s of the default job at 5 cm and at 0.5 cm), the default job's summary and a
+3-job sweep's tables 0.5 %. The other code paths of the kernel (speed laws, RK6, spin reaction, blade
+removal, bearing failure, Hertz, filler cutting, ...) compare their samples before the first contact at
+1e-9 (those whose tips press a soft lining from the start, all samples: at 1e-9, 1e-7 and, for the lining
+that the tips cut, 3e-3, with the count of tips in contact to one: a tip that grazes the lining at a sample
+is counted or not by round-off; this machine and the one that stored the reference differ there by 5e-4)
+and their status: once a tip grazes the case the run amplifies round-off (the same code with one BLAS
+thread and with two moves single tip loads by 100 % and the time of the peak contact by a revolution in
+some of them), so a contact transient is compared where it is well conditioned.
 
 Issue 13 then took every peak of a run from every step instead of the stored samples (the default job's
 peak contact load 5.57 -> 5.93 MN, +6.4 %; the 3-job sweep's peaks by up to 5.7 %; a lining touched from
@@ -20,7 +25,9 @@ t = 0 has its first contact at 0, not after the first step), by design: the samp
 the summaries' and the sweep tables' columns derived from extremes (``EXTREMES``) and the events' peak
 rows no more. Issue 15 added the events' euler_load rows (a tip's load passing its rotating Euler
 load), issue 17 the blade_loss row, both left out of the comparison; issue 17 also typed the sweep's
-override.* columns as their values (a number, was its text), compared as numbers."""
+override.* columns as their values (a number, was its text), compared as numbers. Issue 18 searched the
+critical speeds beyond the Campbell diagram (the default job's forward 2 at 4169 rpm, above its 3000 rpm): the
+rows found before are compared, the new ones aside."""
 
 from __future__ import annotations
 
@@ -36,13 +43,15 @@ from omegaconf import OmegaConf
 
 from pipeline.__main__ import run_job
 from pipeline.schema import RENAMED
+from solvers.stability import NEUTRAL_GROWTH_RATE, NEUTRAL_LOG_DECREMENT
 from tests.conftest import ROOT, compose_config
 
 REFERENCE = Path(__file__).resolve().parent / "reference" / "pre_refactor"
 CASES = sorted(p.stem for p in REFERENCE.glob("*.json"))
 #: (case prefix, table) -> relative tolerance; the first match wins
 TOLERANCES = [("path_filler_friction", "timeseries", 1e-7), ("path_cutting", "timeseries", 3e-3),
-              ("modal", None, 1e-10), ("stability", None, 1e-10), ("sweep", None, 5e-3), (None, "summary", 5e-3),
+              ("modal", None, 1e-9), ("stability", "boundaries", 1e-3), ("stability", None, 1e-10),
+              ("sweep", None, 5e-3), (None, "summary", 5e-3),
               (None, "timeseries", 1e-9), (None, "events", 1e-9)]
 #: kernel paths whose tips press a soft lining from the start (a smooth contact): compared whole
 LINED = {"path_filler_friction", "path_full_rub", "path_cutting"}
@@ -69,8 +78,25 @@ def tolerance(case: str, table: str) -> float:
     raise KeyError((case, table))
 
 
+def floor(col: str, rtol: float, scale: float) -> float:
+    """The absolute tolerance of a column: ``rtol`` times its largest value; for a relative error (a - b) / b,
+    whose round-off is that of a and b, at least ``REL_ERROR_FLOOR``; for log decrements and damping, and for
+    growth rates, at least the solver's neutral threshold (an undamped mode's decrement is rounding noise below
+    it, ``NEUTRAL_LOG_DECREMENT``, ``NEUTRAL_GROWTH_RATE``)."""
+    if col.startswith("rel_error"):
+        return max(rtol, REL_ERROR_FLOOR)
+    if "log_decrement" in col or "damping_ratio" in col:
+        return max(rtol * scale, NEUTRAL_LOG_DECREMENT)
+    if col.startswith("growth_rate"):
+        return max(rtol * scale, NEUTRAL_GROWTH_RATE)
+    if col == "contact_count" and rtol >= 1e-4:  # a tip within round-off of the lining at a sample: one either way
+        return max(rtol * scale, 1.0)
+    return rtol * scale
+
+
 def compare(ref: dict, df: pd.DataFrame, rtol: float, where: str) -> None:
-    """Every stored column of ``ref`` against ``df`` (thinned like the reference, as many rows)."""
+    """Every stored column of ``ref`` against ``df`` (thinned like the reference, as many rows), each to ``rtol``
+    with the absolute ``floor`` of its kind."""
     for col, values in ref.items():
         if col in SKIP_COLUMNS:
             continue
@@ -80,7 +106,7 @@ def compare(ref: dict, df: pd.DataFrame, rtol: float, where: str) -> None:
             old = old.astype(float)
         if old.dtype.kind in "fi" and new.dtype.kind in "fi":
             scale = np.nanmax(np.abs(old)) if np.isfinite(old).any() else 0.0
-            np.testing.assert_allclose(new.astype(float), old.astype(float), rtol=rtol, atol=rtol * scale,
+            np.testing.assert_allclose(new.astype(float), old.astype(float), rtol=rtol, atol=floor(col, rtol, scale),
                                        equal_nan=True, err_msg=f"{where}.{col}")
         else:
             assert [str(v) for v in new] == [str(v) for v in old], f"{where}.{col}"
@@ -107,6 +133,39 @@ def before_first_contact(case: str, table: str, ref: dict) -> dict:
     stop = int(np.argmax(load > 0)) if (load > 0).any() else load.size
     assert stop >= 3, f"{case}: contact from the first samples"
     return {c: v[:stop] for c, v in ref.items()}
+
+
+#: the absolute floor of a relative error's comparison: the convergence tables' large bases (24 paper functions,
+#: an ill-conditioned eigenproblem) give frequencies to about 2e-9 of themselves, machine to machine
+REL_ERROR_FLOOR = 1e-8
+#: per table whose rows are modes: (the columns of a mode's identity, the columns that name a mode within its
+#: table, whether its branch is fixed at rest: the stability map tracks branches from the first speed)
+MODE_TABLES = {
+    "stability_map": (("frequency_hz", "real_part", "log_decrement", "whirl", "family", "shaft_share"),
+                      ("value", "mode"), True),
+    "system_modes": (("whirl", "family", "shaft_share", "nodal_diameter", "kind"), ("speed_rpm", "mode"), False),
+    "campbell_all": (("whirl", "family", "shaft_share", "nodal_diameter", "kind"), ("speed_rpm", "mode"), False),
+}
+
+
+def well_defined_modes(table: str, ref: dict, full: pd.DataFrame) -> tuple[dict, dict, np.ndarray | None]:
+    """Split a table of modes into the columns compared on every row and a mode's own columns, compared only
+    where the mode is not one of a cluster of more than two equal frequencies: the identical blades' modes of
+    several nodal diameters share a frequency (at rest, 28 of them at 42.8 Hz), and which of them holds a
+    row, or which branch a tracked mode follows at speed (f +- k Omega), was the round-off of the eigen-solver
+    on the machine that stored the reference. Returns (all-row columns, mode columns, kept rows; None: the
+    table has no modes)."""
+    if table not in MODE_TABLES:
+        return ref, {}, None
+    columns, names, at_rest = MODE_TABLES[table]
+    size = {}
+    for key, g in full[full.speed_rpm == 0.0].groupby(names[0]) if at_rest else full.groupby("speed_rpm"):
+        f = g.frequency_hz.to_numpy()
+        for mode, fk in zip(g["mode"], f, strict=True):
+            size[(key, mode)] = int((np.abs(f - fk) <= 1e-9 * abs(fk)).sum())
+    keep = np.array([size[(a, m)] <= 2 for a, m in zip(ref[names[0]], ref["mode"], strict=True)])
+    own = {c: list(np.asarray(ref[c], dtype=object)[keep]) for c in columns if c in ref}
+    return {c: v for c, v in ref.items() if c not in columns}, own, keep
 
 
 def thin(case: str, table: str, df: pd.DataFrame) -> pd.DataFrame:
@@ -169,6 +228,13 @@ def test_results_equal_those_before_the_refactor(case, tmp_path):
             df = df[~df.kind.str.startswith("peak_") & ~df.kind.isin(["euler_load", "blade_loss"])].reset_index(
                 drop=True)
         ref = without_extremes(table, ref)
+        if table == "critical_speeds":  # found since issue 18 beyond the Campbell diagram too: the old rows kept
+            df = pd.concat([df[(df.family == f) & (df["mode"] == m)] for f, m in zip(ref["family"], ref["mode"],
+                                                                                     strict=True)], ignore_index=True)
         assert len(df) == len(next(iter(ref.values()))), f"{case}/{table}: {len(df)} rows"
         ref = before_first_contact(case, table, ref)
-        compare(ref, df.iloc[: len(next(iter(ref.values())))], tolerance(case, table), f"{case}/{table}")
+        full = pd.read_parquet(out / f"{table}.parquet")
+        every_row, own, keep = well_defined_modes(table, ref, full)
+        compare(every_row, df.iloc[: len(next(iter(ref.values())))], tolerance(case, table), f"{case}/{table}")
+        if keep is not None:
+            compare(own, df[keep].reset_index(drop=True), tolerance(case, table), f"{case}/{table}")

@@ -73,7 +73,6 @@ BAD = [
     ("rotor.speed_rpm=1e308", "rotor.speed_rpm", "<= 1e+06"),
     ("transient.loss_time=-1", "transient.loss_time", ">= 0"),
     ("transient.decimate=1000000", "transient.decimate", "must be <= the run's"),
-    ("model.blades=rigid", "model.blades", "the transient needs the flexible blades"),
     ("+integrator.stepp=1e-5", "integrator.stepp", "did you mean integrator.step?"),
     ("+transient.step=1e-5", "transient.step", "renamed integrator.step"),
     ("+rub.full_circumference=true", "rub.full_circumference", "removed"),
@@ -171,6 +170,16 @@ def test_a_rotor_without_blades_refuses_what_needs_them(overrides, key, rule):
     msg = str(err.value)
     assert msg.startswith(key), msg
     assert rule in msg, msg
+
+
+def test_rigid_blades_run_in_the_transient_but_not_as_exact_blades():
+    """``model.blades=rigid`` is a transient of its own (each blade a rigid body); the exact blade is a flexible one,
+    so the two together are refused, naming the key."""
+    validate(compose_config(["stage=transient", "model.blades=rigid"]))
+    with pytest.raises(ConfigError) as err:
+        validate(compose_config(["stage=transient", "model.blades=rigid", "model.blade_model=exact"]))
+    assert str(err.value).startswith("model.blade_model"), str(err.value)
+    assert "the exact blade is a flexible one" in str(err.value)
 
 
 def test_a_rotor_without_blades_is_valid_for_every_stage():

@@ -33,13 +33,28 @@ def mode_kind(share: float, whirl: float, nd: int, threshold: float) -> str:
     return f"blade {nd}ND" if nd >= 0 else "blade"
 
 
+#: relative frequency difference within which modes are one degenerate cluster (identical blades' modes)
+CLUSTER = 1e-9
+
+
+def listing_order(ms: modal.ModeSet, nd: np.ndarray, fmax: float) -> np.ndarray:
+    """The modes below ``fmax`` [Hz] ascending in frequency, a cluster of equal frequencies (the identical
+    blades' modes of several nodal diameters, a doublet at rest) by nodal diameter, then forward before
+    backward: an order that does not depend on the eigen-solver's round-off."""
+    f = ms.frequency
+    below = np.flatnonzero(f <= fmax)
+    below = below[np.argsort(f[below], kind="stable")]
+    cluster = np.concatenate([[0], np.cumsum(np.diff(f[below]) > CLUSTER * np.maximum(np.abs(f[below][1:]), 1.0))])
+    return below[np.lexsort((-ms.whirl[below], nd[below], cluster))]
+
+
 def mode_rows(model: LinearModel, speed: float, threshold: float, fmax: float,
               ms: modal.ModeSet | None = None) -> list[dict]:
     """One row per mode below ``fmax`` [Hz] at ``speed`` [rad/s], named and classified."""
     ms = ms if ms is not None else modal.modes(model, speed, min_shaft_share=threshold)
     nd = modal.nodal_diameter(model, ms.shapes)
     rows = []
-    for i in np.flatnonzero(ms.frequency <= fmax):
+    for i in listing_order(ms, nd, fmax):
         shaft = ms.shaft_share[i] >= threshold
         rows.append({"speed_rpm": float(grid_rpm(speed)), "mode": len(rows) + 1, "frequency_hz": ms.frequency[i],
                      "whirl": ms.whirl[i],

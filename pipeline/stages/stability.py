@@ -14,6 +14,7 @@ import pandas as pd
 from solvers import stability
 from solvers.blades import blade_forms, no_blade_forms
 from solvers.params import Rotor
+from solvers.stability import NEUTRAL_GROWTH_RATE
 
 from ..build import (
     RPM,
@@ -144,11 +145,11 @@ def parametric_rows(problem: stability.Parametric, p: ParametricSettings, amp: f
         rows.append({"kind": p.kind, "amplitude": amp, "speed_rpm": float(grid_rpm(w)),
                      "excitation_hz": problem.excitation_order() * w / (2 * np.pi), "growth_rate_hb": growth[i],
                      "growth_rate_floquet": fl,
-                     "unstable": bool(growth[i] > 1e-9) if np.isfinite(growth[i]) else False})
+                     "unstable": bool(growth[i] > NEUTRAL_GROWTH_RATE) if np.isfinite(growth[i]) else False})
     for a, b, ga, gb in zip(speeds[:-1], speeds[1:], growth[:-1], growth[1:]):
-        if np.isfinite(ga) and np.isfinite(gb) and (ga > 1e-9) != (gb > 1e-9):
+        if np.isfinite(ga) and np.isfinite(gb) and (ga > NEUTRAL_GROWTH_RATE) != (gb > NEUTRAL_GROWTH_RATE):
             def h(w: float) -> float:
-                return problem.growth_rate(w, amp) - 1e-9
+                return problem.growth_rate(w, amp) - NEUTRAL_GROWTH_RATE
 
             root = stability.boundaries(h, [a, b])
             if root:
