@@ -4,6 +4,7 @@ contact law, steady state, run-down against a scipy reference, sweep-rate shift 
 from __future__ import annotations
 
 import functools
+import importlib
 from dataclasses import replace
 
 import numpy as np
@@ -782,6 +783,23 @@ def test_euler_load_events_mark_each_blade_past_its_rotating_euler_load(rotor):
     for e in euler:
         starts = [s["time"] for s in res.events if s["kind"] == "contact_start" and s["index"] == e["index"]]
         assert starts and min(starts) <= e["time"]
+
+
+def test_a_full_event_store_keeps_the_first_events_and_counts_the_rest(rotor, monkeypatch):
+    """The 1 cm hard rub with a store of 5 event rows: the first 5 events of the full run are kept, the others
+    counted as dropped (as many as the full run has beyond 5), and the peaks are those of the full run."""
+    run_module = importlib.import_module("solvers.transient.run")  # the module (the package exports its run())
+
+    r, br = _damped_small(rotor, blade_modes=2)
+    tm = _model(br, r, unbalances=transient.Unbalances(loss_moment=10.0, loss_angle=0.4), clearance=0.01)
+    y0 = np.zeros(2 * tm.size + 2)
+    y0[-1] = W0
+    full = _run(tm, y0, 0.02, 2.5e-6, decimate=10)
+    monkeypatch.setattr(run_module, "EVENT_CAPACITY", 5)
+    small = _run(tm, y0, 0.02, 2.5e-6, decimate=10)
+    assert full.events_dropped == 0 and len(full.events) > 5
+    assert small.events == full.events[:5] and small.events_dropped == len(full.events) - 5
+    assert small.peaks.contact_load[0] == full.peaks.contact_load[0]
 
 
 def tm_case(tm):

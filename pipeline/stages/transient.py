@@ -224,10 +224,18 @@ def finished_status(sim: Simulation, summary: transient.RunSummary, elapsed: flo
              "radial %.4f m, peak contact %.3f MN (%.3f MN over the blade's axial transit)", res.status, res.time[-1],
              elapsed, res.steps, _step_words(res.step), res.step.step, res.step.limit,
              summary.disk_radial.value, summary.contact_load.value / 1e6, summary.transit_contact_load.value / 1e6)
+    warnings = []
     if summary.beyond_linear_blade:
-        status["warnings"] = [f"blade tip deflection {summary.max_tip_deflection_ratio:.2f} L is beyond the range of "
-                              f"the linear blade with second-order shortening ({transient.LINEAR_BLADE_LIMIT} L)"]
-        log.warning(status["warnings"][0])
+        warnings.append(f"blade tip deflection {summary.max_tip_deflection_ratio:.2f} L is beyond the range of the "
+                        f"linear blade with second-order shortening ({transient.LINEAR_BLADE_LIMIT} L)")
+    if res.events_dropped:
+        warnings.append(f"{res.events_dropped} events after the first {len(res.events)} are not in events.parquet "
+                        "(the run's event store is full; the peaks and samples are complete)")
+    for w in warnings:
+        log.warning(w)
+    if warnings:
+        status["warnings"] = warnings
+    status["events_dropped"] = int(res.events_dropped)
     return status
 
 

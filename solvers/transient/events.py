@@ -21,14 +21,14 @@ EVENT_KINDS = {CONTACT_START: "contact_start", CONTACT_END: "contact_end", BEARI
 
 @njit(cache=True)
 def add_event(events, count, t, kind, index, value):
-    """Append the event (t [s], kind, index, value) at row ``count`` if there is room; the new count."""
+    """Append the event (t [s], kind, index, value) at row ``count`` if there is room; the new count, which
+    counts the events beyond the store's rows too (the result reports them as dropped)."""
     if count < events.shape[0]:
         events[count, 0] = t
         events[count, 1] = kind
         events[count, 2] = index
         events[count, 3] = value
-        return count + 1
-    return count
+    return count + 1
 
 
 @njit(cache=True)

@@ -45,7 +45,8 @@ class TransientResult:
     every step (``Peaks``); status 'ok' | 'diverged' | 'failed' (see TransientFailed); reason; steps
     taken (accepted); the lining's final wear per cell [m]; which bearings are still intact; the step
     and what it was chosen from (``stepping.StepChoice``; an error-controlled method's ceiling); the
-    steps rejected by the error control and the right-hand-side evaluations of the run."""
+    steps rejected by the error control and the right-hand-side evaluations of the run; the events that did
+    not fit the store of ``EVENT_CAPACITY`` rows (the first ones are kept; the peaks do not depend on it)."""
 
     time: np.ndarray
     state: np.ndarray
@@ -62,6 +63,7 @@ class TransientResult:
     model: TransientModel = field(repr=False)
     rejected: int = 0
     evaluations: int = 0
+    events_dropped: int = 0
 
     def shaft(self) -> np.ndarray:
         """(rows, n_s) shaft coordinates f."""
@@ -161,15 +163,17 @@ def result_of(model: TransientModel, rec: Recorder, state: RunState, at: Counter
     """The result from the recorder up to ``at``; the cells still being cut keep their groove."""
     for j in range(model.count):
         leave_cell(state, j)
+    kept = min(at.events, rec.events.shape[0])
     events = [{"time": float(e[0]), "kind": EVENT_KINDS[int(e[1])], "index": int(e[2]), "value": float(e[3])}
-              for e in rec.events[:at.events]]
+              for e in rec.events[:kept]]
     tips = TipDiagnostics(*(a[:at.rows] for a in rec.tips))
     last = rec.state[at.rows - 1]
     close_turns(rec.peaks, rec.time[at.rows - 1], disk_radius(last, model.kernel), float(last[-1]))
     return TransientResult(time=rec.time[:at.rows], state=rec.state[:at.rows], tips=tips,
                            bearing_load=rec.bearing_load[:at.rows], events=events, peaks=rec.peaks, status=status,
                            reason=reason, steps=at.steps, wear=state.wear, bearings_alive=state.alive, step=step,
-                           model=model, rejected=plan.rejected(), evaluations=plan.evaluations(at.steps))
+                           model=model, rejected=plan.rejected(), evaluations=plan.evaluations(at.steps),
+                           events_dropped=at.events - kept)
 
 
 def run(model: TransientModel, y0: np.ndarray, options: RunOptions, integrator: Integrator | None = None,
