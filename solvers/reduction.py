@@ -76,7 +76,8 @@ def reduced_shaft_basis(rotor: Rotor, basis: ShaftBasis, cutoff_hz: float) -> Re
     kept = phi[:, np.sqrt(np.clip(w2, 0.0, None)) < 2.0 * np.pi * cutoff_hz]
     shapes = np.linalg.solve(k, static_loads(rotor, basis))
     v = np.hstack([kept, shapes])
-    gram_w, gram_v = sla.eigh(v.T @ m @ v)
+    v = v / np.sqrt(np.einsum("ij,ij->j", v, m @ v))  # each of unit modal mass, so that the drop below measures
+    gram_w, gram_v = sla.eigh(v.T @ m @ v)            # dependence, not size (a unit load's shape is ~1e-8 m)
     keep = gram_w > 1e-12 * gram_w.max()
     q = v @ gram_v[:, keep] / np.sqrt(gram_w[keep])
     _, rot = sla.eigh(q.T @ k @ q)

@@ -6,7 +6,7 @@ Both rotors with their blades rigid (lumped into the bladed disk, as the FE mode
 (``sinha_fan``: a uniform shaft, guided root on bearing b1, the overhung disk) on its default Legendre basis
 (m = 12), and ``overhung_fan`` (three stepped sections, a free root, two bearings, two disks inside the span
 and the fan overhung) on its spline basis (m = 32) reduced to its modes below 3 kHz with the static shapes
-at the bearings and the disk (``solvers.reduction``: 11 functions a plane). The FE model has 60 elements
+at the bearings and the disk (``solvers.reduction``: 14 functions a plane). The FE model has 60 elements
 (converged: 120 elements give the same frequencies to 1e-6)."""
 
 from __future__ import annotations
@@ -247,10 +247,56 @@ def test_unbalance_run_down_matches_the_fe_model_in_time(name):
     assert float(res.peaks.disk_time[0]) == pytest.approx(at, rel=0.01)
 
 
+def _static_loads(model, fe_model: fe.FeRotor, rotor) -> list[tuple[str, np.ndarray, np.ndarray]]:
+    """(name, the Galerkin model's generalized load, the FE model's) of a unit x force at the bladed disk, a
+    unit moment there and a unit x force at each bearing."""
+    def fe_slope(z: float) -> np.ndarray:
+        return fe_model.station(z, 1.0)[0] - fe_model.station(z)[0]
+
+    z = rotor.disk_position
+    out = [("disk force", model.station(z)[0], fe_model.station(z)[0]),
+           ("disk moment", model.slope(z)[0], fe_slope(z))]
+    return out + [(f"{b.name} force", model.station(b.position)[0], fe_model.station(b.position)[0])
+                  for b in rotor.bearings]
+
+
+def test_static_compliance_matches_the_fe_model(shipped):
+    """At rest, a unit force and a unit moment at the bladed disk and a unit force at each bearing: the
+    deflections at the disk and at every bearing within 0.5 % of the largest of each load against the FE model,
+    whose Hermite elements are exact at their nodes for the statics of a beam loaded there (the reduced basis
+    holds these shapes exactly; the paper rotor's Legendre basis, m = 12, comes within 0.14 %)."""
+    _, rotor, model, fe_model, _ = shipped
+    stations = [rotor.disk_position] + [b.position for b in rotor.bearings]
+    k = model.matrices(0.0)[2]
+    for name, load, fe_load in _static_loads(model, fe_model, rotor):
+        ours = np.array([model.station(z)[0] @ np.linalg.solve(k, load) for z in stations])
+        ref = np.array([fe_model.station(z)[0] @ np.linalg.solve(fe_model.stiffness, fe_load) for z in stations])
+        np.testing.assert_allclose(ours, ref, rtol=0.0, atol=TOLERANCE * np.abs(ref).max(), err_msg=name)
+
+
+@pytest.mark.parametrize("blades", ["rigid", "none"])
+def test_a_force_at_a_bearing_of_a_rotor_on_two_bearings_moves_it_by_one_over_k(blades):
+    """overhung_fan (a free shaft on two bearings: statically determinate) with its default reduced basis: a unit
+    force at one bearing is carried by that bearing alone, so it moves by exactly 1 / k_xx and the other bearing
+    not at all (the shaft turns about it unbent); to 1e-8."""
+    extra = ["model.blades=rigid"] if blades == "rigid" else ["rotor.blades=null"]
+    cfg = compose_config(["rotor=overhung_fan", *extra])
+    rotor = rotor_from(cfg)
+    model = linear_model(rotor, discretisation_from(cfg))
+    k = model.matrices(0.0)[2]
+    for b in rotor.bearings:
+        x = np.linalg.solve(k, model.station(b.position)[0])
+        moved = {o.name: float(model.station(o.position)[0] @ x) for o in rotor.bearings}
+        k_xx = float(cfg.bearing[b.name].kxx)
+        assert moved[b.name] == pytest.approx(1.0 / k_xx, rel=1e-8), b.name
+        assert all(abs(v) < 1e-8 / k_xx for name, v in moved.items() if name != b.name), moved
+
+
 def test_the_reduced_basis_keeps_the_low_modes_and_drops_the_stiff_ones():
     """overhung_fan's spline basis (m = 32) reduced to its modes below 3 kHz and the static shapes: the first
     eight whirl frequencies at the top speed within 1e-4 of the FE model, where the spline basis alone has
-    modes up to 190 kHz and the reduced one none beyond twice its cut-off (the transient's step follows)."""
+    modes up to 190 kHz and the reduced one none beyond a tenth of that (9.6 kHz: the static shapes' Ritz
+    modes; the blades' tenth mode, 30 kHz, sets the transient's step)."""
     cfg = compose_config(["rotor=overhung_fan", "model.blades=rigid"])
     rotor, disc = rotor_from(cfg), discretisation_from(cfg)
     top = float(cfg.modal.campbell_max_rpm) * RPM
@@ -258,7 +304,7 @@ def test_the_reduced_basis_keeps_the_low_modes_and_drops_the_stiff_ones():
     full = modal.modes(linear_model(rotor, replace(disc, shaft_cutoff_hz=None)), top, min_shaft_share=0.0).frequency
     ref = fe.eigenvalues(fe.of_rotor(rotor, ELEMENTS), top)[0].imag[:8] / (2 * np.pi)
     np.testing.assert_allclose(reduced[:8], ref, rtol=1e-4)
-    assert full.max() > 1e5 and reduced.max() < 2.0 * disc.shaft_cutoff_hz
+    assert full.max() > 1e5 and reduced.max() < 0.1 * full.max()
 
 
 def test_the_reduced_basis_gives_the_blade_loss_transient_of_the_full_one():
