@@ -153,7 +153,11 @@ def track(model_at: Callable[[float], LinearModel], speeds: Sequence[float], cou
     speeds = np.asarray(speeds, dtype=float)
     sets = [modal.modes(model_at(w), w, min_shaft_share=min_shaft_share) for w in speeds]
     first = np.arange(min(sets[0].frequency.size, 3 * count))[:count]
-    index = tracking.follow(sets, first, tracking.Eigenvector(3 * count))
+    start = sets[0]
+    if speeds.size > 1 and speeds[1] > speeds[0]:
+        above = speeds[0] + SEED_SHARE * (speeds[1] - speeds[0])
+        start = resolved_clusters(sets[0], modal.modes(model_at(above), above, min_shaft_share=min_shaft_share))
+    index = tracking.follow([start, *sets[1:]], first, tracking.Eigenvector(3 * count))
     damped = [least_damped(ms.log_decrement) for ms in sets]
 
     def picked(name: str) -> np.ndarray:
@@ -163,6 +167,42 @@ def track(model_at: Callable[[float], LinearModel], speeds: Sequence[float], cou
                         frequency=picked("frequency"), whirl=picked("whirl"), shaft_share=picked("shaft_share"),
                         min_all=np.array([ms.log_decrement.min() for ms in sets]),
                         min_damped=np.array([d[0] for d in damped]), neutral=np.array([d[1] for d in damped]))
+
+
+#: where the tracking's first set resolves its clusters: this share of the first speed step above it [-]
+SEED_SHARE = 1e-6
+#: relative frequency difference within which modes are one cluster [-]
+CLUSTER = 1e-9
+
+
+def clusters(frequency: np.ndarray) -> list[tuple[int, int]]:
+    """(start, stop) of every run of more than two equal frequencies (ascending, within CLUSTER of each other):
+    the identical blades' modes of several harmonics, which no property of the rotor orders at one speed."""
+    f = np.asarray(frequency)
+    breaks = np.flatnonzero(np.diff(f) > CLUSTER * np.maximum(np.abs(f[1:]), 1.0)) + 1
+    edges = np.concatenate([[0], breaks, [f.size]])
+    return [(int(a), int(b)) for a, b in zip(edges[:-1], edges[1:]) if b - a > 2]
+
+
+def resolved_clusters(rest: modal.ModeSet, above: modal.ModeSet) -> modal.ModeSet:
+    """``rest`` with each cluster's shapes, whirl and shaft share those of the same modes a little above it
+    (``above``, where the spin splits a cluster into f +- k Omega, ascending): the limits of the branches that
+    leave the cluster, so that tracking from ``rest`` follows the lowest of them, whatever the eigen-solver's
+    round-off made of the degenerate shapes. The eigenvalues stay those of ``rest``; a cluster ``above`` does
+    not hold at the same places (or a set of another size) leaves ``rest`` as it is."""
+    if above.frequency.size != rest.frequency.size:
+        return rest
+    shapes, whirl, share = rest.shapes.copy(), rest.whirl.copy(), rest.shaft_share.copy()
+    for a, b in clusters(rest.frequency):
+        lo, hi = rest.frequency[a], rest.frequency[b - 1]
+        gap_below = rest.frequency[a - 1] if a > 0 else -np.inf
+        gap_above = rest.frequency[b] if b < rest.frequency.size else np.inf
+        if not (gap_below < above.frequency[a] and above.frequency[b - 1] < gap_above
+                and abs(above.frequency[a] - lo) < 0.5 * (lo - gap_below) + 1e-300
+                and abs(above.frequency[b - 1] - hi) < 0.5 * (gap_above - hi) + 1e-300):
+            continue
+        shapes[:, a:b], whirl[a:b], share[a:b] = above.shapes[:, a:b], above.whirl[a:b], above.shaft_share[a:b]
+    return replace(rest, shapes=shapes, whirl=whirl, shaft_share=share)
 
 
 #: |log decrement| below which a mode counts as neutral: an undamped mode (e.g. a blade mode that no

@@ -153,7 +153,8 @@ def well_defined_modes(table: str, ref: dict, full: pd.DataFrame) -> tuple[dict,
     where the mode is not one of a cluster of more than two equal frequencies: the identical blades' modes of
     several nodal diameters share a frequency (at rest, 28 of them at 42.8 Hz), and which of them holds a
     row, or which branch a tracked mode follows at speed (f +- k Omega), was the round-off of the eigen-solver
-    on the machine that stored the reference. Returns (all-row columns, mode columns, kept rows; None: the
+    on the machine that stored the reference (today both are fixed: by nodal diameter, and the branches
+    leaving the cluster, ``stability.resolved_clusters``). Returns (all-row columns, mode columns, kept rows; None: the
     table has no modes)."""
     if table not in MODE_TABLES:
         return ref, {}, None

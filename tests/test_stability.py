@@ -151,3 +151,45 @@ def test_equation_38_parts_have_the_papers_symmetries(rotor):
     sym_uv = 0.5 * (b2[0:ns:2, 1:ns:2] + b2[0:ns:2, 1:ns:2].T)[1:, 1:]
     np.testing.assert_allclose(sym_uv, 0.5 * np.outer(w1, w1)[1:, 1:], rtol=1e-9, atol=1e-12)
     assert p.F.shape == (model.size, 2)
+
+
+def test_tracked_branches_do_not_depend_on_the_degenerate_shapes_at_rest():
+    """The default bladed rotor (Coleman) at rest has the 28 identical blades' modes of every harmonic at one
+    frequency (42.80 Hz), so the eigen-solver's shapes there are any basis of that space, its round-off on the
+    machine at hand. The map's tracked modes start from the branches that leave the cluster (the shapes just above
+    rest, ``stability.resolved_clusters``): scrambling the degenerate shapes at rest by a random unitary mix,
+    as another machine's round-off would, leaves every tracked frequency unchanged; the six branches out of the
+    cluster are the lowest of its f +- k Omega at the first speed."""
+    from dataclasses import replace
+
+    from pipeline.build import discretisation_from, linear_model, rotor_from
+    from tests.conftest import compose_config
+
+    cfg = compose_config([])
+    model = linear_model(rotor_from(cfg), discretisation_from(cfg))
+    speeds = np.array([0.0, 200.0, 400.0]) * np.pi / 30.0
+    plain = modal.modes
+
+    def scrambled(m, w, *args, **kwargs):
+        ms = plain(m, w, *args, **kwargs)
+        if w != 0.0:
+            return ms
+        shapes = ms.shapes.copy()
+        rng = np.random.default_rng(7)
+        for a, b in stability.clusters(ms.frequency):
+            q, _ = np.linalg.qr(rng.normal(size=(b - a, b - a)) + 1j * rng.normal(size=(b - a, b - a)))
+            shapes[:, a:b] = shapes[:, a:b] @ q
+        return replace(ms, shapes=shapes)
+
+    reference = stability.track(lambda w: model, speeds, 8)
+    stability.modal.modes = scrambled
+    try:
+        mixed = stability.track(lambda w: model, speeds, 8)
+    finally:
+        stability.modal.modes = plain
+    assert stability.clusters(plain(model, 0.0).frequency)  # the case this guards
+    np.testing.assert_allclose(mixed.frequency, reference.frequency, rtol=1e-9)
+    first = plain(model, speeds[1])
+    blade = (np.abs(first.frequency - 42.8) < 14 * 200 / 60 + 1.0) & (first.shaft_share < 0.5)
+    leaving = np.sort(first.frequency[blade])
+    np.testing.assert_allclose(np.sort(reference.frequency[1, 2:8]), leaving[:6], rtol=1e-9)
