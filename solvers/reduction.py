@@ -76,8 +76,9 @@ def reduced_shaft_basis(rotor: Rotor, basis: ShaftBasis, cutoff_hz: float) -> Re
     kept = phi[:, np.sqrt(np.clip(w2, 0.0, None)) < 2.0 * np.pi * cutoff_hz]
     shapes = np.linalg.solve(k, static_loads(rotor, basis))
     v = np.hstack([kept, shapes])
-    v = v / np.sqrt(np.einsum("ij,ij->j", v, m @ v))  # each of unit modal mass, so that the drop below measures
-    gram_w, gram_v = sla.eigh(v.T @ m @ v)            # dependence, not size (a unit load's shape is ~1e-8 m)
+    norms = np.sqrt(np.einsum("ij,ij->j", v, m @ v))
+    v = v[:, norms > 0.0] / norms[norms > 0.0]  # each of unit modal mass (a load on a held station moves nothing),
+    gram_w, gram_v = sla.eigh(v.T @ m @ v)      # so that the drop below measures dependence, not size (~1e-8 m)
     keep = gram_w > 1e-12 * gram_w.max()
     q = v @ gram_v[:, keep] / np.sqrt(gram_w[keep])
     _, rot = sla.eigh(q.T @ k @ q)

@@ -161,7 +161,7 @@ def track(model_at: Callable[[float], LinearModel], speeds: Sequence[float], cou
     damped = [least_damped(ms.log_decrement) for ms in sets]
 
     def picked(name: str) -> np.ndarray:
-        return np.array([getattr(ms, name)[index[i]] for i, ms in enumerate(sets)])
+        return np.array([getattr(ms, name)[index[i]] for i, ms in enumerate([start, *sets[1:]])])
 
     return TrackedModes(speeds=speeds, eigenvalues=picked("eigenvalues"), log_decrement=picked("log_decrement"),
                         frequency=picked("frequency"), whirl=picked("whirl"), shaft_share=picked("shaft_share"),
@@ -188,21 +188,27 @@ def resolved_clusters(rest: modal.ModeSet, above: modal.ModeSet) -> modal.ModeSe
     """``rest`` with each cluster's shapes, whirl and shaft share those of the same modes a little above it
     (``above``, where the spin splits a cluster into f +- k Omega, ascending): the limits of the branches that
     leave the cluster, so that tracking from ``rest`` follows the lowest of them, whatever the eigen-solver's
-    round-off made of the degenerate shapes. The eigenvalues stay those of ``rest``; a cluster ``above`` does
-    not hold at the same places (or a set of another size) leaves ``rest`` as it is."""
+    round-off made of the degenerate shapes. The eigenvalues stay those of ``rest``; a cluster whose places
+    ``above`` hold shapes outside its span (another mode moved in; ``in_span``), or a set of another size, leaves
+    ``rest`` as it is."""
     if above.frequency.size != rest.frequency.size:
         return rest
     shapes, whirl, share = rest.shapes.copy(), rest.whirl.copy(), rest.shaft_share.copy()
     for a, b in clusters(rest.frequency):
-        lo, hi = rest.frequency[a], rest.frequency[b - 1]
-        gap_below = rest.frequency[a - 1] if a > 0 else -np.inf
-        gap_above = rest.frequency[b] if b < rest.frequency.size else np.inf
-        if not (gap_below < above.frequency[a] and above.frequency[b - 1] < gap_above
-                and abs(above.frequency[a] - lo) < 0.5 * (lo - gap_below) + 1e-300
-                and abs(above.frequency[b - 1] - hi) < 0.5 * (gap_above - hi) + 1e-300):
-            continue
-        shapes[:, a:b], whirl[a:b], share[a:b] = above.shapes[:, a:b], above.whirl[a:b], above.shaft_share[a:b]
+        if in_span(above.shapes[:, a:b], rest.shapes[:, a:b]):
+            shapes[:, a:b], whirl[a:b], share[a:b] = above.shapes[:, a:b], above.whirl[a:b], above.shaft_share[a:b]
     return replace(rest, shapes=shapes, whirl=whirl, shaft_share=share)
+
+
+#: 1 - |projection| of a unit shape on a cluster's span within which it lies in it [-]
+SPAN_TOLERANCE = 1e-6
+
+
+def in_span(shapes: np.ndarray, space: np.ndarray) -> bool:
+    """Whether every column of ``shapes`` lies in the span of the columns of ``space`` (to SPAN_TOLERANCE)."""
+    q, _ = np.linalg.qr(space)
+    unit = shapes / np.linalg.norm(shapes, axis=0)
+    return bool(np.all(np.linalg.norm(q.conj().T @ unit, axis=0) >= 1.0 - SPAN_TOLERANCE))
 
 
 #: |log decrement| below which a mode counts as neutral: an undamped mode (e.g. a blade mode that no

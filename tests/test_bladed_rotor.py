@@ -53,7 +53,9 @@ def test_rigid_blades_of_their_own_are_the_lumped_disk(rotor, count, theta):
 
 def test_a_rotor_without_blades_is_the_shaft_disk_model(rotor):
     """No blade row (``rotor.blades`` None): the bladed rotor has the shaft's coordinates only and is the
-    shaft-disk model of the disk alone."""
+    shaft-disk model of the disk alone in both blade-angle treatments (the no-blade path adds nothing), and the
+    row's removal removes exactly its lumped mass N M_b W_0(L)^2; the physics of such a rotor is checked against
+    the FE model in tests/test_own_rotor.py (bare_overhung_fan)."""
     bare = replace(rotor, blades=None)
     basis = ShaftBasis("legendre", bare.shaft.length, 6)
     br = assemble_bladed_rotor(bare, basis, None)

@@ -263,15 +263,17 @@ def _static_loads(model, fe_model: fe.FeRotor, rotor) -> list[tuple[str, np.ndar
 def test_static_compliance_matches_the_fe_model(shipped):
     """At rest, a unit force and a unit moment at the bladed disk and a unit force at each bearing: the
     deflections at the disk and at every bearing within 0.5 % of the largest of each load against the FE model,
-    whose Hermite elements are exact at their nodes for the statics of a beam loaded there (the reduced basis
-    holds these shapes exactly; the paper rotor's Legendre basis, m = 12, comes within 0.14 %)."""
-    _, rotor, model, fe_model, _ = shipped
+    whose Hermite elements are exact at their nodes for the statics of a beam loaded there: within 1e-6 on the
+    reduced bases, which hold these shapes (measured 6e-11, 6e-9 without the blade row; 4.4e-3 when the
+    reduction dropped them), and 0.5 % on the paper rotor's Legendre basis, m = 12 (measured 0.14 %)."""
+    name, rotor, model, fe_model, _ = shipped
+    tolerance = TOLERANCE if name == "sinha_fan" else 1e-6
     stations = [rotor.disk_position] + [b.position for b in rotor.bearings]
     k = model.matrices(0.0)[2]
-    for name, load, fe_load in _static_loads(model, fe_model, rotor):
+    for what, load, fe_load in _static_loads(model, fe_model, rotor):
         ours = np.array([model.station(z)[0] @ np.linalg.solve(k, load) for z in stations])
         ref = np.array([fe_model.station(z)[0] @ np.linalg.solve(fe_model.stiffness, fe_load) for z in stations])
-        np.testing.assert_allclose(ours, ref, rtol=0.0, atol=TOLERANCE * np.abs(ref).max(), err_msg=name)
+        np.testing.assert_allclose(ours, ref, rtol=0.0, atol=tolerance * np.abs(ref).max(), err_msg=f"{name}: {what}")
 
 
 @pytest.mark.parametrize("blades", ["rigid", "none"])
@@ -295,8 +297,8 @@ def test_a_force_at_a_bearing_of_a_rotor_on_two_bearings_moves_it_by_one_over_k(
 def test_the_reduced_basis_keeps_the_low_modes_and_drops_the_stiff_ones():
     """overhung_fan's spline basis (m = 32) reduced to its modes below 3 kHz and the static shapes: the first
     eight whirl frequencies at the top speed within 1e-4 of the FE model, where the spline basis alone has
-    modes up to 190 kHz and the reduced one none beyond a tenth of that (9.6 kHz: the static shapes' Ritz
-    modes; the blades' tenth mode, 30 kHz, sets the transient's step)."""
+    modes up to 190 kHz and the reduced one none beyond four times its cut-off (9.6 kHz: the static shapes'
+    Ritz modes; the blades' tenth mode, 30 kHz, sets the transient's step)."""
     cfg = compose_config(["rotor=overhung_fan", "model.blades=rigid"])
     rotor, disc = rotor_from(cfg), discretisation_from(cfg)
     top = float(cfg.modal.campbell_max_rpm) * RPM
@@ -304,7 +306,7 @@ def test_the_reduced_basis_keeps_the_low_modes_and_drops_the_stiff_ones():
     full = modal.modes(linear_model(rotor, replace(disc, shaft_cutoff_hz=None)), top, min_shaft_share=0.0).frequency
     ref = fe.eigenvalues(fe.of_rotor(rotor, ELEMENTS), top)[0].imag[:8] / (2 * np.pi)
     np.testing.assert_allclose(reduced[:8], ref, rtol=1e-4)
-    assert full.max() > 1e5 and reduced.max() < 0.1 * full.max()
+    assert full.max() > 1e5 and reduced.max() < 4.0 * disc.shaft_cutoff_hz
 
 
 def test_the_reduced_basis_gives_the_blade_loss_transient_of_the_full_one():

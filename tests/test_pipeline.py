@@ -71,6 +71,32 @@ def test_modes_of_one_frequency_are_listed_by_nodal_diameter(modal_job):
     assert keys == sorted(keys) and cluster.nodal_diameter.nunique() >= 10
 
 
+def test_the_listing_of_a_cluster_does_not_depend_on_the_solvers_order():
+    """The modes at rest listed from the eigen-solver's set and from the same set with each cluster of equal
+    frequencies reversed (another order of the degenerate modes, as another machine's round-off gives): the same
+    rows, nodal diameter by nodal diameter."""
+    from dataclasses import fields, replace
+
+    from pipeline.build import discretisation_from, linear_model, rotor_from
+    from pipeline.stages.modal import mode_rows
+    from solvers import modal, stability
+
+    cfg = compose_config(["stage=modal"])
+    model = linear_model(rotor_from(cfg), discretisation_from(cfg))
+    ms = modal.modes(model, 0.0, min_shaft_share=0.5)
+    order = np.arange(ms.frequency.size)
+    spans = stability.clusters(ms.frequency)
+    assert spans
+    for a, b in spans:
+        order[a:b] = order[a:b][::-1]
+    per_mode = {f.name: getattr(ms, f.name)[order] for f in fields(ms) if f.name not in ("shapes", "min_shaft_share")}
+    reversed_set = replace(ms, shapes=ms.shapes[:, order], **per_mode)
+    plain, other = (pd.DataFrame(mode_rows(model, 0.0, 0.5, 150.0, s)) for s in (ms, reversed_set))
+    for col in ("mode", "nodal_diameter", "family", "kind"):
+        assert plain[col].tolist() == other[col].tolist(), col
+    np.testing.assert_allclose(plain.frequency_hz, other.frequency_hz, rtol=1e-9)
+
+
 def test_critical_speeds_are_searched_beyond_the_campbell_diagram(modal_job):
     """The paper rotor's second forward critical (4208 rpm) lies above its Campbell diagram (3000 rpm): the
     search goes on beyond it, and at the speed it reports a forward whirl frequency of the model equals the spin

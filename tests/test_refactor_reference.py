@@ -3,17 +3,18 @@ tests/reference/make_pre_refactor.py with the config keys of that time) against 
 keys mapped to the new ones by ``pipeline.schema.RENAMED``.
 
 Tolerances (relative, with an absolute floor of the same factor times the column's largest value, so
-that quantities at rounding level compare by scale; a relative error's floor is 1e-8, a log decrement's or
-a growth rate's at least the solver's neutral threshold, below which an undamped mode's value is rounding
-noise): the modal tables 1e-9 (the paper basis's sixth mode in Table 2, an ill-conditioned eigenproblem,
-moves by 1.2e-10 between machines), the stability map 1e-10 and its boundaries 1e-3 (a boundary is where
+that quantities at rounding level compare by scale; a relative error's floor is 1e-8, a log decrement's
+1e-9 and a growth rate's 1e-10 1/s, above an undamped mode's rounding noise): the modal tables 1e-10,
+Table 2 and the convergence table 1e-9 (the paper basis's sixth mode in Table 2, an ill-conditioned
+eigenproblem, moves by 1.2e-10 between machines), Table 4 1e-8 (its Chebyshev reference of the rotating
+blade, a collocation eigenproblem, by 5.6e-9), the stability map 1e-10 and its boundaries 1e-3 (a boundary is where
 the least decrement crosses -1e-8, a value whose round-off, 1e-12, moves the root by 1e-4 of itself), the
 tracked and listed modes' own columns only where they are defined (``well_defined_modes``); the transient
 samples 1e-9 (the first 0.05 s of the default job at 5 cm and at 0.5 cm), the default job's summary and a
 3-job sweep's tables 0.5 %. The other code paths of the kernel (speed laws, RK6, spin reaction, blade
 removal, bearing failure, Hertz, filler cutting, ...) compare their samples before the first contact at
 1e-9 (those whose tips press a soft lining from the start, all samples: at 1e-9, 1e-7 and, for the lining
-that the tips cut, 3e-3, with the count of tips in contact to one: a tip that grazes the lining at a sample
+that the tips cut, 1e-3, with the count of tips in contact to one: a tip that grazes the lining at a sample
 is counted or not by round-off; this machine and the one that stored the reference differ there by 5e-4)
 and their status: once a tip grazes the case the run amplifies round-off (the same code with one BLAS
 thread and with two moves single tip loads by 100 % and the time of the peak contact by a revolution in
@@ -27,7 +28,7 @@ rows no more. Issue 15 added the events' euler_load rows (a tip's load passing i
 load), issue 17 the blade_loss row, both left out of the comparison; issue 17 also typed the sweep's
 override.* columns as their values (a number, was its text), compared as numbers. Issue 18 searched the
 critical speeds beyond the Campbell diagram (the default job's forward 2 at 4169 rpm, above its 3000 rpm): the
-rows found before are compared, the new ones aside."""
+rows within the diagram are compared, those beyond it aside."""
 
 from __future__ import annotations
 
@@ -38,19 +39,21 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import pyarrow.parquet as pq
 import pytest
 from omegaconf import OmegaConf
 
 from pipeline.__main__ import run_job
 from pipeline.schema import RENAMED
-from solvers.stability import NEUTRAL_GROWTH_RATE, NEUTRAL_LOG_DECREMENT
 from tests.conftest import ROOT, compose_config
 
 REFERENCE = Path(__file__).resolve().parent / "reference" / "pre_refactor"
 CASES = sorted(p.stem for p in REFERENCE.glob("*.json"))
 #: (case prefix, table) -> relative tolerance; the first match wins
-TOLERANCES = [("path_filler_friction", "timeseries", 1e-7), ("path_cutting", "timeseries", 3e-3),
-              ("modal", None, 1e-9), ("stability", "boundaries", 1e-3), ("stability", None, 1e-10),
+TOLERANCES = [("path_filler_friction", "timeseries", 1e-7), ("path_cutting", "timeseries", 1e-3),
+              ("modal", "table2", 1e-9), ("modal", "convergence", 1e-9), ("modal", "table4", 1e-8),
+              ("modal", None, 1e-10),
+              ("stability", "boundaries", 1e-3), ("stability", None, 1e-10),
               ("sweep", None, 5e-3), (None, "summary", 5e-3),
               (None, "timeseries", 1e-9), (None, "events", 1e-9)]
 #: kernel paths whose tips press a soft lining from the start (a smooth contact): compared whole
@@ -81,14 +84,13 @@ def tolerance(case: str, table: str) -> float:
 def floor(col: str, rtol: float, scale: float) -> float:
     """The absolute tolerance of a column: ``rtol`` times its largest value; for a relative error (a - b) / b,
     whose round-off is that of a and b, at least ``REL_ERROR_FLOOR``; for log decrements and damping, and for
-    growth rates, at least the solver's neutral threshold (an undamped mode's decrement is rounding noise below
-    it, ``NEUTRAL_LOG_DECREMENT``, ``NEUTRAL_GROWTH_RATE``)."""
+    growth rates, at least their rounding noise on an undamped mode (``DECREMENT_NOISE``, ``GROWTH_RATE_NOISE``)."""
     if col.startswith("rel_error"):
         return max(rtol, REL_ERROR_FLOOR)
     if "log_decrement" in col or "damping_ratio" in col:
-        return max(rtol * scale, NEUTRAL_LOG_DECREMENT)
+        return max(rtol * scale, DECREMENT_NOISE)
     if col.startswith("growth_rate"):
-        return max(rtol * scale, NEUTRAL_GROWTH_RATE)
+        return max(rtol * scale, GROWTH_RATE_NOISE)
     if col == "contact_count" and rtol >= 1e-4:  # a tip within round-off of the lining at a sample: one either way
         return max(rtol * scale, 1.0)
     return rtol * scale
@@ -135,6 +137,10 @@ def before_first_contact(case: str, table: str, ref: dict) -> dict:
     return {c: v[:stop] for c, v in ref.items()}
 
 
+#: the absolute floors of log decrements (and damping ratios) [-] and of growth rates [1/s]: an undamped mode's
+#: value is rounding noise, up to 3.5e-11 and 3e-13 between machines, well below the solver's neutral
+#: thresholds (``NEUTRAL_LOG_DECREMENT`` 1e-8, ``NEUTRAL_GROWTH_RATE`` 1e-9)
+DECREMENT_NOISE, GROWTH_RATE_NOISE = 1e-9, 1e-10
 #: the absolute floor of a relative error's comparison: the convergence tables' large bases (24 paper functions,
 #: an ill-conditioned eigenproblem) give frequencies to about 2e-9 of themselves, machine to machine
 REL_ERROR_FLOOR = 1e-8
@@ -229,9 +235,9 @@ def test_results_equal_those_before_the_refactor(case, tmp_path):
             df = df[~df.kind.str.startswith("peak_") & ~df.kind.isin(["euler_load", "blade_loss"])].reset_index(
                 drop=True)
         ref = without_extremes(table, ref)
-        if table == "critical_speeds":  # found since issue 18 beyond the Campbell diagram too: the old rows kept
-            df = pd.concat([df[(df.family == f) & (df["mode"] == m)] for f, m in zip(ref["family"], ref["mode"],
-                                                                                     strict=True)], ignore_index=True)
+        if table == "critical_speeds":  # found since issue 18 beyond the Campbell diagram too: those within it
+            config = OmegaConf.create(pq.read_schema(out / f"{table}.parquet").metadata[b"tiprub.config"].decode())
+            df = df[df.speed_rpm <= float(config.modal.campbell_max_rpm)].reset_index(drop=True)
         assert len(df) == len(next(iter(ref.values()))), f"{case}/{table}: {len(df)} rows"
         ref = before_first_contact(case, table, ref)
         full = pd.read_parquet(out / f"{table}.parquet")

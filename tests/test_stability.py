@@ -193,3 +193,27 @@ def test_tracked_branches_do_not_depend_on_the_degenerate_shapes_at_rest():
     blade = (np.abs(first.frequency - 42.8) < 14 * 200 / 60 + 1.0) & (first.shaft_share < 0.5)
     leaving = np.sort(first.frequency[blade])
     np.testing.assert_allclose(np.sort(reference.frequency[1, 2:8]), leaving[:6], rtol=1e-9)
+
+
+def test_a_cluster_takes_the_shapes_above_rest_only_from_its_own_span():
+    """``resolved_clusters`` on a made-up set: three equal frequencies (a cluster) beside a lone mode. Above rest,
+    shapes of the cluster's own span replace its degenerate ones; a lone mode that moved into one of its places
+    (a shape outside the span) leaves the set at rest as it was."""
+    rng = np.random.default_rng(3)
+
+    def mode_set(freq, shapes):
+        k = len(freq)
+        lam = 1j * 2 * np.pi * np.asarray(freq, dtype=float)
+        return modal.ModeSet(eigenvalues=lam, frequency=np.asarray(freq, dtype=float), log_decrement=np.zeros(k),
+                             damping_ratio=np.zeros(k), whirl=np.zeros(k), shapes=shapes, shaft_share=np.zeros(k))
+
+    basis = np.linalg.qr(rng.normal(size=(6, 6)))[0]
+    rest = mode_set([10.0, 20.0, 20.0, 20.0], basis[:, :4])
+    mix = np.linalg.qr(rng.normal(size=(3, 3)))[0]
+    own = basis[:, 1:4] @ mix
+    above = mode_set([10.0, 19.9, 20.0, 20.1], np.column_stack([basis[:, 0], own]))
+    np.testing.assert_allclose(stability.resolved_clusters(rest, above).shapes[:, 1:4], own)
+    intruder = np.column_stack([basis[:, 0], own[:, :2], basis[:, 4]])
+    moved = stability.resolved_clusters(rest, mode_set([10.0, 19.9, 20.0, 20.1], intruder))
+    np.testing.assert_array_equal(moved.shapes, rest.shapes)
+    assert stability.clusters(rest.frequency) == [(1, 4)]

@@ -44,6 +44,8 @@ def listing_order(ms: modal.ModeSet, nd: np.ndarray, fmax: float) -> np.ndarray:
     f = ms.frequency
     below = np.flatnonzero(f <= fmax)
     below = below[np.argsort(f[below], kind="stable")]
+    if below.size == 0:
+        return below
     cluster = np.concatenate([[0], np.cumsum(np.diff(f[below]) > CLUSTER * np.maximum(np.abs(f[below][1:]), 1.0))])
     return below[np.lexsort((-ms.whirl[below], nd[below], cluster))]
 
