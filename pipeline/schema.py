@@ -161,6 +161,21 @@ def _get(cfg: DictConfig, key: str) -> Any:
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
 SKIP = ("defaults", "hydra")
 GROUPS = ("rotor", "rub", "bearing", "speed", "integrator")
+#: the config files tiprub ships (conf/<group>/<name>.yaml): the keys it reads are theirs, not those of a file
+#: of your own beside them, whose misspelled key would otherwise count as known
+SHIPPED = {
+    "rotor": ("overhung_fan", "sinha_fan"),
+    "rub": ("air_gap", "filler_10", "filler_20", "filler_5", "full_360", "none"),
+    "bearing": ("damped", "damped_paper", "overhung_fan", "rolling_element", "rolling_element_paper", "squeeze_film"),
+    "speed": ("constant", "constant_deceleration", "exponential", "table", "torque_balance"),
+    "integrator": ("dp54", "rk4", "rk43", "rk6"),
+    "experiment": ("clearance_study", "converged", "filler_study", "full_rub", "paper"),
+}
+
+
+def shipped(group: str) -> list[Path]:
+    """The shipped files of a config group."""
+    return [CONF_DIR / group / f"{name}.yaml" for name in SHIPPED[group]]
 
 
 def _leaves(node: Any, prefix: str = "") -> list[str]:
@@ -177,14 +192,14 @@ def _leaves(node: Any, prefix: str = "") -> list[str]:
 
 @lru_cache(maxsize=1)
 def known_keys() -> tuple[frozenset[str], frozenset[str]]:
-    """Every setting tiprub reads, from the shipped configs: (dotted keys, bearing-station fields).
-    The main config, every option of the config groups, and the experiments."""
+    """Every setting tiprub reads, from the shipped configs (``SHIPPED``): (dotted keys, bearing-station fields).
+    The main config, every shipped option of the config groups, and the shipped experiments."""
     keys: set[str] = set()
     fields = set(BEARING_RULES)
     keys.update(_leaves(OmegaConf.to_container(OmegaConf.load(CONF_DIR / "config.yaml"))))
     keys.add("rotor.blades")  # null: a rotor without a blade row
     for group in GROUPS:
-        for path in sorted((CONF_DIR / group).glob("*.yaml")):
+        for path in shipped(group):
             data = OmegaConf.to_container(OmegaConf.load(path)) or {}
             if "@package _global_" in path.read_text().split("\n", 1)[0]:  # a rotor that sets other sections too
                 keys.update(k for k in _leaves(data) if not k.startswith("bearing."))
@@ -196,7 +211,7 @@ def known_keys() -> tuple[frozenset[str], frozenset[str]]:
                     fields.update(v)
                 else:
                     keys.update(_leaves(v, f"{group}.{k}"))
-    for path in sorted((CONF_DIR / "experiment").glob("*.yaml")):
+    for path in shipped("experiment"):
         data = OmegaConf.to_container(OmegaConf.load(path)) or {}
         keys.update(k for k in _leaves(data) if not k.startswith("bearing."))
     return frozenset(keys), frozenset(fields)
@@ -277,7 +292,10 @@ def check_stiffness_stage(cfg: DictConfig, stages: list[str]) -> None:
 
 def check_rotor(cfg: DictConfig) -> dict[str, Any]:
     """The rotor's rules, its relations, and its bearing stations; returns the stations."""
-    blades = OmegaConf.select(cfg, "rotor.blades")
+    blades = OmegaConf.select(cfg, "rotor.blades", default="__absent__")
+    _check(not (isinstance(blades, str) and blades == "__absent__"),
+           "rotor.blades: missing from the config: give the blade row's mapping (count, mass, ...), or null for a "
+           "rotor without one")
     _check(blades is None or isinstance(blades, DictConfig),
            f"rotor.blades = {blades!r}: must be the blade row's mapping (count, mass, ...) or null (no blade row)")
     for key, rule in ROTOR_RULES.items():

@@ -5,6 +5,7 @@ from __future__ import annotations
 import re
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from hydra.errors import ConfigCompositionException
@@ -188,6 +189,48 @@ def test_a_rotor_without_blades_is_valid_for_every_stage():
     validate(compose_config([*BARE, "stage=[modal,stability,transient]", "rub=none", "transient.blade_loss=false"]))
     with pytest.raises(ConfigError, match="rotor.blades = 5: must be the blade row's mapping"):
         validate(compose_config(["rotor=overhung_fan", "rotor.blades=5", "stage=modal"]))
+
+
+def test_the_shipped_manifest_is_the_conf_directory():
+    """``schema.SHIPPED`` (the files whose keys are the known ones) lists exactly the config files git tracks in
+    each group: a new shipped file must be added to it."""
+    from pipeline.schema import SHIPPED
+
+    for group, names in SHIPPED.items():
+        done = subprocess.run(["git", "ls-files", f"conf/{group}"], cwd=ROOT, capture_output=True, text=True)
+        if done.returncode != 0:
+            pytest.skip("not a git checkout")
+        tracked = sorted(Path(line).stem for line in done.stdout.split() if line.endswith(".yaml"))
+        assert tracked == sorted(names), group
+
+
+@pytest.mark.parametrize("typo,key", [("blades:", "rotor.blade.count"), ("disks:", "rotor.disk_list.turbine."),
+                                      ("diametral_inertia: 0.975", "rotor.disk.diametral_inertai"),
+                                      ("model:", "modle.shaft_basis"), ("campbell_max_rpm:", "modal.campbel_max_rpm")])
+def test_a_misspelled_key_in_a_rotor_file_of_your_own_is_refused(typo, key):
+    """A rotor file of your own beside the shipped ones (overhung_fan's, one key misspelled): the key is refused
+    by name, with the one meant (a misspelled blade row is no rotor without blades, a misspelled disk list no
+    rotor without those disks)."""
+    text = (ROOT / "conf" / "rotor" / "overhung_fan.yaml").read_text()
+    wrong = {"blades:": "blade:", "disks:": "disk_list:", "diametral_inertia: 0.975": "diametral_inertai: 0.975",
+             "model:": "modle:", "campbell_max_rpm:": "campbel_max_rpm:"}[typo]
+    assert text.count(typo) == 1
+    name = f"_typo_{abs(hash(typo)) % 10**8}"
+    path = ROOT / "conf" / "rotor" / f"{name}.yaml"
+    path.write_text(text.replace(typo, wrong))
+    try:
+        with pytest.raises(ConfigError) as err:
+            validate(compose_config([f"rotor={name}", "stage=modal"]))
+    finally:
+        path.unlink()
+    msg = str(err.value)
+    assert msg.startswith(key) and "unknown key" in msg and "did you mean" in msg, msg
+
+
+def test_a_rotor_without_its_blades_key_is_refused():
+    """The blade row must be given, as a mapping or as null (a rotor without one): left out, it is named."""
+    with pytest.raises(ConfigError, match="rotor.blades: missing from the config"):
+        validate(compose_config(["rotor=overhung_fan", "~rotor.blades", "stage=modal"]))
 
 
 def test_the_shipped_rotors_are_valid():
