@@ -46,10 +46,11 @@ class Progress:
                 self.bar.set_postfix_str(what, refresh=False)
             self.bar.refresh()
             return
-        while self.next < len(MILESTONES) and done >= MILESTONES[self.next] * self.total:
+        if self.next < len(MILESTONES) and done >= MILESTONES[self.next] * self.total:  # a milestone passed: one line
             log.info("%s: %s/%s %s (%d %%), %.1f s elapsed%s", self.name, self.fmt.format(done),
-                     self.fmt.format(self.total), self.unit, round(100 * MILESTONES[self.next]),
+                     self.fmt.format(self.total), self.unit, round(100 * done / self.total),
                      time.perf_counter() - self.start, f", {what}" if what else "")
+        while self.next < len(MILESTONES) and done >= MILESTONES[self.next] * self.total:
             self.next += 1
 
     def advance(self, what: str) -> None:

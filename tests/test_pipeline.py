@@ -421,3 +421,19 @@ def test_the_ending_table_says_which_table_it_could_not_read(tmp_path):
     pd.DataFrame([{"status": "ok", "clearance": 0.05}]).to_parquet(tmp_path / "summary.parquet")
     text = run_table(tmp_path, ["transient"], [])
     assert "transient  (not read)  AttributeError" in text and text.endswith(f"0 files in {tmp_path}: ")
+
+
+def test_progress_lines_give_the_share_done(caplog):
+    """A progress line says how much is done, its percentage that share (3 of 9 parts: 33 %), once per milestone
+    passed however many one update passes."""
+    import logging
+
+    from pipeline.progress import Progress
+
+    bar = Progress("modal", 9, "parts", fmt="{:.0f}")
+    with caplog.at_level(logging.INFO, logger="tiprub"):
+        bar.update(3)
+        bar.update(9)
+    lines = [r.getMessage() for r in caplog.records if r.getMessage().startswith("modal:")]
+    assert len(lines) == 2, lines
+    assert "3/9 parts (33 %)" in lines[0] and "9/9 parts (100 %)" in lines[1], lines
