@@ -192,6 +192,19 @@ def modes(model: LinearModel, speed: float, torque: float | None = None,
     )
 
 
+#: relative frequency difference within which modes are one cluster of equal frequencies [-]
+CLUSTER = 1e-9
+
+
+def cluster_labels(frequency: np.ndarray) -> np.ndarray:
+    """Per mode of an ascending ``frequency`` array, the index of its run of equal frequencies (consecutive
+    ones within CLUSTER of each other: a doublet at rest, the identical blades' modes of several harmonics)."""
+    f = np.asarray(frequency)
+    if f.size == 0:
+        return np.zeros(0, dtype=int)
+    return np.concatenate([[0], np.cumsum(np.diff(f) > CLUSTER * np.maximum(np.abs(f[1:]), 1.0))])
+
+
 def whirl_family(ms: ModeSet, family: str) -> np.ndarray:
     """Indices of the shaft-dominated forward (whirl >= 0) or backward (whirl < 0) modes, ascending
     (modes whose shaft share is below the set's ``min_shaft_share`` belong to neither)."""

@@ -171,16 +171,11 @@ def track(model_at: Callable[[float], LinearModel], speeds: Sequence[float], cou
 
 #: where the tracking's first set resolves its clusters: this share of the first speed step above it [-]
 SEED_SHARE = 1e-6
-#: relative frequency difference within which modes are one cluster [-]
-CLUSTER = 1e-9
-
-
 def clusters(frequency: np.ndarray) -> list[tuple[int, int]]:
-    """(start, stop) of every run of more than two equal frequencies (ascending, within CLUSTER of each other):
-    the identical blades' modes of several harmonics, which no property of the rotor orders at one speed."""
-    f = np.asarray(frequency)
-    breaks = np.flatnonzero(np.diff(f) > CLUSTER * np.maximum(np.abs(f[1:]), 1.0)) + 1
-    edges = np.concatenate([[0], breaks, [f.size]])
+    """(start, stop) of every run of more than two equal frequencies (``modal.cluster_labels``): the identical
+    blades' modes of several harmonics, which no property of the rotor orders at one speed."""
+    labels = modal.cluster_labels(frequency)
+    edges = np.concatenate([[0], np.flatnonzero(np.diff(labels)) + 1, [labels.size]])
     return [(int(a), int(b)) for a, b in zip(edges[:-1], edges[1:]) if b - a > 2]
 
 

@@ -33,10 +33,6 @@ def mode_kind(share: float, whirl: float, nd: int, threshold: float) -> str:
     return f"blade {nd}ND" if nd >= 0 else "blade"
 
 
-#: relative frequency difference within which modes are one degenerate cluster (identical blades' modes)
-CLUSTER = 1e-9
-
-
 def listing_order(ms: modal.ModeSet, nd: np.ndarray, fmax: float) -> np.ndarray:
     """The modes below ``fmax`` [Hz] ascending in frequency, a cluster of equal frequencies (the identical
     blades' modes of several nodal diameters, a doublet at rest) by nodal diameter, then forward before
@@ -44,9 +40,7 @@ def listing_order(ms: modal.ModeSet, nd: np.ndarray, fmax: float) -> np.ndarray:
     f = ms.frequency
     below = np.flatnonzero(f <= fmax)
     below = below[np.argsort(f[below], kind="stable")]
-    if below.size == 0:
-        return below
-    cluster = np.concatenate([[0], np.cumsum(np.diff(f[below]) > CLUSTER * np.maximum(np.abs(f[below][1:]), 1.0))])
+    cluster = modal.cluster_labels(f[below])
     return below[np.lexsort((-ms.whirl[below], nd[below], cluster))]
 
 
