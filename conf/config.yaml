@@ -35,6 +35,8 @@ model:                        # the converged, physically complete model; +exper
   shaft_rotary_inertia: true  # shaft I_d, I_p terms (Rayleigh beam); false = Euler-Bernoulli shaft
   shaft_cutoff_hz: null       # reduce the shaft basis to its modes below this [Hz] plus the static shapes at the
                               # bearings and the disk (solvers.reduction; null: the basis as it is)
+  blade_cutoff_hz: null       # reduce the blade basis to its modes below this [Hz] (clamped, at the operating speed)
+                              # plus the static shapes of a tip force and the disk's inertial loads (null: as it is)
   blade_model: modal          # the transient's blade: modal (blade_modes functions, linear with second-order
                               # shortening) | exact (geometrically exact, axially extensible: large rotations and
                               # stretch, the tip on the case exact; ~7x slower, see README)

@@ -29,7 +29,7 @@ from solvers.params import (
     ShaftSection,
     Unbalance,
 )
-from solvers.reduction import ReducedBasis, reduced_shaft_basis
+from solvers.reduction import ReducedBasis, ReducedBladeBasis, reduced_blade_basis, reduced_shaft_basis
 from solvers.rk import Integrator
 from solvers.rules import RPM, Choice, Flag, InputError, Maybe, Number, check, from_mapping, param
 from solvers.system import BladedRotor, LinearModel, assemble_bladed_rotor, assemble_shaft_disk
@@ -49,8 +49,10 @@ def grid_rpm(speed):
 class Discretisation:
     """Mode counts and basis choices of the Galerkin model (the ``model`` section): m shaft functions
     W_1..W_m (Eqs. 26-27) of the ``paper`` (1 - cos) or ``legendre`` basis (with the functions the rotor's
-    root condition keeps), with or without the shaft's rotary inertia; n blade functions Y_1..Y_n (Eq. 13) per blade of
-    the ``geometric`` or ``tip_load`` basis; the blades flexible or lumped rigidly into the disk; the
+    root condition keeps), with or without the shaft's rotary inertia, reduced to its modes below
+    ``shaft_cutoff_hz`` and static shapes when that is set; n blade functions Y_1..Y_n (Eq. 13) per blade of
+    the ``geometric`` or ``tip_load`` basis, likewise reduced below ``blade_cutoff_hz``; the blades flexible
+    or lumped rigidly into the disk; the
     blade angles frozen (the paper's eigen-analysis) or exact in multi-blade coordinates (``coleman``);
     the in-plane spin softening on or off. ``blade_model`` is the transient's blade: ``modal`` (the n
     functions above, linear with second-order shortening) or ``exact`` (geometrically exact and axially
@@ -63,6 +65,7 @@ class Discretisation:
     shaft_basis: str = param(rule=Choice(SHAFT_BASES))
     shaft_rotary_inertia: bool = param(rule=Flag())
     shaft_cutoff_hz: float | None = param(None, Maybe(Number("Hz", gt=0)))
+    blade_cutoff_hz: float | None = param(None, Maybe(Number("Hz", gt=0)))
     blades: str = param("flexible", Choice(("flexible", "rigid")))
     blade_basis: str = param("geometric", Choice(BLADE_BASES))
     blade_angles: str = param("coleman", Choice(BLADE_ANGLE_TREATMENTS))
@@ -121,10 +124,15 @@ def basis_warnings(rotor: Rotor, disc: Discretisation) -> list[str]:
     return out
 
 
-def blade_basis_for(disc: Discretisation, rotor: Rotor, tip_force: float = 0.0) -> BladeBasis:
-    """The blade basis of the discretisation (F_a-dependent for ``tip_load``) [tip_force N, tension +]."""
-    return BladeBasis(disc.blade_basis, rotor.blades.length, disc.blade_modes, rotor.blades.bending_stiffness,
-                      tip_force)
+def blade_basis_for(disc: Discretisation, rotor: Rotor, tip_force: float = 0.0) -> BladeBasis | ReducedBladeBasis:
+    """The blade basis of the discretisation (F_a-dependent for ``tip_load``) [tip_force N, tension +], reduced
+    to its modes below ``blade_cutoff_hz`` at the rotor's operating speed and the static shapes of a tip
+    force and the disk's inertial loads (``solvers.reduction.reduced_blade_basis``) when that is set."""
+    basis = BladeBasis(disc.blade_basis, rotor.blades.length, disc.blade_modes, rotor.blades.bending_stiffness,
+                       tip_force)
+    if disc.blade_cutoff_hz is None:
+        return basis
+    return reduced_blade_basis(rotor.blades, basis, disc.blade_cutoff_hz, rotor.speed, disc.spin_softening)
 
 
 def rigid_blade_basis(rotor: Rotor) -> BladeBasis:

@@ -86,6 +86,7 @@ BAD = [
     ("+model.root_slope=free", "model.root_slope", "renamed rotor.root"),
     ("transient.divergence_limit=-1", "transient.divergence_limit", "must be auto or a number [m] > 0"),
     ("model.shaft_cutoff_hz=0", "model.shaft_cutoff_hz", "> 0 [Hz]"),
+    ("model.blade_cutoff_hz=-5", "model.blade_cutoff_hz", "> 0 [Hz]"),
     ("bearing.b2.position=0.0", "bearing.b2.position", "bearing.b1 is at the same z"),
     ("rotor.disk.position=4.0", "rotor.disk.position", "must lie on the shaft, 0 <= z <= rotor.shaft.length = 3.5"),
 ]
