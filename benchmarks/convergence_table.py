@@ -2,7 +2,8 @@
 
 The 5 cm blade-loss run-down on the default config (or on the config the arguments give, e.g.
 ``+experiment=paper``), then with each numerical setting doubled or halved in turn: the shaft functions
-m, the blade functions n, and the time step (half the automatically chosen one). Per row: the peak
+m, the blade functions n (a Ritz blade, ``model.blade_cutoff_hz``: its cut-off doubled, and its n functions
+unreduced), and the time step (half the automatically chosen one). Per row: the peak
 disk-centre movement, the peak total contact load, the first contact's time and duration, the step,
 and each number's change against the first row. Jobs run in parallel processes (2 by default).
 
@@ -42,12 +43,18 @@ def measure(label: str, overrides: list[str]) -> dict:
 def variants(base: list[str]) -> list[tuple[str, list[str]]]:
     """The base and each setting changed in turn."""
     cfg = config(base)
-    m, n = int(cfg.model.shaft_modes), int(cfg.model.blade_modes)
+    m, n, cut = int(cfg.model.shaft_modes), int(cfg.model.blade_modes), cfg.model.blade_cutoff_hz
     step = simulate_step(base)
-    return [(f"m = {m}, n = {n}, step {step:g} s (base)", base),
+    if cut is None:
+        blade = [(f"n = {2 * n}", [*base, f"model.blade_modes={2 * n}"])]
+    else:  # the blade's Ritz basis: twice its cut-off, and its n functions unreduced
+        blade = [(f"blade cut-off {2 * cut:g} Hz", [*base, f"model.blade_cutoff_hz={2 * cut:g}"]),
+                 (f"n = {n} unreduced", [*base, "model.blade_cutoff_hz=null"])]
+    below = "" if cut is None else f" below {cut:g} Hz"
+    return [(f"m = {m}, n = {n}{below}, step {step:g} s (base)", base),
             (f"m = {2 * m}", [*base, f"model.shaft_modes={2 * m}"]),
             (f"m = {max(1, m // 2)}", [*base, f"model.shaft_modes={max(1, m // 2)}"]),
-            (f"n = {2 * n}", [*base, f"model.blade_modes={2 * n}"]),
+            *blade,
             (f"step {step / 2:g} s", [*base, f"integrator.step={step / 2:g}"])]
 
 

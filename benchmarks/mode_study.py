@@ -41,8 +41,9 @@ if __name__ == "__main__":
         row(f"m = {m}, n = 4", [*PAPER, f"model.shaft_modes={m}"])
     for n in (2, 3, 6, 8, 12):
         row(f"m = 6, n = {n}", [*PAPER, f"model.blade_modes={n}"])
-    print("the default model (Legendre shaft basis, bearings fitted for m = 12, n = 10):")
+    print("the default model (Legendre shaft basis, bearings fitted for it; n = 20 blade functions reduced to "
+          "their modes below 3 kHz and 2 static shapes):")
     for m in (6, 8, 12, 24):
-        row(f"m = {m}, n = 10", [f"model.shaft_modes={m}"])
-    for n in (4, 6, 8, 12, 16):
-        row(f"m = 12, n = {n}", [f"model.blade_modes={n}"])
+        row(f"m = {m}, default blade", [f"model.shaft_modes={m}"])
+    for n in (4, 6, 8, 12, 16, 20):
+        row(f"m = 12, n = {n} unreduced", [f"model.blade_modes={n}", "model.blade_cutoff_hz=null"])

@@ -23,8 +23,8 @@ debug:
 
 model:                        # the converged, physically complete model; +experiment=paper: the paper's choices
   shaft_modes: 12             # m: flexible shaft functions W_1..W_m (Eqs. 26-27), >= 1 (paper: 6)
-  blade_modes: 10             # n: blade functions Y_1..Y_n per blade (Eq. 13), >= 1 (4: modes 1-3 within 0.1 %; the
-                              # rub needs 10 for its peaks within 1 % of n = 20; paper: 4)
+  blade_modes: 20             # n: blade functions Y_1..Y_n per blade (Eq. 13), 1..20 (4: modes 1-3 within 0.1 %;
+                              # paper: 4), reduced below blade_cutoff_hz
   blades: flexible            # flexible (N blades with their own coordinates) | rigid (lumped into the disk)
   blade_basis: geometric      # geometric (Eq. 13, a_1n = 0) | tip_load (Eq. 13 with the F_a-dependent a_1n, a_2n: the
                               # critical tip loads of Table 4; at F_a = 0, as the transient builds it, the two are equal)
@@ -35,8 +35,10 @@ model:                        # the converged, physically complete model; +exper
   shaft_rotary_inertia: true  # shaft I_d, I_p terms (Rayleigh beam); false = Euler-Bernoulli shaft
   shaft_cutoff_hz: null       # reduce the shaft basis to its modes below this [Hz] plus the static shapes at the
                               # bearings and the disk (solvers.reduction; null: the basis as it is)
-  blade_cutoff_hz: null       # reduce the blade basis to its modes below this [Hz] (clamped, at the operating speed)
-                              # plus the static shapes of a tip force and the disk's inertial loads (null: as it is)
+  blade_cutoff_hz: 3000.0     # reduce the blade basis to its modes below this [Hz] (clamped, at the operating speed)
+                              # plus the static shapes of a tip force and the disk's inertial loads (null: as it is):
+                              # 7 coordinates a blade whose 5 cm peaks are within 1 % of the 20 functions' (10 functions:
+                              # 4 %), the highest at 5.9 kHz (the 20 functions': 47 kHz; docs/paper-notes.md)
   blade_model: modal          # the transient's blade: modal (blade_modes functions, linear with second-order
                               # shortening) | exact (geometrically exact, axially extensible: large rotations and
                               # stretch, the tip on the case exact; ~7x slower, see README)

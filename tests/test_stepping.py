@@ -71,15 +71,15 @@ def test_the_round_step_is_below_its_argument():
 
 
 def test_the_default_step_is_chosen_from_the_limit_and_the_contact():
-    """The default rotor: its top |lambda| (the 10th blade functions, 7.1e4 1/s) gives RK4's limit 4.0e-5 s,
-    half of which rounds to 1.5e-5 s; the disk on the case of every tip (the case's 1e10 N/m in series with
-    the blade's E_b A_b / L = 5.85e8 N/m: 5.53e8 N/m per tip) rings at 4242 rad/s, a 50th of whose period,
-    2.96e-5 s, is longer. The paper's model (1 - cos shaft basis, m = 6,
-    n = 4, top 1.0e4 1/s) takes the contact's 2e-5 s."""
+    """The default rotor: its top |lambda| (the shaft's fastest function, 4.2e4 1/s, above the reduced blade's
+    5.9 kHz) gives RK4's limit 6.8e-5 s, half of which is longer than the contact's step: the disk on the case
+    of every tip (the case's 1e10 N/m in series with the blade's E_b A_b / L = 5.85e8 N/m: 5.53e8 N/m per tip)
+    rings at 4242 rad/s, a 50th of whose period, 2.96e-5 s, rounds to 2.5e-5 s. The paper's model (1 - cos
+    shaft basis, m = 6, n = 4, top 1.0e4 1/s) takes the contact's 2e-5 s."""
     choice = transient_setup_from(compose_config(["stage=transient", "integrator=rk4"])).step()
-    assert choice.automatic and choice.step == 1.5e-5
+    assert choice.automatic and choice.step == 2.5e-5
     assert choice.limit == pytest.approx(2.78 / choice.top_eigenvalue, rel=0.02)
-    assert 3e-5 < choice.limit < 5e-5
+    assert 6e-5 < choice.limit < 8e-5
     assert choice.contact_step == pytest.approx(2 * np.pi / 50 / choice.contact_frequency)
     assert choice.contact_step == pytest.approx(2.96e-5, rel=0.01)
     paper = transient_setup_from(compose_config(["stage=transient", "integrator=rk4", "+experiment=paper"])).step()

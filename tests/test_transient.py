@@ -61,6 +61,30 @@ def test_compiled_equations_match_the_matrix_model(rotor, blades):
     np.testing.assert_allclose(ours, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
 
 
+@pytest.mark.parametrize("absent", [(1,), (0, 3), (0, 1, 2, 4), (0, 1, 2, 3, 4)])
+def test_compiled_equations_with_missing_blades_match_the_matrix_model(rotor, absent):
+    """With blades missing, where the shaft's effective mass turns with the rotor (its factor made anew when
+    the blades' frame sums move), the compiled equations against the fixed-frame matrices of the present
+    blades, at two rotor angles, the blades (three functions each) in a run-down with an unbalance."""
+    from solvers.transient.build import fresh, new_state
+    from solvers.transient.rhs import rhs
+
+    r, br = _small(rotor, count=6, m=4, n=3)
+    present = np.array([j not in absent for j in range(6)])
+    tm = _model(br, r, transient.SpeedProfile("constant_deceleration", deceleration=25.0),
+                unbalances=transient.Unbalances(residual_moment=0.2, residual_angle=0.4, axial_offset=0.125))
+    kernel = fresh(tm)
+    state = new_state(kernel, present)
+    rng = np.random.default_rng(11)
+    n = tm.size
+    for theta in (0.7, 2.9):
+        y = np.concatenate([rng.normal(size=n) * 1e-3, rng.normal(size=n) * 1e-1, [theta, 280.0]])
+        ours = np.zeros(y.size)
+        rhs(0.5, y, ours, kernel, state)
+        ref = matrix_rhs(replace(br, present=tuple(bool(p) for p in present)), y, -25.0, [(0.2, 0.4, 0.125)])
+        np.testing.assert_allclose(ours, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
+
+
 def test_spin_reaction_solves_the_spin_and_lateral_equations_together(rotor):
     """With ``spin_reaction`` the compiled right-hand side satisfies J W' = -gas W^2 - m_r e_t.(c'' +
     offset phi'') together with the matrix model's lateral equations at that W' (solved here from the

@@ -13,6 +13,7 @@ model:
   shaft_basis: paper
   shaft_modes: 6
   blade_modes: 4
+  blade_cutoff_hz: null        # the 4 functions themselves
   blade_model: modal
   blade_angles: frozen
   spin_softening: false

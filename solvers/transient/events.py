@@ -90,11 +90,16 @@ def bearing_state(i, y, kernel, alive):
     st, k, c = kernel.bearings.station, kernel.bearings.stiffness, kernel.bearings.damping
     ns = kernel.shaft.centre.shape[1]
     n = ns + kernel.blades.count * kernel.blades.modes
-    uv = st[i] @ y[:ns]
-    uvd = st[i] @ y[n:n + ns]
-    fb = k[i] @ uv + c[i] @ uvd
-    load = np.sqrt(fb[0] ** 2 + fb[1] ** 2) if alive[i] else 0.0
-    return load, np.sqrt(uv[0] ** 2 + uv[1] ** 2)
+    u = v = ud = vd = 0.0  # S (u, v) and S (u', v') by loops: no temporaries in the per-step path
+    for m in range(ns):
+        u += st[i, 0, m] * y[m]
+        v += st[i, 1, m] * y[m]
+        ud += st[i, 0, m] * y[n + m]
+        vd += st[i, 1, m] * y[n + m]
+    fx = k[i, 0, 0] * u + k[i, 0, 1] * v + c[i, 0, 0] * ud + c[i, 0, 1] * vd
+    fy = k[i, 1, 0] * u + k[i, 1, 1] * v + c[i, 1, 0] * ud + c[i, 1, 1] * vd
+    load = np.sqrt(fx * fx + fy * fy) if alive[i] else 0.0
+    return load, np.sqrt(u * u + v * v)
 
 
 @njit(cache=True)
@@ -255,9 +260,12 @@ def record_row(t, y, tips, rec, row):
 @njit(cache=True)
 def disk_radius(y, kernel):
     """|c| [m] of the disk centre at the state y."""
-    ns = kernel.shaft.centre.shape[1]
-    c = kernel.shaft.centre @ y[:ns]
-    return np.sqrt(c[0] ** 2 + c[1] ** 2)
+    centre = kernel.shaft.centre
+    cx = cy = 0.0
+    for m in range(centre.shape[1]):
+        cx += centre[0, m] * y[m]
+        cy += centre[1, m] * y[m]
+    return np.sqrt(cx * cx + cy * cy)
 
 
 @njit(cache=True)
@@ -267,7 +275,10 @@ def stop_code(y, kernel, guards, before):
     JUMP_FACTOR times in one step beyond JUMP_FLOOR [m] (no physical motion does that in a step of the
     transient); with the radius [m] after the step (``before``: before it)."""
     radius = disk_radius(y, kernel)
-    if not np.isfinite(radius) or not np.all(np.isfinite(y)):
+    total = 0.0
+    for i in range(y.shape[0]):
+        total += y[i] * 0.0  # NaN if any component is NaN or infinite
+    if not np.isfinite(radius) or not np.isfinite(total):
         return UNSTABLE, radius
     if radius > JUMP_FLOOR and radius > JUMP_FACTOR * before:
         return UNSTABLE, radius

@@ -36,13 +36,19 @@ def rk_step(t, y, h, tableau, kernel, state, stages, tmp):
 
 @njit(cache=True, inline='always')
 def combine(y, h, weights, stages, count, out):
-    """out = y + h sum_r weights[r] stages[r] over the first ``count`` stages (no temporaries)."""
-    for i in range(y.shape[0]):
-        acc = 0.0
-        for r in range(count):
-            if weights[r] != 0.0:
-                acc += weights[r] * stages[r, i]
-        out[i] = y[i] + h * acc
+    """out = y + h sum_r weights[r] stages[r] over the first ``count`` stages (no temporaries; the stages of
+    zero weight skipped outside the element loop, which then vectorises; the same sums in the same order)."""
+    size = y.shape[0]
+    for i in range(size):
+        out[i] = 0.0
+    for r in range(count):
+        w = weights[r]
+        if w != 0.0:
+            row = stages[r]
+            for i in range(size):
+                out[i] += w * row[i]
+    for i in range(size):
+        out[i] = y[i] + h * out[i]
 
 
 @njit(cache=True, inline='always')

@@ -29,4 +29,17 @@ def matrix_rhs(br: BladedRotor, y: np.ndarray, wdot: float,
         ang = theta + angle
         fu = moment * np.array([w**2 * np.cos(ang) + wdot * np.sin(ang), w**2 * np.sin(ang) - wdot * np.cos(ang)])
         force[: br.index.shaft] += br.ops.centre.T @ fu + offset * br.ops.slope.T @ fu
-    return np.concatenate([qd, np.linalg.solve(p.mass, force - c @ qd - k @ q), [w, wdot]])
+    keep = present_coordinates(br)  # a missing blade's coordinates carry no mass: they stay still
+    acc = np.zeros(n)
+    rest = force - c @ qd - k @ q
+    acc[keep] = np.linalg.solve(p.mass[np.ix_(keep, keep)], rest[keep])
+    return np.concatenate([qd, acc, [w, wdot]])
+
+
+def present_coordinates(br: BladedRotor) -> np.ndarray:
+    """Indices of the shaft's and the present blades' coordinates."""
+    keep = np.ones(br.index.size, dtype=bool)
+    for j in range(br.index.count):
+        if br.present is not None and not br.present[j]:
+            keep[br.index.blade(j)] = False
+    return np.flatnonzero(keep)
