@@ -82,6 +82,8 @@ def test_the_default_step_is_chosen_from_the_limit_and_the_contact():
     assert 6e-5 < choice.limit < 8e-5
     assert choice.contact_step == pytest.approx(2 * np.pi / 50 / choice.contact_frequency)
     assert choice.contact_step == pytest.approx(2.96e-5, rel=0.01)
+    adaptive = transient_setup_from(compose_config(["stage=transient"])).step()  # rk43: a 20th while in contact
+    assert adaptive.adaptive and adaptive.contact_step == pytest.approx(2 * np.pi / 20 / adaptive.contact_frequency)
     paper = transient_setup_from(compose_config(["stage=transient", "integrator=rk4", "+experiment=paper"])).step()
     assert paper.step == 2e-5 and 2e-4 < paper.limit < 3e-4
 

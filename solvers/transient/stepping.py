@@ -13,7 +13,9 @@ step is the round number (ROUND_STEPS) below SAFETY times that limit (a margin f
 STEPS_PER_CONTACT_PERIOD-th of the period of the disk on the case, 2 pi / omega_c with
 omega_c^2 = k_s N / 2 / (M_D + N M_b), k_s the tangent of the stiffness the disk meets through a blade
 (the case's in series with the blade's axial stiffness, ``ContactLaw.disk_stiffness``), so that the
-impacts are resolved, not only survived. With exact blades the tips themselves ring on the case (their
+impacts are resolved, not only survived (an error-controlled method's ceiling while a tip touches the
+case: an ADAPTIVE_STEPS_PER_CONTACT_PERIOD-th, its error control resolving the impact within it). With
+exact blades the tips themselves ring on the case (their
 stretch in series with the case, the pressed kernel's fastest mode, 1.07e5 rad/s on the default
 1e10 N/m case): the step also resolves that mode by STEPS_PER_TIP_PERIOD steps a period (at the
 stability step, 5 a period, the transit-averaged contact load at 5 cm is 6 % low; at 10, 1 %)."""
@@ -35,8 +37,11 @@ from .structures import ContactLaw, Kernel, RunState, SpeedLaw
 
 #: tip load [N] at which a Hertz contact's tangent stiffness d F / d delta is taken
 REFERENCE_TIP_LOAD = 2.0e7
-#: steps per period of the disk on the case (the contact's resolution)
+#: steps per period of the disk on the case (the contact's resolution): a fixed step's, and an error-controlled
+#: method's ceiling while a tip touches the case (its error control resolves the impact below that: at 5 cm
+#: a 10th or a 20th of the period take the same steps, and the peak load moves by 0.02 % from a 50th)
 STEPS_PER_CONTACT_PERIOD = 50
+ADAPTIVE_STEPS_PER_CONTACT_PERIOD = 20
 #: steps per period of an exact blade's tip ringing on the case (the pressed kernel's fastest mode)
 STEPS_PER_TIP_PERIOD = 10
 #: the fraction of the linear stability limit the automatic step keeps
@@ -174,7 +179,8 @@ def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check
     number below SAFETY x the limit and a STEPS_PER_CONTACT_PERIOD-th of the contact period (with exact
     blades also a STEPS_PER_TIP_PERIOD-th of their tips' period on the case). For an error-controlled
     method the step is its ceiling: 'auto' is ADAPTIVE_SAFETY x the limit (and the exact blades' tip
-    period), the contact period's share applying only while a tip touches the case.
+    period), an ADAPTIVE_STEPS_PER_CONTACT_PERIOD-th of the contact period applying only while a tip
+    touches the case.
 
     Args:
         basis: the eigenvalues and contact frequency (``step_basis``).
@@ -185,12 +191,13 @@ def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check
     Returns:
         The ``StepChoice``."""
     limit = integrator.tableau.stable_step(basis.eigenvalues, duration, GROWTH)
-    contact_step = (2.0 * math.pi / (STEPS_PER_CONTACT_PERIOD * basis.contact_frequency)
+    adaptive = integrator.adaptive
+    per_period = ADAPTIVE_STEPS_PER_CONTACT_PERIOD if adaptive else STEPS_PER_CONTACT_PERIOD
+    contact_step = (2.0 * math.pi / (per_period * basis.contact_frequency)
                     if basis.contact_frequency > 0 else math.inf)  # 0: no blade row, nothing to touch the case
     top = float(np.abs(basis.eigenvalues).max())
     if basis.tip_contact:
         contact_step = min(contact_step, 2.0 * math.pi / (STEPS_PER_TIP_PERIOD * top))
-    adaptive = integrator.adaptive
     if integrator.automatic and adaptive:  # the ceiling; contact_step only while a tip touches the case
         step = ADAPTIVE_SAFETY * limit
         if basis.tip_contact:
