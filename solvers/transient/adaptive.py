@@ -2,7 +2,8 @@
 for the transient: each step's local error, estimated by the pair, is kept within the tolerance by
 rejecting the step and retrying a shorter one; the step never exceeds the ceiling (the method's
 stability on the rotor's fastest mode, ``stepping``) nor, while a tip touches the case, the contact's
-resolution; the samples are its dense output (the steps do not depend on them) and the last step lands
+resolution; while a tip touches, the contact loads' extremes also take each step's midpoint (its dense
+output, ``refine_loads``); the samples are its dense output (the steps do not depend on them) and the last step lands
 on the run's end. Accepted steps go through the same post-step events as the fixed-step loop
 (``loop.after_step``)."""
 
@@ -14,7 +15,7 @@ import numpy as np
 from numba import njit
 
 from ..embedded import error_norm, landing, next_step
-from .events import RUNNING, UNSTABLE, disk_radius, record_row, sample_bearing_loads
+from .events import RUNNING, UNSTABLE, disk_radius, record_row, sample_bearing_loads, track_loads
 from .loop import after_step, combine, drop_lost_blade
 from .rhs import rhs, tip_state
 from .structures import Counters
@@ -97,6 +98,30 @@ def hermite(y0, f0, y1, f1, h, theta, out):
 
 
 @njit(cache=True, inline='always')
+def touching(state):
+    """Whether a tip touches the case at the end of the accepted step (its diagnostics) or touched at its
+    start (the contact state of the step before)."""
+    for j in range(state.in_contact.shape[0]):
+        if state.in_contact[j] > 0 or state.tips.force[j] > 0.0:
+            return True
+    return False
+
+
+@njit(cache=True, inline='always')
+def refine_loads(t, h, y, stages, kernel, state, peaks):
+    """The tips' loads at the midpoint of the accepted step from y (stages[0] = f(t, y)) to stages[s] (f
+    there: stages[s - 1]), interpolated (``hermite``, into the work row stages[s + 1]), into the extremes
+    (``events.track_loads``): an impact's peak between two steps of the ceiling is missed by a quarter as
+    much. ``state.tips`` and the scratch are the step's end's again afterwards."""
+    s = stages.shape[0] - 2
+    mid = stages[s + 1]
+    hermite(y, stages[0], stages[s], stages[s - 1], h, 0.5, mid)
+    tip_state(mid, kernel, state)
+    track_loads(t + 0.5 * h, mid[mid.shape[0] - 1], state.tips, peaks)
+    tip_state(stages[s], kernel, state)
+
+
+@njit(cache=True, inline='always')
 def record_sample(t, y, kernel, state, rec, row):
     """Store the state y at t [s] with its tips' diagnostics (into ``state.tips``) and bearing loads at
     ``row``; the next row."""
@@ -159,6 +184,8 @@ def integrate_adaptive(y, start, until, kernel, state, rec, guards, stepper):
         stats[ACCEPTED] += 1
         alive = state.alive.sum()
         t = control.end if last else at.time + h
+        if touching(state):
+            refine_loads(at.time, h, y, stages, kernel, state, rec.peaks)
         moved, before = after_step(new, kernel, state, rec, guards, Counters(t, start.steps + accepted, at.rows,
                                                                              at.events, RUNNING), before, False)
         if moved.status != RUNNING:

@@ -195,6 +195,18 @@ def track_peaks(t, y, kernel, state, peaks):
 
 
 @njit(cache=True)
+def track_loads(t, speed, tips, peaks):
+    """Take the tips' loads of a state at t [s] between the steps (an error-controlled step's midpoint, its
+    dense output) into the extremes of the total contact load and of each tip's load."""
+    load = 0.0
+    for j in range(tips.force.shape[0]):
+        load += tips.force[j]
+        peaks.tip_load[j] = max(peaks.tip_load[j], tips.force[j])
+    if load > peaks.contact_load[0]:
+        peaks.contact_load[0], peaks.contact_time[0], peaks.contact_speed[0] = load, t, speed
+
+
+@njit(cache=True)
 def transit_average(peaks, t, load):
     """Take this step's total contact load [N] at t [s] into the ring of the last loads and return their
     average over the window [t - window_span, t] (the blade's axial transit time 2 L / c_b [s]), the load
