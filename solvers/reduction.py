@@ -24,10 +24,11 @@ from .params import Blades, Rotor
 
 
 @dataclass(frozen=True, eq=False)
-class ReducedBasis:
-    """Functions W~_j = sum_k T_kj W_k of a finer shaft basis ``parent`` (``transform`` T: parent.size x r)."""
+class RitzFunctions:
+    """Functions sum_k T_kj F_k of a finer basis ``parent`` (``transform`` T: parent.size x r), on its length
+    and by its quadrature."""
 
-    parent: ShaftBasis
+    parent: ShaftBasis | BladeBasis
     transform: np.ndarray
 
     kind = "reduced"
@@ -40,14 +41,21 @@ class ReducedBasis:
     def size(self) -> int:
         return self.transform.shape[1]
 
+    def evaluate(self, x: np.ndarray | float, derivative: int = 0) -> np.ndarray:
+        """Array (size, len(x)) of the ``derivative``-th derivative of every function at x [m]."""
+        return self.transform.T @ self.parent.evaluate(x, derivative)
+
+
+@dataclass(frozen=True, eq=False)
+class ReducedBasis(RitzFunctions):
+    """Functions W~_j = sum_k T_kj W_k of a finer shaft basis ``parent`` (``transform`` T: parent.size x r)."""
+
+    parent: ShaftBasis
+
     @property
     def labels(self) -> list[str]:
         """'r1'..'rN', ascending in frequency."""
         return [f"r{j}" for j in range(1, self.size + 1)]
-
-    def evaluate(self, z: np.ndarray | float, derivative: int = 0) -> np.ndarray:
-        """Array (size, len(z)) of the ``derivative``-th derivative of every W~_j at z [m]."""
-        return self.transform.T @ self.parent.evaluate(z, derivative)
 
     def quadrature(self, points: int | None = None, breaks: tuple[float, ...] | None = None) -> Quadrature:
         return self.parent.quadrature(points, breaks)
@@ -97,29 +105,15 @@ def ritz_vectors(m: np.ndarray, k: np.ndarray, cutoff_hz: float, loads: np.ndarr
 
 
 @dataclass(frozen=True, eq=False)
-class ReducedBladeBasis:
-    """Functions Y~_j = sum_k T_kj Y_k of a finer blade basis ``parent`` (``transform`` T: parent.size x r)."""
+class ReducedBladeBasis(RitzFunctions):
+    """Functions Y~_j = sum_k T_kj Y_k of a finer blade basis ``parent`` (``transform`` T: parent.size x r),
+    of s [m] from the root."""
 
     parent: BladeBasis
-    transform: np.ndarray
-
-    kind = "reduced"
-
-    @property
-    def length(self) -> float:
-        return self.parent.length
-
-    @property
-    def size(self) -> int:
-        return self.transform.shape[1]
 
     @property
     def count(self) -> int:
         return self.size
-
-    def evaluate(self, s: np.ndarray | float, derivative: int = 0) -> np.ndarray:
-        """Array (size, len(s)) of the ``derivative``-th derivative of every Y~_j at s [m] from the root."""
-        return self.transform.T @ self.parent.evaluate(s, derivative)
 
     def quadrature(self, points: int | None = None) -> Quadrature:
         return self.parent.quadrature(points)
