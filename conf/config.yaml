@@ -41,7 +41,7 @@ model:                        # the converged, physically complete model; +exper
                               # 4 %), the highest at 5.9 kHz (the 20 functions': 47 kHz; docs/paper-notes.md)
   blade_model: modal          # the transient's blade: modal (blade_modes functions, linear with second-order
                               # shortening) | exact (geometrically exact, axially extensible: large rotations and
-                              # stretch, the tip on the case exact; ~7x slower, see README)
+                              # stretch, the tip on the case exact; ~28x slower, see README)
   exact_bending_modes: 6      # exact blade: bending modes kept (+ the static shape of a tip shear), >= 1
   exact_axial_modes: 1        # exact blade: axial modes kept (+ the uniform strain of a tip thrust), >= 0
   exact_points: 12            # exact blade: Gauss points along the blade (its quadrature), >= 4
