@@ -8,6 +8,7 @@ import numpy as np
 from numba import njit
 
 from ..blade_kinematics import lining_cell
+from .lateral import bearing_force
 
 CONTACT_START, CONTACT_END, BEARING_FAILURE, DIVERGED, EULER_LOAD = 1, 2, 3, 4, 5
 #: why the loop stopped (Counters.status)
@@ -87,17 +88,8 @@ def update_wear(kernel, state):
 def bearing_state(i, y, kernel, alive):
     """Bearing i's load |S (u, v) + D (u', v')| [N] (0 once failed) and its displacement |(u, v)| [m] at
     the state y."""
-    st, k, c = kernel.bearings.station, kernel.bearings.stiffness, kernel.bearings.damping
-    ns = kernel.shaft.centre.shape[1]
-    n = ns + kernel.blades.count * kernel.blades.modes
-    u = v = ud = vd = 0.0  # S (u, v) and S (u', v') by loops: no temporaries in the per-step path
-    for m in range(ns):
-        u += st[i, 0, m] * y[m]
-        v += st[i, 1, m] * y[m]
-        ud += st[i, 0, m] * y[n + m]
-        vd += st[i, 1, m] * y[n + m]
-    fx = k[i, 0, 0] * u + k[i, 0, 1] * v + c[i, 0, 0] * ud + c[i, 0, 1] * vd
-    fy = k[i, 1, 0] * u + k[i, 1, 1] * v + c[i, 1, 0] * ud + c[i, 1, 1] * vd
+    n = kernel.shaft.centre.shape[1] + kernel.blades.count * kernel.blades.modes
+    u, v, fx, fy = bearing_force(i, y, n, kernel.bearings)
     load = np.sqrt(fx * fx + fy * fy) if alive[i] else 0.0
     return load, np.sqrt(u * u + v * v)
 
@@ -171,15 +163,11 @@ def track_peaks(t, y, kernel, state, peaks):
     tips = state.tips
     radius = disk_radius(y, kernel)
     speed = y[y.shape[0] - 1]
-    load = 0.0
+    load = track_loads(t, speed, tips, peaks)
     for j in range(tips.force.shape[0]):
-        load += tips.force[j]
-        peaks.tip_load[j] = max(peaks.tip_load[j], tips.force[j])
         peaks.tip_deflection[j] = max(peaks.tip_deflection[j], abs(tips.deflection[j]))
     if radius > peaks.disk_radius[0]:
         peaks.disk_radius[0], peaks.disk_time[0], peaks.disk_speed[0] = radius, t, speed
-    if load > peaks.contact_load[0]:
-        peaks.contact_load[0], peaks.contact_time[0], peaks.contact_speed[0] = load, t, speed
     average = transit_average(peaks, t, load)
     if average > peaks.transit_load[0]:
         peaks.transit_load[0], peaks.transit_time[0], peaks.transit_speed[0] = average, t, speed
@@ -196,14 +184,15 @@ def track_peaks(t, y, kernel, state, peaks):
 
 @njit(cache=True)
 def track_loads(t, speed, tips, peaks):
-    """Take the tips' loads of a state at t [s] between the steps (an error-controlled step's midpoint, its
-    dense output) into the extremes of the total contact load and of each tip's load."""
+    """Take the tips' loads of a state at t [s] (a step's, or an error-controlled step's midpoint, its dense
+    output) into the extremes of the total contact load and of each tip's load; the total [N]."""
     load = 0.0
     for j in range(tips.force.shape[0]):
         load += tips.force[j]
         peaks.tip_load[j] = max(peaks.tip_load[j], tips.force[j])
     if load > peaks.contact_load[0]:
         peaks.contact_load[0], peaks.contact_time[0], peaks.contact_speed[0] = load, t, speed
+    return load
 
 
 @njit(cache=True)

@@ -39,19 +39,28 @@ def shaft_forces(y, n, kernel, alive, out):
     matvec(shaft.stiffness, qs, out, -1.0, True)
     matvec(shaft.circulatory, qs, out, -w, True)
     matvec(shaft.torque_operator, qs, out, -shaft.torque, True)
-    st, k, c = brg.station, brg.stiffness, brg.damping
+    st = brg.station
     for i in range(st.shape[0]):
         if alive[i]:
-            u = v = ud = vd = 0.0
-            for m in range(ns):
-                u += st[i, 0, m] * qs[m]
-                v += st[i, 1, m] * qs[m]
-                ud += st[i, 0, m] * qsd[m]
-                vd += st[i, 1, m] * qsd[m]
-            fx = k[i, 0, 0] * u + k[i, 0, 1] * v + c[i, 0, 0] * ud + c[i, 0, 1] * vd
-            fy = k[i, 1, 0] * u + k[i, 1, 1] * v + c[i, 1, 0] * ud + c[i, 1, 1] * vd
+            _, _, fx, fy = bearing_force(i, y, n, brg)
             for m in range(ns):
                 out[m] -= st[i, 0, m] * fx + st[i, 1, m] * fy
+
+
+@njit(cache=True, inline='always')
+def bearing_force(i, y, n, brg):
+    """Bearing i's shaft displacement (u, v) [m] and force (f_x, f_y) = K (u, v) + D (u', v') [N] at the
+    state y (n: the lateral coordinates' count), by loops (no temporaries in the per-step path)."""
+    st, k, c = brg.station, brg.stiffness, brg.damping
+    u = v = ud = vd = 0.0
+    for m in range(st.shape[2]):
+        u += st[i, 0, m] * y[m]
+        v += st[i, 1, m] * y[m]
+        ud += st[i, 0, m] * y[n + m]
+        vd += st[i, 1, m] * y[n + m]
+    fx = k[i, 0, 0] * u + k[i, 0, 1] * v + c[i, 0, 0] * ud + c[i, 0, 1] * vd
+    fy = k[i, 1, 0] * u + k[i, 1, 1] * v + c[i, 1, 0] * ud + c[i, 1, 1] * vd
+    return u, v, fx, fy
 
 
 @njit(cache=True, inline='always')
