@@ -15,7 +15,9 @@ import numpy as np
 from numba import njit
 
 from ..embedded import error_norm, landing, next_step
+from .compiled import HOT
 from .events import RUNNING, UNSTABLE, disk_radius, record_row, sample_bearing_loads, track_loads
+from .linalg import copy_into
 from .loop import after_step, combine, drop_lost_blade
 from .rhs import rhs, tip_state
 from .structures import Counters
@@ -146,7 +148,7 @@ def record_samples(at, h, y, stages, kernel, state, rec, control):
     return row
 
 
-@njit(cache=True)
+@njit(**HOT)
 def integrate_adaptive(y, start, until, kernel, state, rec, guards, stepper):
     """Advance the state y from ``start`` (Counters) to the time ``until`` [s] or just beyond it (the
     run's end exactly) by error-controlled steps of the embedded pair of ``stepper`` (``Stepper``),
@@ -189,7 +191,7 @@ def integrate_adaptive(y, start, until, kernel, state, rec, guards, stepper):
         moved, before = after_step(new, kernel, state, rec, guards, Counters(t, start.steps + accepted, at.rows,
                                                                              at.events, RUNNING), before, False)
         if moved.status != RUNNING:
-            y[:] = new
+            copy_into(y, new)
             return Counters(t, accepted, moved.rows, moved.events, moved.status)
         if alive != state.alive.sum() or state.tips.cutting.sum() > 0.0:
             carry[FIRST_STAGE] = 0.0  # a bearing failed or the lining's wear moved: f(t, y) anew
@@ -197,6 +199,6 @@ def integrate_adaptive(y, start, until, kernel, state, rec, guards, stepper):
         if last and rows > 0 and rec.time[min(rows, rec.time.shape[0]) - 1] != t:
             rows = record_sample(t, new, kernel, state, rec, rows)  # the run's end
         at = Counters(t, moved.steps, rows, moved.events, RUNNING)
-        y[:] = new
-        stages[0, :] = stages[s - 1]  # first same as last
+        copy_into(y, new)
+        copy_into(stages[0], stages[s - 1])  # first same as last
     return Counters(at.time, accepted, at.rows, at.events, RUNNING)

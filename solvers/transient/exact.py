@@ -50,6 +50,7 @@ from ..exact_blade import (
     tail_projection,
     tip_place,
 )
+from .compiled import HOT
 from .contacts import disk_motion
 from .lateral import shaft_forces, unbalance_force
 from .linalg import cholesky_apply, cholesky_factor
@@ -138,7 +139,7 @@ def case_force(j, px, py, vx, vy, speed, kernel, state):
     return -fn * nx + mu * fn * ny, -fn * ny - mu * fn * nx, reach
 
 
-@njit(cache=True)
+@njit(**HOT)
 def rod_contacts(y, kernel, state):
     """Every present blade's shape (``rod_shape``), its tip on the case and the force there
     (``rods.tip_force``, ``state.tips``); returns the rub torque against the spin [N m]: the tip forces'
@@ -341,7 +342,7 @@ def blade_loads(j, y, base, n, wdot, disk, kernel):
         rods.disk_force[i] += disk_load[i] - acc_i
 
 
-@njit(cache=True)
+@njit(**HOT)
 def rod_masses(y, kernel, state):
     """Every present blade's mass and coupling (``blade_mass``), and the shaft's effective mass
     M_0 + S^T A S with its Cholesky factor (``rods.shaft_factor``)."""
@@ -371,7 +372,7 @@ def rod_masses(y, kernel, state):
     return n
 
 
-@njit(cache=True)
+@njit(**HOT)
 def rod_lateral(t, y, out, wdot, kernel, state):
     """dy/dt of the lateral coordinates with the exact blades at the spin rate ``wdot`` [rad/s^2], after
     ``rod_contacts`` and ``rod_masses`` at this state; out[2n] = Omega, out[2n + 1] = wdot."""

@@ -5,8 +5,18 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .compiled import HOT
 
-@njit(cache=True)
+
+@njit(**HOT)
+def copy_into(dst, src):
+    """dst[:] = src for vectors of one length, element by element (numba's slice assignment may copy
+    through a temporary, which the hot path cannot allocate, ``compiled.HOT``)."""
+    for i in range(dst.shape[0]):
+        dst[i] = src[i]
+
+
+@njit(**HOT)
 def matvec(a, x, out, scale, accumulate):
     """out (+)= scale * a @ x: into ``out`` (``accumulate`` False) or added to it."""
     for r in range(a.shape[0]):
@@ -19,7 +29,7 @@ def matvec(a, x, out, scale, accumulate):
             out[r] = scale * acc
 
 
-@njit(cache=True)
+@njit(**HOT)
 def cholesky_factor(a, work):
     """The lower Cholesky factor of a symmetric positive definite ``a`` into ``work`` (a untouched)."""
     n = a.shape[0]
@@ -34,7 +44,7 @@ def cholesky_factor(a, work):
                 work[i, j] = acc / work[j, j]
 
 
-@njit(cache=True)
+@njit(**HOT)
 def cholesky_apply(work, b):
     """Solve L L^T x = b with the factor L in ``work`` (``cholesky_factor``); x overwrites b."""
     n = work.shape[0]
@@ -50,7 +60,7 @@ def cholesky_apply(work, b):
         b[i] = acc / work[i, i]
 
 
-@njit(cache=True)
+@njit(**HOT)
 def cholesky_solve(a, b, work):
     """Solve a x = b for a symmetric positive definite ``a`` (its Cholesky factor goes into ``work``);
     x overwrites b."""
@@ -58,7 +68,7 @@ def cholesky_solve(a, b, work):
     cholesky_apply(work, b)
 
 
-@njit(cache=True)
+@njit(**HOT)
 def plane_form(u0, u1, m, v0, v1):
     """u . (m v) for the 2-vectors u = (u0, u1), v = (v0, v1) and a 2x2 matrix m."""
     return u0 * (m[0, 0] * v0 + m[0, 1] * v1) + u1 * (m[1, 0] * v0 + m[1, 1] * v1)

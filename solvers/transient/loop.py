@@ -4,9 +4,12 @@ events (``events``). They know the physics only through ``rhs``."""
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from numba import njit
 
+from .compiled import HOT
 from .events import (
     DIVERGED,
     RUNNING,
@@ -19,8 +22,22 @@ from .events import (
     track_peaks,
     update_wear,
 )
+from .linalg import copy_into
 from .rhs import rhs, tip_state
 from .structures import Counters
+
+
+class FixedStepper(NamedTuple):
+    """A fixed-step run's method (``rk.TableauArrays``) and its work array ``stages`` (s + 1, len(y)): the
+    s stages and the trial state (the loop allocates nothing, ``compiled.HOT``)."""
+
+    tableau: object
+    stages: np.ndarray
+
+
+def fixed_stepper(tableau, size: int) -> FixedStepper:
+    """The FixedStepper of ``tableau`` for a state of ``size`` components."""
+    return FixedStepper(tableau, np.zeros((tableau.b.shape[0] + 1, size)))
 
 
 @njit(cache=True, inline='always')
@@ -31,7 +48,7 @@ def rk_step(t, y, h, tableau, kernel, state, stages, tmp):
         combine(y, h, a[s], stages, s, tmp)
         rhs(t + c[s] * h, tmp, stages[s], kernel, state)
     combine(y, h, b, stages, b.shape[0], tmp)
-    y[:] = tmp
+    copy_into(y, tmp)
 
 
 @njit(cache=True, inline='always')
@@ -85,16 +102,16 @@ def after_step(y, kernel, state, rec, guards, at, before, due):
     return Counters(t, at.steps, row, count, stop), radius
 
 
-@njit(cache=True)
-def integrate(y, start, nsteps, tableau, kernel, state, rec, guards):
-    """Advance ``nsteps`` steps of ``guards.step`` [s] with ``tableau`` from the state y at ``start``
+@njit(**HOT)
+def integrate(y, start, nsteps, stepper, kernel, state, rec, guards):
+    """Advance ``nsteps`` steps of ``guards.step`` [s] with ``stepper`` (``FixedStepper``) from the state y at ``start``
     (Counters: time, steps, and the rows and events recorded so far), taking every step into the run's
     extremes (``rec.peaks``) and recording every ``guards.decimate``-th and the run's last step into
     ``rec``; stops early, recording that step, when the run diverges or blows up numerically
     (``events.stop_code``). Returns the Counters where it ended (its steps: this call's)."""
-    h = guards.step
-    stages = np.zeros((tableau.b.shape[0], y.shape[0]))
-    tmp = np.zeros(y.shape[0])
+    h, tableau, work = guards.step, stepper.tableau, stepper.stages
+    s = tableau.b.shape[0]
+    stages, tmp = work[:s], work[s]
     at = start
     before = disk_radius(y, kernel)
     for step in range(nsteps):

@@ -14,7 +14,7 @@ from ..rules import InputError
 from .adaptive import ACCEPTED, EVALUATIONS, REJECTED, Stepper, integrate_adaptive, new_control
 from .build import TransientModel
 from .inputs import RunOptions
-from .loop import integrate
+from .loop import FixedStepper, fixed_stepper, integrate
 from .stepping import StepChoice, nice_floor, top_speed
 from .structures import Counters, Guards, Kernel, Recorder, RunState
 
@@ -58,7 +58,7 @@ class FixedPlan:
     multiple of the decimation)."""
 
     guards: Guards
-    tableau: object
+    stepper: FixedStepper
     nsteps: int
     per_chunk: int
     rows: int
@@ -70,13 +70,13 @@ class FixedPlan:
 
     def advance(self, y: np.ndarray, at: Counters, end: int, kernel: Kernel, state: RunState,
                 rec: Recorder) -> Counters:
-        return integrate(y, at, end - at.steps, self.tableau, kernel, state, rec, self.guards)
+        return integrate(y, at, end - at.steps, self.stepper, kernel, state, rec, self.guards)
 
     def rejected(self) -> int:
         return 0
 
     def evaluations(self, steps: int) -> int:
-        return steps * self.tableau.b.shape[0]
+        return steps * self.stepper.tableau.b.shape[0]
 
 
 @dataclass
@@ -118,7 +118,8 @@ def fixed_plan(model: TransientModel, options: RunOptions, integrator: Integrato
     nsteps = steps_of(options, choice.step)
     per_chunk = max(1, -(-nsteps // max(options.chunks, 1)))
     per_chunk = max(options.decimate, (per_chunk // options.decimate) * options.decimate)
-    return FixedPlan(guards=guards_of(model, options, choice.step, nsteps), tableau=integrator.tableau.arrays(),
+    return FixedPlan(guards=guards_of(model, options, choice.step, nsteps),
+                     stepper=fixed_stepper(integrator.tableau.arrays(), 2 * model.size + 2),
                      nsteps=nsteps, per_chunk=per_chunk, rows=nsteps // options.decimate + 2, turns=nsteps + 2,
                      ring=int(model.kernel.contact.transit_time / choice.step) + 3)
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .compiled import HOT
 from .contacts import blade_frames, tip_contacts
 from .exact import rod_contacts, rod_lateral, rod_masses
 from .lateral import disk_acceleration, lateral, spin_rate_response, unbalance
@@ -65,7 +66,7 @@ def spin_response_of(t, y, base, out, wdot, kernel, state):
 FAST = {'reassoc', 'contract'}
 
 
-@njit(cache=True, fastmath=FAST)
+@njit(**HOT, fastmath=FAST)
 def rhs(t, y, out, kernel, state):
     """dy/dt into ``out``, the tips' diagnostics into ``state.tips``. With ``spin_reaction`` under the
     torque balance the spin equation carries the unbalances' reaction,
@@ -99,7 +100,7 @@ def rhs(t, y, out, kernel, state):
     out[2 * n + 1] = wd
 
 
-@njit(cache=True, fastmath=FAST)
+@njit(**HOT, fastmath=FAST)
 def tip_state(y, kernel, state):
     """The tips' diagnostics (``state.tips``: forces, lining part, cutting, friction and ploughing torques,
     deflections) at the state y, as ``rhs`` leaves them, without the equations of motion."""
