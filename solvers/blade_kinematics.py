@@ -34,7 +34,7 @@ import numpy as np
 from numba import njit
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def blade_angle(theta, j, count):
     """theta_j = theta + 2 pi (j + 1) / N [rad] of blade j (0-based; j may be an array)."""
     return theta + 2.0 * np.pi * (j + 1) / count
@@ -62,7 +62,7 @@ class TipGradient(NamedTuple):
     theta: float
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def tip_reach(place, tip_radius, cos_stagger, sin_stagger, complete):
     """d_j [m], the tip's radial reach beyond the tip radius R [m] (the module docstring): the complete
     second-order form, or the paper's c_r - w (``complete`` False)."""
@@ -74,7 +74,7 @@ def tip_reach(place, tip_radius, cos_stagger, sin_stagger, complete):
             + delta * delta / (2.0 * tip_radius))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def reach_gradient(place, tip_radius, cos_stagger, sin_stagger, complete):
     """The derivatives of ``tip_reach`` (``TipGradient``); the paper's form has only d d / d theta = c_t."""
     if not complete:
@@ -96,7 +96,7 @@ class TipLoads(NamedTuple):
     eta: float
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def tip_loads(place, gradient, force, mu_force, tip_radius, cos_stagger, sin_stagger, complete):
     """The generalized forces (``TipLoads``) of the tip's normal force F = ``force`` [N] along the case's
     normal and its friction mu F = ``mu_force`` [N] along the case against the sliding (the tip moving
@@ -113,7 +113,7 @@ def tip_loads(place, gradient, force, mu_force, tip_radius, cos_stagger, sin_sta
                     -force * gradient.eta - mu_force * (cos_stagger - sin_stagger * place.s_t))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def tip_sliding_velocity(er0: float, er1: float, cdx: float, cdy: float, speed: float, tip_radius: float,
                          cos_stagger: float, tip_rate: float) -> float:
     """Tangential velocity [m/s] of the tip on the case: Omega R + e_t . c' + cos(beta) eta'(L), for the
@@ -122,7 +122,7 @@ def tip_sliding_velocity(er0: float, er1: float, cdx: float, cdy: float, speed: 
     return speed * tip_radius + (-er1 * cdx + er0 * cdy) + cos_stagger * tip_rate
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def lining_cell(theta_j: float, bins: int) -> int:
     """The circumferential cell (of ``bins``) of the lining under a tip at the angle theta_j [rad]."""
     two_pi = 2.0 * np.pi

@@ -18,7 +18,7 @@ import numpy as np
 from numba import njit
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def penalty_force(penetration: float, rate: float, stiffness: float, damping: float, exponent: float = 1.0) -> float:
     """Normal force [N] >= 0 of a penalty wall for penetration delta [m] and its rate [m/s]:
     k delta^e + c delta' with e = 1 (linear, k [N/m]) or e = 3/2 (Hertz, k [N/m^1.5], the paper's
@@ -30,7 +30,7 @@ def penalty_force(penetration: float, rate: float, stiffness: float, damping: fl
     return f if f > 0.0 else 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def friction_coefficient(velocity: float, mu_static: float, mu_dynamic: float, v_eps: float,
                          v_stribeck: float) -> float:
     """Signed Coulomb coefficient mu(v) = [mu_d + (mu_s - mu_d) exp(-|v|/v_s)] tanh(v/v_eps)."""
@@ -38,14 +38,14 @@ def friction_coefficient(velocity: float, mu_static: float, mu_dynamic: float, v
     return mag * np.tanh(velocity / v_eps)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def lining_stiffness_per_tip(filler_stiffness: float, count: int) -> float:
     """2 K_rub / N [N/m]: the stiffness of a lining of total stiffness K_rub [N/m] under one of N tips
     (so that all N tips together give K_rub for a full circle, Eq. 20)."""
     return 2.0 * filler_stiffness / count
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def filler_force(penetration: float, stiffness: float, shear_strength: float, chord: float) -> tuple[float, bool]:
     """Force [N] of the filler lining and whether the tip cuts it: skating if k_f < 2 tau c (elastic),
     cutting otherwise (force limited to 2 tau eps c, Section 4)."""
@@ -57,7 +57,7 @@ def filler_force(penetration: float, stiffness: float, shear_strength: float, ch
     return shear * penetration, True
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def plough_torque(force: float, speed: float, tip_radius: float, stagger: float, density: float,
                   shear_strength: float) -> float:
     """Ploughing torque [N m] of a cutting tip (Eq. 23): 1/2 rho_c (Omega R cos b)^2 (F_a / 2 tau) cos b R."""

@@ -15,7 +15,7 @@ import numpy as np
 from numba import njit
 
 from ..embedded import error_norm, landing, next_step
-from .compiled import HOT
+from .compiled import FAST, HOT
 from .events import RUNNING, UNSTABLE, disk_radius, record_row, sample_bearing_loads, track_loads
 from .linalg import copy_into
 from .loop import after_step, combine, drop_lost_blade
@@ -148,7 +148,7 @@ def record_samples(at, h, y, stages, kernel, state, rec, control):
     return row
 
 
-@njit(**HOT)
+@njit(**HOT, fastmath=FAST)
 def integrate_adaptive(y, start, until, kernel, state, rec, guards, stepper):
     """Advance the state y from ``start`` (Counters) to the time ``until`` [s] or just beyond it (the
     run's end exactly) by error-controlled steps of the embedded pair of ``stepper`` (``Stepper``),

@@ -204,11 +204,12 @@ def scratch(shaft_size: int, modes: int, count: int) -> Scratch:
     """Fresh work arrays for a model of these sizes."""
     size = shaft_size + count * modes
     per_blade = {name: np.zeros(count) for name in Scratch._fields if name not in (
-        "frame_sums", "shaft_rhs", "effective_mass", "factor", "factor_key", "blade_stiffness", "blade_rhs",
-        "blade_solve", "geometric_x", "spare_rate")}
+        "frame_sums", "shaft_rhs", "effective_mass", "factor", "inverse", "load_response", "factor_key",
+        "blade_stiffness", "blade_rhs", "blade_solve", "geometric_x", "spare_rate")}
     return Scratch(**per_blade, frame_sums=np.zeros((3, 2, 2)), shaft_rhs=np.zeros(shaft_size),
                    effective_mass=np.zeros((shaft_size, shaft_size)),
-                   factor=np.zeros((shaft_size, shaft_size)), factor_key=np.full(13, np.nan),
+                   factor=np.zeros((shaft_size, shaft_size)), inverse=np.zeros((shaft_size, shaft_size)),
+                   load_response=np.zeros((shaft_size, 4)), factor_key=np.full(13, np.nan),
                    blade_stiffness=np.zeros((modes, modes)),
                    blade_rhs=np.zeros((count, modes)), blade_solve=np.zeros((count, modes)),
                    geometric_x=np.zeros((count, modes)),

@@ -9,9 +9,18 @@ without the runtime's reference counting (``_nrt=False``). That is safe because 
 (numba refuses to compile an allocation without the runtime), none returns an array, and every array
 they touch is owned by the caller (the kernel, the run state, the recorder, the stepper's work
 arrays), which holds it for the whole call. Functions marked ``inline='always'`` take the flags of the
-function they are inlined into."""
+function they are inlined into.
+
+The right-hand side's sums may be reassociated (``FAST``): a dot product written as a loop is otherwise
+one chain of dependent additions, each waiting for the last (about four cycles each), which LLVM may
+not split into vector lanes without leave to reorder them. Functions compiled on their own (not
+inlined, e.g. ``linalg.matvec``) need the flag themselves: they do not inherit their caller's."""
 
 from __future__ import annotations
 
 #: numba options of a hot-path function: cached on disk, no reference counting
 HOT = {"cache": True, "_nrt": False}
+
+#: the hot path's floating-point freedom: sums may be reassociated (vectorised) and a*b + c fused;
+#: NaN and infinity keep their meaning (the loop's blow-up checks)
+FAST = {'reassoc', 'contract'}

@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .linalg import cholesky_apply, cholesky_factor, matvec, plane_form
+from .linalg import cholesky_factor, cholesky_inverse, matvec, plane_form
 
 
 @njit(cache=True, inline='always')
@@ -252,6 +252,25 @@ def factor_is_current(s, blade_mass):
 
 
 @njit(cache=True, inline='always')
+def refresh_inverse(kernel, blade_mass):
+    """The effective mass (``effective_mass``) for the present blades' mass [kg] and frame sums, its
+    factor, its inverse F^-1 and the load response F^-1 (S_c^T, S_phi^T) (n_s, 4) into the scratch: the
+    solves of ``lateral`` and ``spin_rate_response`` become products, whose sums run side by side where
+    a triangular solve's wait on each other."""
+    s, sc, sp = kernel.scratch, kernel.shaft.centre, kernel.shaft.slope
+    effective_mass(kernel, blade_mass, s.effective_mass)
+    cholesky_factor(s.effective_mass, s.factor)
+    cholesky_inverse(s.factor, s.inverse)
+    ns = sc.shape[1]
+    for r in range(ns):
+        for c in range(4):
+            acc = 0.0
+            for k in range(ns):
+                acc += s.inverse[r, k] * (sc[c, k] if c < 2 else sp[c - 2, k])
+            s.load_response[r, c] = acc
+
+
+@njit(cache=True, inline='always')
 def disk_acceleration(rate, shaft, n):
     """(c''_x, c''_y, phi''_x, phi''_y) of the disk from the shaft accelerations rate[n:n + n_s]."""
     sc, sp = shaft.centre, shaft.slope
@@ -305,11 +324,8 @@ def lateral(t, y, out, wdot, kernel, state):
         rs[k] += sc[0, k] * acx + sc[1, k] * acy + sp[0, k] * apx + sp[1, k] * apy
     s = kernel.scratch
     if not factor_is_current(s, mass):  # the blades' frame sums moved (a blade is gone): factor anew
-        effective_mass(kernel, mass, s.effective_mass)
-        cholesky_factor(s.effective_mass, s.factor)
-    for k in range(ns):
-        out[n + k] = rs[k]
-    cholesky_apply(s.factor, out[n:n + ns])
+        refresh_inverse(kernel, mass)
+    matvec(s.inverse, rs, out[n:n + ns], 1.0, False)
     for k in range(n):
         out[k] = y[n + k]
     blade_accelerations(n, kernel, state.present, out)
@@ -352,16 +368,16 @@ def spin_rate_response(t, y, out, kernel, state):
     """d(dy/dt)/d(Omega') of the modal blades' ``lateral`` [per rad/s^2] into ``out`` (the equations are
     affine in the spin acceleration): the shaft's F^-1 (S_c^T, S_phi^T) of ``spin_rate_loads``, each
     blade's M_b^-1 (-g_j yr - c_b (e_t . c'') y1 - s_b (e_r . phi'') yr), nothing in the positions; the
-    effective mass's factor and p_t as ``lateral`` at this state left them."""
-    sc, sp, blades, s = kernel.shaft.centre, kernel.shaft.slope, kernel.blades, kernel.scratch
+    effective mass's load response and p_t as ``lateral`` at this state left them."""
+    sc, blades, s = kernel.shaft.centre, kernel.blades, kernel.scratch
     ns, nb, cb, sb = sc.shape[1], blades.modes, blades.cos_stagger, blades.sin_stagger
     n = ns + blades.count * nb
     acx, acy, apx, apy = spin_rate_loads(t, y, n, kernel, state)
     for k in range(n):
         out[k] = 0.0
+    z = s.load_response
     for k in range(ns):
-        out[n + k] = sc[0, k] * acx + sc[1, k] * acy + sp[0, k] * apx + sp[1, k] * apy
-    cholesky_apply(s.factor, out[n:n + ns])
+        out[n + k] = z[k, 0] * acx + z[k, 1] * acy + z[k, 2] * apx + z[k, 3] * apy
     cddx, cddy, pddx, pddy = disk_acceleration(out, kernel.shaft, n)
     v1, vr = blades.solved_first, blades.solved_radius
     for j in range(blades.count):

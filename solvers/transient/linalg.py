@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .compiled import HOT
+from .compiled import FAST, HOT
 
 
 @njit(**HOT)
@@ -16,7 +16,7 @@ def copy_into(dst, src):
         dst[i] = src[i]
 
 
-@njit(**HOT)
+@njit(**HOT, fastmath=FAST)
 def matvec(a, x, out, scale, accumulate):
     """out (+)= scale * a @ x: into ``out`` (``accumulate`` False) or added to it."""
     for r in range(a.shape[0]):
@@ -44,7 +44,7 @@ def cholesky_factor(a, work):
                 work[i, j] = acc / work[j, j]
 
 
-@njit(**HOT)
+@njit(**HOT, fastmath=FAST)
 def cholesky_apply(work, b):
     """Solve L L^T x = b with the factor L in ``work`` (``cholesky_factor``); x overwrites b."""
     n = work.shape[0]
@@ -58,6 +58,19 @@ def cholesky_apply(work, b):
         for k in range(i + 1, n):
             acc -= work[k, i] * b[k]
         b[i] = acc / work[i, i]
+
+
+@njit(**HOT)
+def cholesky_inverse(work, out):
+    """The inverse of L L^T from its factor L in ``work`` (``cholesky_factor``) into ``out``, row by row
+    (the inverse is symmetric: row i solves L L^T x = e_i)."""
+    n = work.shape[0]
+    for i in range(n):
+        row = out[i]
+        for k in range(n):
+            row[k] = 0.0
+        row[i] = 1.0
+        cholesky_apply(work, row)
 
 
 @njit(**HOT)

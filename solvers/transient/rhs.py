@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .compiled import HOT
+from .compiled import FAST, HOT
 from .contacts import blade_frames, tip_contacts
 from .exact import rod_contacts, rod_lateral, rod_masses
 from .lateral import disk_acceleration, lateral, spin_rate_response, unbalance
@@ -59,11 +59,6 @@ def spin_response_of(t, y, base, out, wdot, kernel, state):
             out[k] -= base[k]
     else:
         spin_rate_response(t, y, out, kernel, state)
-
-
-#: the right-hand side's floating-point freedom: sums may be reassociated (vectorised) and a*b + c fused;
-#: NaN and infinity keep their meaning (the loop's blow-up checks)
-FAST = {'reassoc', 'contract'}
 
 
 @njit(**HOT, fastmath=FAST)

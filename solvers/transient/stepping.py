@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse.linalg as spla
+from numba import njit
 
 from ..contact import lining_stiffness_per_tip
 from ..rk import Integrator
@@ -108,19 +109,29 @@ def pressed(kernel: Kernel) -> Kernel:
 
 def jacobian(kernel: Kernel, state: RunState, y: np.ndarray, t: float = 0.0) -> np.ndarray:
     """d(dy/dt)/dy of the lateral state (f, X, f', X') by central differences at y (theta and Omega held),
-    with steps of 1e-8 max(1, |y_i|)."""
+    with steps of 1e-8 max(1, |y_i|) (``central_differences``, compiled: 2 (2n) calls of ``rhs``)."""
     n = y.size - 2
     out = np.zeros((n, n))
+    central_differences(kernel, state, np.ascontiguousarray(y, dtype=float), float(t), out)
+    return out
+
+
+@njit(cache=True)
+def central_differences(kernel, state, y, t, out):
+    """out[:, i] = (f(y + h e_i) - f(y - h e_i)) / 2h for the lateral components i, h = 1e-8 max(1, |y_i|)."""
+    n = out.shape[0]
     plus, minus = np.zeros(y.size), np.zeros(y.size)
+    yp, ym = y.copy(), y.copy()
     for i in range(n):
         h = 1e-8 * max(1.0, abs(y[i]))
-        yp, ym = y.copy(), y.copy()
         yp[i] += h
         ym[i] -= h
         rhs(t, yp, plus, kernel, state)
         rhs(t, ym, minus, kernel, state)
-        out[:, i] = (plus[:n] - minus[:n]) / (2.0 * h)
-    return out
+        yp[i] = y[i]
+        ym[i] = y[i]
+        for r in range(n):
+            out[r, i] = (plus[r] - minus[r]) / (2.0 * h)
 
 
 def eigenvalues(matrix: np.ndarray) -> np.ndarray:

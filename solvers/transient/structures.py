@@ -159,6 +159,8 @@ class Scratch(NamedTuple):
     shaft_rhs: np.ndarray
     effective_mass: np.ndarray
     factor: np.ndarray
+    inverse: np.ndarray
+    load_response: np.ndarray
     factor_key: np.ndarray
     blade_stiffness: np.ndarray
     blade_rhs: np.ndarray
