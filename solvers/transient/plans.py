@@ -149,7 +149,8 @@ def adaptive_plan(model: TransientModel, options: RunOptions, integrator: Integr
     stepper = Stepper(tableau, control, np.zeros((tableau.b.shape[0] + 2, 2 * model.size + 2)))
     return AdaptivePlan(guards=guards_of(model, options, ceiling, estimate), stepper=stepper, duration=options.duration,
                         chunk=chunk, rows=samples + 3, turns=4 * estimate + 2,
-                        ring=max(int(model.kernel.contact.transit_time / ceiling) + 3, ADAPTIVE_RING))
+                        ring=max(int(model.kernel.contact.transit_time / min(ceiling, choice.contact_step)) + 3,
+                                 ADAPTIVE_RING))
 
 
 def plan_of(model: TransientModel, options: RunOptions, integrator: Integrator, choice: StepChoice,

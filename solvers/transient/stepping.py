@@ -18,7 +18,13 @@ case: an ADAPTIVE_STEPS_PER_CONTACT_PERIOD-th, its error control resolving the i
 exact blades the tips themselves ring on the case (their
 stretch in series with the case, the pressed kernel's fastest mode, 1.07e5 rad/s on the default
 1e10 N/m case): the step also resolves that mode by STEPS_PER_TIP_PERIOD steps a period (at the
-stability step, 5 a period, the transit-averaged contact load at 5 cm is 6 % low; at 10, 1 %)."""
+stability step, 5 a period, the transit-averaged contact load at 5 cm is 6 % low; at 10, 1 %) while
+a tip touches the case. Off the case that mode does not exist: an error-controlled method's ceiling
+there is ADAPTIVE_SAFETY times the stability limit of the kernel as it is (no tip touching at the
+undeflected state; its fastest mode 4.9e4 1/s, the blades' bending and stretch), 9x the step on the
+case for the default model. (The modal blade has no mode of its own on the case: the tips' springs
+act on the heavy disk, omega_c above, and the two limits are equal to 1e-6 on the default model, so
+only the pressed kernel's is computed.)"""
 
 from __future__ import annotations
 
@@ -165,12 +171,14 @@ def nice_floor(x: float) -> float:
 @dataclass(frozen=True)
 class StepBasis:
     """What a run's step is chosen from: the eigenvalues [1/s] of the pressed kernel's Jacobian at the
-    top speed, the contact frequency omega_c [rad/s], and whether the tips ring on the case by
-    themselves (exact blades: the fastest eigenvalue is their contact's)."""
+    top speed, the contact frequency omega_c [rad/s], whether the tips ring on the case by
+    themselves (exact blades: the fastest eigenvalue is their contact's) and then the eigenvalues of
+    the kernel's own Jacobian, no tip touching (None otherwise)."""
 
     eigenvalues: np.ndarray
     contact_frequency: float
     tip_contact: bool = False
+    free_eigenvalues: np.ndarray | None = None
 
 
 def step_basis(kernel: Kernel, state: RunState, speed: float, lumped_mass: float) -> StepBasis:
@@ -182,7 +190,9 @@ def step_basis(kernel: Kernel, state: RunState, speed: float, lumped_mass: float
     lam = eigenvalues(jacobian(pressed(kernel), state, y))
     law, count = kernel.contact, kernel.blades.count
     omega_c = math.sqrt(0.5 * count * contact_tangent(law, count, law.disk_stiffness) / lumped_mass)
-    return StepBasis(lam, omega_c, bool(kernel.rods.active))
+    tips = bool(kernel.rods.active)
+    free = eigenvalues(jacobian(kernel, state, y)) if tips and law.clearance > 0.0 else None
+    return StepBasis(lam, omega_c, tips, free)
 
 
 def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check: bool = True) -> StepChoice:
@@ -191,7 +201,8 @@ def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check
     blades also a STEPS_PER_TIP_PERIOD-th of their tips' period on the case). For an error-controlled
     method the step is its ceiling: 'auto' is ADAPTIVE_SAFETY x the limit (and the exact blades' tip
     period), an ADAPTIVE_STEPS_PER_CONTACT_PERIOD-th of the contact period applying only while a tip
-    touches the case.
+    touches the case; with exact blades the tip period and the pressed limit apply only while a tip
+    touches, and off the case ADAPTIVE_SAFETY x the free kernel's limit.
 
     Args:
         basis: the eigenvalues and contact frequency (``step_basis``).
@@ -213,6 +224,10 @@ def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check
         step = ADAPTIVE_SAFETY * limit
         if basis.tip_contact:
             step = min(step, 2.0 * math.pi / (STEPS_PER_TIP_PERIOD * top))
+            if basis.free_eigenvalues is not None:  # off the case: the kernel's own limit
+                contact_step = min(contact_step, step)
+                step = max(step, ADAPTIVE_SAFETY * integrator.tableau.stable_step(basis.free_eigenvalues, duration,
+                                                                                  GROWTH))
         return StepChoice(step, limit, top, basis.contact_frequency, contact_step, True, True)
     if integrator.automatic:
         step = nice_floor(min(SAFETY * limit, contact_step))
