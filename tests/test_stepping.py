@@ -88,6 +88,30 @@ def test_the_default_step_is_chosen_from_the_limit_and_the_contact():
     assert paper.step == 2e-5 and 2e-4 < paper.limit < 3e-4
 
 
+def test_exact_blades_step_at_the_free_limit_off_the_case_and_resolve_their_tips_on_it():
+    """Exact blades (rk43): while a tip touches the case the ceiling resolves the tip ringing on it (a 10th
+    of the pressed kernel's fastest period, 5.9 us); off the case that mode does not exist and the ceiling
+    is 0.9 x the free kernel's stability limit (its blades' bending and stretch), 9x longer. Over the first
+    contacts at 5 cm (0.04 s) the run takes fewer steps than one held to the contact's ceiling throughout,
+    and finds the same disk movement (to 0.1 %) and transit-averaged contact load (to 2 %: 0.9 % measured).
+    (The error control keeps a run right even with a ceiling beyond the limit, 3x tried: the ceiling's
+    value is held by the first asserts, the run's by the last.)"""
+    from solvers.transient import stepping
+
+    over = ["stage=transient", "model.blade_model=exact", "clearance=5", "transient.duration=0.04"]
+    choice = transient_setup_from(compose_config(over)).step()
+    assert choice.contact_step == pytest.approx(2 * np.pi / (stepping.STEPS_PER_TIP_PERIOD * choice.top_eigenvalue))
+    assert choice.step > 5 * choice.contact_step and choice.step < choice.limit * 3
+    auto = simulate(compose_config(over), progress=False)
+    held = simulate(compose_config([*over, f"integrator.step={choice.contact_step!r}"]), progress=False)
+    assert held.result.step.step == pytest.approx(choice.contact_step)
+    assert auto.result.steps < held.result.steps
+    a, b = auto.summary(), held.summary()
+    assert a.transit_contact_load.value > 1e6, "the run reaches the case"
+    assert a.disk_radial.value == pytest.approx(b.disk_radial.value, rel=1e-3)
+    assert a.transit_contact_load.value == pytest.approx(b.transit_contact_load.value, rel=2e-2)
+
+
 def test_the_limit_holds_in_the_kernel():
     """The kernel with the stiff root bearing (held: a failing bearing would take the stiff mode away), at
     0.9 of the estimated limit, runs; at 1.1 it is refused, and with the check skipped it blows up within
