@@ -1,13 +1,15 @@
 """Benchmark (issue 14): integrators on the same compiled right-hand side, at matched accuracy, in one run.
 
-The default model (Legendre m = 12, 28 blades x 10 modes, 614 states) over the first ``duration`` s after
-the blade loss, in the 5 cm contact case and in a smooth case (clearance 100 cm, no contact). The
-reference is fixed-step RK4 at a quarter of its automatic step (3.75 us). Each integrator runs at the
+The default model (Legendre m = 12, 28 blades on the Ritz basis of 7 coordinates, 446 states) over the
+first ``duration`` s after the blade loss, in the 5 cm contact case and in a smooth case (clearance 100 cm,
+no contact). The reference is fixed-step RK4 at a quarter of its automatic step (3.75 us). Each integrator runs at the
 loosest tolerance of a ladder whose peak (the contact case: the largest total contact load; the smooth
 case: the largest disk-centre radius), taken over every accepted step, is within 0.1 % of the
 reference's:
 
-- tiprub's compiled loop: the default rk43 (error-controlled RK4), and fixed-step RK4 at its automatic step;
+- tiprub's compiled loop: the default rk43 (error-controlled RK4) at its default tolerance and at the loosest
+  tolerance of the same ladder that matches (``integrator.tolerance``, absolute_tolerance = tolerance x 1e-2 m
+  as scipy's), and fixed-step RK4 at its automatic step;
 - scipy's solve_ivp DOP853 and LSODA calling the same compiled right-hand side (``solvers.transient.rhs``
   through a thin Python function holding the kernel's arrays), atol = rtol x 1e-2 m.
 
@@ -93,6 +95,15 @@ def main(duration: float = 0.05) -> None:
         for name, integ in (("tiprub rk43 (default)", []), ("tiprub rk4, fixed auto step", ["integrator=rk4"])):
             res, wall = ours(case, duration, integ)
             rows[name] = (wall, res.evaluations, peak_of(res, contact) / target - 1, "")
+        for tol in LADDER:
+            tolerances = [f"integrator.tolerance={tol}", f"integrator.absolute_tolerance={tol * 1e-2}"]
+            res, wall = ours(case, duration, tolerances)
+            err = peak_of(res, contact) / target - 1
+            if abs(err) <= MATCH:
+                rows["tiprub rk43 (matched)"] = (wall, res.evaluations, err, f"tolerance {tol:g}")
+                break
+        else:
+            rows["tiprub rk43 (matched)"] = (wall, res.evaluations, err, "no tolerance of the ladder matched")
         for method in ("DOP853", "LSODA"):
             for rtol in LADDER:
                 peaks, nfev, wall, status = scipy_run(case, duration, method, rtol)
@@ -107,6 +118,9 @@ def main(duration: float = 0.05) -> None:
         for name, (wall, nfev, err, note) in rows.items():
             print(f"  {name:30s} {wall:7.2f} s  {nfev:7d} evaluations  peak {err:+.3%}  {wall / base:5.1f}x rk43's "
                   f"time  {note}")
+        matched = rows["tiprub rk43 (matched)"][0]
+        print(f"  at matched accuracy: DOP853 {rows['scipy DOP853 (compiled RHS)'][0] / matched:.1f}x, "
+              f"LSODA {rows['scipy LSODA (compiled RHS)'][0] / matched:.0f}x the time of rk43")
 
 
 if __name__ == "__main__":
