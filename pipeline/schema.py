@@ -468,9 +468,13 @@ def check_step(cfg: DictConfig, stages: list[str]) -> None:
     kind = "step ceiling" if choice.adaptive else "step"
     given = "integrator.step (the step ceiling)" if choice.adaptive else "integrator.step"
     what = given if not choice.automatic else f"the {kind} chosen for the model ({h:.3g} s)"
-    _check(duration / h <= MAX_STEPS, f"transient.duration = {duration!r}: more than {MAX_STEPS:.0e} steps of {what} "
-           "(the model's fastest mode needs that step: a stiffer case, rub.case_stiffness, or bearing asks for a "
-           "smaller one)")
+    worst, worst_what = h, what
+    if choice.adaptive and choice.contact_step < h:  # the whole run with a tip on the case, at most
+        worst = choice.contact_step
+        worst_what = f"the step ceiling chosen for the model while a tip touches the case ({worst:.3g} s)"
+    _check(duration / worst <= MAX_STEPS, f"transient.duration = {duration!r}: more than {MAX_STEPS:.0e} steps of "
+           f"{worst_what} (the model's fastest mode needs that step: a stiffer case, rub.case_stiffness, or bearing "
+           "asks for a smaller one)")
     steps = round(duration / h)
     _check(steps >= 1, f"transient.duration = {duration!r}: shorter than half a step ({what} = {h!r} s): a run of "
            "no step")

@@ -241,8 +241,9 @@ def test_the_shipped_rotors_are_valid():
 
 
 def test_a_model_that_asks_for_days_of_steps_is_refused():
-    """The exact blade on a case of 1e15 N/m: the step chosen for it (the tip on the case rings at
-    ~1e7 rad/s) would make a 1.2 s run of more than 2e7 steps; refused up front, naming the duration and
+    """The exact blade on a case of 1e15 N/m: the step chosen for it while a tip touches (the tip on the
+    case rings at ~1e7 rad/s) would make a 1.2 s run on the case of more than 2e7 steps; refused up front
+    (as the worst case: off the case its ceiling is the free kernel's, 52 us), naming the duration and
     the stiffness that asks for it. (The modal blade meets the same case through its own axial
     stiffness in series, and runs.)"""
     with pytest.raises(ConfigError, match="transient.duration = 1.2: more than 2e.07 steps.*rub.case_stiffness"):

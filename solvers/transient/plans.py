@@ -138,7 +138,7 @@ def adaptive_plan(model: TransientModel, options: RunOptions, integrator: Integr
     """Samples every decimate ceilings (rounded down to a round number, ``stepping.nice_floor``), by dense
     output; kernel calls of about duration / chunks."""
     ceiling = choice.step
-    estimate = steps_of(options, ceiling)
+    estimate = steps_of(options, min(ceiling, choice.contact_step))  # at most: the whole run on the case
     interval = min(nice_floor(options.decimate * ceiling), options.duration)
     samples = math.ceil(options.duration / interval - 1e-9)
     chunk = interval * max(1, round(samples / max(options.chunks, 1)))

@@ -226,8 +226,7 @@ def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check
             step = min(step, 2.0 * math.pi / (STEPS_PER_TIP_PERIOD * top))
             if basis.free_eigenvalues is not None:  # off the case: the kernel's own limit
                 contact_step = min(contact_step, step)
-                step = max(step, ADAPTIVE_SAFETY * integrator.tableau.stable_step(basis.free_eigenvalues, duration,
-                                                                                  GROWTH))
+                step = ADAPTIVE_SAFETY * integrator.tableau.stable_step(basis.free_eigenvalues, duration, GROWTH)
         return StepChoice(step, limit, top, basis.contact_frequency, contact_step, True, True)
     if integrator.automatic:
         step = nice_floor(min(SAFETY * limit, contact_step))
