@@ -23,7 +23,7 @@ a tip touches the case. Off the case that mode does not exist: an error-controll
 there is ADAPTIVE_SAFETY times the stability limit of the kernel as it is (no tip touching at the
 undeflected state; its fastest mode 4.9e4 1/s, the blades' bending and stretch), 9x the step on the
 case for the default model. (The modal blade has no mode of its own on the case: the tips' springs
-act on the heavy disk, omega_c above, and the two limits are equal to 1e-6 on the default model, so
+act on the heavy disk, omega_c above, and the two limits are equal to 2e-6 on the default model, so
 only the pressed kernel's is computed.)"""
 
 from __future__ import annotations
