@@ -13,6 +13,27 @@ from .exact_blade import RodForms, rod_shape, rod_work
 from .params import Rotor
 
 
+class CachedBasis:
+    """A shaft or blade basis whose values at a set of points are computed once: a replay evaluates the
+    same points (the shaft's line, the disk, the blade's points) in every frame. Anything else is the
+    basis's own."""
+
+    def __init__(self, basis: ShaftBasis | BladeBasis):
+        self.basis = basis
+        self._values: dict[tuple, np.ndarray] = {}
+
+    def evaluate(self, x: np.ndarray | float, derivative: int = 0) -> np.ndarray:
+        """The basis's ``evaluate(x, derivative)``, computed on the first call for these points."""
+        points = np.asarray(x, dtype=float)
+        key = (derivative, points.shape, points.tobytes())
+        if key not in self._values:
+            self._values[key] = self.basis.evaluate(x, derivative)
+        return self._values[key]
+
+    def __getattr__(self, name: str):
+        return getattr(self.basis, name)
+
+
 def shaft_line(basis: ShaftBasis, shaft_coords: np.ndarray, z: np.ndarray, scale: float = 1.0) -> np.ndarray:
     """(len(z), 3) points (u, v, z) [m] of the shaft axis for interleaved coordinates (U_0, V_0, ...)."""
     w = basis.evaluate(z, 0)  # (nb, nz)

@@ -108,9 +108,9 @@ def replay_frames(res: TransientResult, rotor: Rotor, disc: Discretisation, fram
     t = res.time
     picks = np.unique(np.linspace(0, len(t) - 1, frames).astype(int))
     ns, nb, count = res.model.ns, res.model.modes, res.model.count
-    bb = None if count == 0 else blade_basis_for(disc, rotor) if nb else rigid_blade_basis(rotor)
+    bb = None if count == 0 else geometry.CachedBasis(blade_basis_for(disc, rotor) if nb else rigid_blade_basis(rotor))
     z = np.linspace(0.0, rotor.shaft.length, 40)
-    shaft_basis = disc.shaft_basis_for(rotor)
+    shaft_basis = geometry.CachedBasis(disc.shaft_basis_for(rotor))  # the same points in every frame
     load_scale = max(float(res.tips.force.max(initial=0.0)), 1.0)
     shaft, disk, blades = [], [], []
     for fi in picks:
