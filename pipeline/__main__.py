@@ -52,12 +52,13 @@ def refuse_old_keys(argv: list[str]) -> None:
         sys.exit(2)
 
 
-def run_job(cfg: DictConfig, out_dir, shared_dir=None) -> Job:
-    """Validate, then run the selected stages into ``out_dir`` (also used by tests). The job's
-    ``job.json`` says running / done / failed with the config hash and the files written. Jobs given
-    the same ``shared_dir`` (a sweep's) share stage results that depend on equal inputs
-    (``pipeline.shared``)."""
-    validate(cfg)
+def run_job(cfg: DictConfig, out_dir, shared_dir=None, validated: bool = False) -> Job:
+    """Validate (unless the caller just did: ``validated``), then run the selected stages into ``out_dir``
+    (also used by tests). The job's ``job.json`` says running / done / failed with the config hash and the
+    files written. Jobs given the same ``shared_dir`` (a sweep's) share stage results that depend on equal
+    inputs (``pipeline.shared``)."""
+    if not validated:
+        validate(cfg)
     if stages_of(cfg) == ["stiffness"]:
         from .aggregate import aggregate, output_files
 
@@ -143,7 +144,7 @@ def main(cfg: DictConfig) -> None:
     if stages_of(cfg) == ["stiffness"]:
         sys.exit(finish_sweep(Path(cfg.sweep_dir)))
     try:
-        job = run_job(cfg, out_dir, shared_dir)
+        job = run_job(cfg, out_dir, shared_dir, validated=True)  # validated above
     except (Exception, Terminated):
         # a failed job has written its status.json; in a sweep the other jobs go on, a single run fails
         log.exception("job failed")

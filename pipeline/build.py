@@ -8,7 +8,7 @@ it: the rotor config is not yet a mirror of ``solvers.params`` (``stagger_deg``,
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -377,10 +377,15 @@ class TransientSetup:
     options: transient.RunOptions
     integrator: Integrator
     model: transient.TransientModel
+    #: the step choices made, by ``check`` (the config's check and the run's use the same one)
+    steps: dict[bool, transient.StepChoice] = field(default_factory=dict, compare=False, repr=False)
 
     def step(self, check: bool = True) -> transient.StepChoice:
-        """The run's step (``solvers.transient.stepping``): 'auto' chosen, a fixed one checked."""
-        return transient.step_of(self.model, self.integrator, self.options.duration, self.rotor.speed, check)
+        """The run's step (``solvers.transient.stepping``): 'auto' chosen, a fixed one checked; chosen once."""
+        if check not in self.steps:
+            self.steps[check] = transient.step_of(self.model, self.integrator, self.options.duration,
+                                                  self.rotor.speed, check)
+        return self.steps[check]
 
     def initial_state(self) -> np.ndarray:
         """The steady unbalance response at the operating speed, before the blade is lost (the exact blades
@@ -393,12 +398,22 @@ class TransientSetup:
         return transient.exact_initial_state(self.model, self.bladed, blade_basis_for(self.disc, self.rotor), y0)
 
 
+#: the last config's transient (its resolved YAML, the setup): the config check and the stage build it once
+_last_setup: list[tuple[str, TransientSetup]] = []
+
+
 def transient_setup_from(cfg: DictConfig) -> TransientSetup:
-    """The transient of a config (its sections checked as they are built)."""
+    """The transient of a config (its sections checked as they are built); the same config as the call
+    before (the job's config check, then its stage) gives the same setup, with its step chosen once."""
+    key = OmegaConf.to_yaml(cfg, resolve=True)
+    if _last_setup and _last_setup[0][0] == key:
+        return _last_setup[0][1]
     rotor, disc = rotor_from(cfg), discretisation_from(cfg)
     br = bladed_rotor(rotor, disc)
     case, loss = rub_case_from(cfg), blade_loss_from(cfg)
     model = transient.build(br, rotor, case, speed_profile_from(cfg), transient.unbalances_of(loss, rotor),
                             rod=disc.rod_forms(rotor))
-    return TransientSetup(rotor=rotor, disc=disc, bladed=br, case=case, loss=loss, options=run_options_from(cfg),
-                          integrator=integrator_from(cfg), model=model)
+    setup = TransientSetup(rotor=rotor, disc=disc, bladed=br, case=case, loss=loss, options=run_options_from(cfg),
+                           integrator=integrator_from(cfg), model=model)
+    _last_setup[:] = [(key, setup)]
+    return setup

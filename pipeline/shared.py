@@ -8,7 +8,10 @@ reads; a later job of the same sweep with the same key rewrites them into its ow
 own provenance (and a ``shared_from`` entry naming the job that computed them) instead of computing
 them again. While a job looks for an entry and, not finding it, computes it, it holds the entry's lock
 (``SharedStage.claim``), so that a parallel job of the same key (joblib's first two jobs) waits and
-takes the tables instead of computing them too. Publishing is atomic (a temporary directory renamed
+takes the tables instead of computing them too. A stage of independent parts (the modal stage's paper
+checks, Campbell diagram and unbalance response: ``shared_parts``) has an entry and a lock per part, and
+a job passes over a part another job holds to compute the next one, so that parallel jobs of one model
+compute its parts side by side and then take each other's. Publishing is atomic (a temporary directory renamed
 into place; where the file system has no locks and two jobs race, the first rename wins and the
 tables are identical anyway), and a cache entry is only used
 when every file its manifest lists has the SHA-256 it was published with (an entry that does not
@@ -25,7 +28,7 @@ import os
 import shutil
 import tempfile
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -74,28 +77,30 @@ class SharedStage:
         return self.dir.parent / f".{self.dir.name}.lock"
 
     @contextlib.contextmanager
-    def claim(self, timeout: float = CLAIM_TIMEOUT) -> Iterator[None]:
+    def claim(self, timeout: float = CLAIM_TIMEOUT, wait: bool = True) -> Iterator[bool]:
         """Hold the entry's lock (``.<entry>.lock`` in ``.shared/``) while the block looks for the entry
         and, not finding it, computes and publishes it: a parallel job of the same key waits for it and
         then loads the tables instead of computing them too (joblib's first two jobs did both). The lock
         is the kernel's (flock): a killed job's goes with it. Where the file system has no locks, or a
-        holder keeps it past ``timeout`` [s], the job goes on without it (it computes, as before)."""
+        holder keeps it past ``timeout`` [s], the job goes on without it (it computes, as before). Yields
+        True when the block may go on; with ``wait`` False, False at once when another job holds the lock
+        (the block then leaves the entry alone)."""
         if self.dir is None:
-            yield
+            yield True
             return
         try:
             self.dir.parent.mkdir(parents=True, exist_ok=True)
             fh = open(self.lock_path, "a+")  # noqa: SIM115 (closed below)
         except OSError as err:  # a lock path that is a folder, a read-only .shared: no lock, as without one
             log.warning("shared %s: no lock file (%s); jobs may compute it twice", self.dir.name, err)
-            yield
+            yield True
             return
         with fh:
-            held = _lock(fh, timeout, self.dir.name)
+            held = _lock(fh, timeout if wait else None, self.dir.name)
             try:
-                yield
+                yield held is not BUSY
             finally:
-                if held:
+                if held is True:
                     fcntl.flock(fh, fcntl.LOCK_UN)
 
     def load(self) -> dict[str, pd.DataFrame] | None:
@@ -167,9 +172,15 @@ class SharedStage:
             shutil.rmtree(tmp, ignore_errors=True)  # another job published first, or the disk is full
 
 
-def _lock(fh, timeout: float, name: str) -> bool:
-    """Take the exclusive flock of ``fh``, waiting up to ``timeout`` [s]; False (logged) if it cannot."""
-    deadline = time.monotonic() + timeout
+#: ``_lock``'s answer when another job holds the lock and the caller does not wait
+BUSY = "busy"
+
+
+def _lock(fh, timeout: float | None, name: str) -> bool | str:
+    """Take the exclusive flock of ``fh``, waiting up to ``timeout`` [s]: True when held, False (logged)
+    when it cannot be had (the caller goes on without it); ``timeout`` None: no wait, BUSY at once when
+    another job holds it."""
+    deadline = time.monotonic() + (timeout or 0.0)
     waited = False
     while True:
         try:
@@ -178,6 +189,8 @@ def _lock(fh, timeout: float, name: str) -> bool:
                 log.info("shared %s: the job computing it has finished", name)
             return True
         except BlockingIOError:
+            if timeout is None:
+                return BUSY
             if not waited:
                 log.info("shared %s: another job of the sweep computes it; waiting for its tables", name)
                 waited = True
@@ -195,3 +208,33 @@ def _json_or_text(value: str) -> Any:
         return json.loads(value)
     except json.JSONDecodeError:
         return value
+
+
+def shared_parts(job: Job, stage: str, sections: tuple[str, ...],
+                 parts: dict[str, Callable[[], dict[str, pd.DataFrame]]]) -> dict[str, pd.DataFrame]:
+    """The tables of a stage made of independent ``parts`` (name -> a function that writes that part's
+    tables into the job and returns those the caller needs), each a cache entry of its own
+    (``<stage>.<part>-<key>``): loaded where another job of the sweep published it, else computed here
+    and published. A part that another job is computing is passed over and taken last (waiting for it
+    then), so that parallel jobs of one model compute different parts side by side instead of one
+    computing the whole stage while the others wait. Returns the tables by name (all of a loaded part's,
+    those a computed part returned)."""
+    entries = {name: SharedStage(job, f"{stage}.{name}", sections) for name in parts}
+    tables: dict[str, pd.DataFrame] = {}
+    pending = list(parts)
+    for wait in (False, True):  # first every part no other job holds, then the rest, waiting
+        for name in list(pending):
+            entry = entries[name]
+            with entry.claim(wait=wait) as free:
+                if not free:
+                    continue
+                loaded = entry.load()
+                if loaded is not None:
+                    log.info("%s: %s shared from job %s (same %s)", stage, name, entry.origin, ", ".join(sections))
+                    tables.update(loaded)
+                else:
+                    first = len(job.written)
+                    tables.update(parts[name]())
+                    entry.publish([p for p in job.written[first:] if p.suffix == ".parquet"])
+            pending.remove(name)
+    return tables

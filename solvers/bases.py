@@ -23,11 +23,11 @@ is held only by bearing moment stiffness instead of being clamped.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.polynomial import Legendre
-from scipy.interpolate import BSpline
 
 SHAFT_BASES = ("paper", "legendre", "spline")
 #: the spline basis: degree p of its B-splines (W'' cubic), Gauss points per knot interval (exact for W W)
@@ -39,6 +39,14 @@ ROOT_FUNCTIONS = {"clamped": (False, "clamped"), "pinned": (False, "free"), "gui
                   "free": (True, "free")}
 
 
+@functools.lru_cache(maxsize=64)
+def gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """The n-point Gauss-Legendre nodes and weights on [-1, 1], computed once per n (read-only arrays)."""
+    x, w = np.polynomial.legendre.leggauss(n)
+    x.flags.writeable = w.flags.writeable = False
+    return x, w
+
+
 @dataclass(frozen=True)
 class Quadrature:
     """Gauss-Legendre rule on [a, b]: nodes [m] and weights [m]."""
@@ -48,7 +56,7 @@ class Quadrature:
 
     @classmethod
     def gauss(cls, a: float, b: float, n: int) -> Quadrature:
-        x, w = np.polynomial.legendre.leggauss(n)
+        x, w = gauss_legendre(n)
         half = 0.5 * (b - a)
         return cls(nodes=a + half * (x + 1.0), weights=half * w)
 
@@ -93,6 +101,8 @@ class ShaftBasis:
         if self.kind == "spline":
             knots = spline_knots(self.length, self.flex_count + 2, self.steps, self.stations)
             n = knots.size - SPLINE_DEGREE - 1
+            from scipy.interpolate import BSpline  # here: scipy.interpolate takes 0.4 s to import
+
             object.__setattr__(self, "_spline", BSpline(knots, np.eye(n), SPLINE_DEGREE))
             object.__setattr__(self, "_knots", knots)
 
@@ -231,15 +241,15 @@ class BladeBasis:
         return np.array(out).reshape(self.count, 4)
 
     def evaluate(self, s: np.ndarray | float, derivative: int = 0) -> np.ndarray:
-        """Array (count, len(s)) of the ``derivative``-th derivative of every Y_n at s [m]."""
-        s = np.atleast_1d(np.asarray(s, dtype=float))
-        rows = []
-        for a1, a2, a3, b in self.coefficients():
-            poly = np.polynomial.Polynomial([0.0, a3, a2, a1]).deriv(derivative)
-            trig = [np.sin(b * s), b * np.cos(b * s), -(b**2) * np.sin(b * s), -(b**3) * np.cos(b * s),
-                    b**4 * np.sin(b * s)][derivative]
-            rows.append(poly(s) + trig)
-        return np.array(rows).reshape(self.count, s.size)
+        """Array (count, len(s)) of the ``derivative``-th derivative (0 to 4) of every Y_n at s [m]."""
+        s = np.atleast_1d(np.asarray(s, dtype=float))[None, :]
+        a1, a2, a3, b = (c[:, None] for c in self.coefficients().T)
+        sin, cos = np.sin(b * s), np.cos(b * s)
+        return [a3 * s + a2 * s**2 + a1 * s**3 + sin,
+                a3 + 2.0 * a2 * s + 3.0 * a1 * s**2 + b * cos,
+                2.0 * a2 + 6.0 * a1 * s - b**2 * sin,
+                6.0 * a1 - b**3 * cos + 0.0 * s,
+                b**4 * sin][derivative].reshape(self.count, s.size)
 
     @property
     def size(self) -> int:

@@ -12,40 +12,61 @@ parameter is xi = lambda^2 = omega l^2 sqrt(rho A / EI).
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 import numpy as np
 from scipy.optimize import brentq
 
 
-def tip_body_determinant(lam: float, a: float, b: float) -> float:
-    """Frequency determinant (scaled by lambda^-5) for mass ratio a and inertia ratio b."""
+def tip_body_determinant(lam, a: float, b):
+    """Frequency determinant (scaled by lambda^-5) for mass ratio a and inertia ratio b, at one lambda or
+    an array of them (``b`` a scalar or an array like ``lam``)."""
     c, s, ch, sh = np.cos(lam), np.sin(lam), np.cosh(lam), np.sinh(lam)
     # phi1 = cos - cosh, phi2 = sin - sinh, derivatives divided by lambda^k
-    d1 = np.array([-s - sh, c - ch])  # phi'
-    d2 = np.array([-c - ch, -s - sh])  # phi''
-    d3 = np.array([s - sh, -c - ch])  # phi'''
-    d0 = np.array([c - ch, s - sh])  # phi
-    moment = d2 - b * lam**3 * d1
-    shear = d3 + a * lam * d0
-    return float(moment[0] * shear[1] - moment[1] * shear[0]) / np.cosh(lam) ** 2
+    d1 = (-s - sh, c - ch)  # phi'
+    d2 = (-c - ch, -s - sh)  # phi''
+    d3 = (s - sh, -c - ch)  # phi'''
+    d0 = (c - ch, s - sh)  # phi
+    moment = [d2[i] - b * lam**3 * d1[i] for i in range(2)]
+    shear = [d3[i] + a * lam * d0[i] for i in range(2)]
+    return (moment[0] * shear[1] - moment[1] * shear[0]) / np.cosh(lam) ** 2
+
+
+#: the highest lambda the frequency search goes to
+LAMBDA_MAX = 200.0
+#: grid points the search evaluates at once
+SCAN_CHUNK = 4096
+
+
+def scan_grid(start: float, step: float, growth: float) -> Iterator[np.ndarray]:
+    """The search grid lambda_0 = start, lambda_{k+1} = min(lambda_k growth, lambda_k + step), to just past
+    LAMBDA_MAX (geometric while lambda (growth - 1) < step, then arithmetic), in overlapping chunks of
+    SCAN_CHUNK + 1 points (each begins with the last point of the one before)."""
+    knee = step / (growth - 1.0) if np.isfinite(growth) else start
+    head = np.array([start])
+    if start < knee:  # the geometric part: start growth^k while below the knee, and one step past it
+        geometric = start * growth ** np.arange(1, int(np.ceil(np.log(knee / start) / np.log(growth))) + 1)
+        head = np.concatenate([head, geometric[geometric <= knee * growth]])
+    yield head
+    last, total = head[-1], int(np.ceil((LAMBDA_MAX - head[-1]) / step)) + 1
+    for lo in range(0, total, SCAN_CHUNK):
+        yield last + step * np.arange(lo, min(lo + SCAN_CHUNK, total) + 1)
 
 
 def _roots(det, count: int, start: float, step: float, growth: float = np.inf) -> np.ndarray:
-    """First ``count`` roots lambda of ``det`` above ``start``, bracketed by sign changes on steps of
-    min(lambda (growth - 1), step) and located by Brent's method (to lambda = 200)."""
+    """First ``count`` roots lambda of ``det`` (vectorised over lambda) above ``start``, bracketed by sign
+    changes on the grid ``scan_grid`` (steps of min(lambda (growth - 1), step)) evaluated a chunk at a
+    time, and located by Brent's method (to lambda = LAMBDA_MAX)."""
     roots: list[float] = []
-    lam = start
-    f0 = det(lam)
-    while len(roots) < count:
-        lam1 = min(lam * growth, lam + step)
-        f1 = det(lam1)
-        if f0 == 0.0:
-            roots.append(lam)
-        elif f0 * f1 < 0.0:
-            roots.append(brentq(det, lam, lam1, xtol=1e-14, rtol=1e-14))
-        lam, f0 = lam1, f1
-        if lam > 200.0:
-            raise RuntimeError("cantilever frequency search ran past lambda = 200")
-    return np.array(roots)
+    for lam in scan_grid(start, step, growth):
+        if lam.size < 2:
+            continue
+        f = det(lam)
+        for k in np.flatnonzero((f[:-1] == 0.0) | (f[:-1] * f[1:] < 0.0)):
+            roots.append(float(lam[k]) if f[k] == 0.0 else brentq(det, lam[k], lam[k + 1], xtol=1e-14, rtol=1e-14))
+            if len(roots) == count:
+                return np.array(roots)
+    raise RuntimeError(f"cantilever frequency search ran past lambda = {LAMBDA_MAX:g}")
 
 
 def cantilever_tip_body_xi(mass_ratio: float, inertia_ratio: float = 0.0, count: int = 6,

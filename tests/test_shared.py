@@ -13,6 +13,7 @@ import yaml
 from pipeline.__main__ import run_job
 from pipeline.io.tables import read_metadata, read_units
 from pipeline.shared import MANIFEST
+from pipeline.stages.modal import PART_COUNT
 from tests.conftest import compose_config
 
 FAST_MODAL = ["stage=modal", "modal.campbell_points=4", "modal.unbalance_points=21",
@@ -25,6 +26,12 @@ TABLES = ("table2", "table3", "fig7", "table4", "convergence", "system_modes", "
 def entries(shared):
     """The cache entries of a .shared folder (its hidden lock files left out)."""
     return sorted(p for p in shared.iterdir() if p.is_dir() and not p.name.startswith("."))
+
+
+def part_entry(shared, part):
+    """The one cache entry of the modal stage's ``part`` in a .shared folder."""
+    (entry,) = [p for p in entries(shared) if p.name.startswith(f"modal.{part}-")]
+    return entry
 
 
 @pytest.fixture(scope="module")
@@ -78,14 +85,14 @@ def test_a_different_modal_input_is_computed_anew(sweep, tmp_path):
     meta = read_metadata(tmp_path / "0_other" / "campbell.parquet")
     assert "shared_from" not in meta
     assert len(pd.read_parquet(tmp_path / "0_other" / "campbell.parquet").speed_rpm.unique()) == 5
-    assert len(entries(shared)) == 2, "a second entry for the second key"
+    assert len(entries(shared)) == 2 * PART_COUNT, "a second entry of each part for the second key"
 
 
 def test_an_entry_that_does_not_verify_is_computed_and_replaced(sweep, tmp_path):
     """A table of the entry cut short (its SHA-256 no longer the published one; a deleted one likewise):
     the job computes the stage itself and publishes a complete entry in its place."""
     root, _ = sweep
-    (entry,) = entries(root / ".shared")
+    entry = part_entry(root / ".shared", "campbell")
     broken = tmp_path / ".shared" / entry.name
     shutil.copytree(entry, broken)
     table = broken / "campbell.parquet"
@@ -101,8 +108,8 @@ def test_an_entry_that_does_not_verify_is_computed_and_replaced(sweep, tmp_path)
 def test_an_entry_of_other_code_is_not_used(sweep, tmp_path, monkeypatch):
     """The key holds the source hash: after an edit (committed or not) a rerun computes anew."""
     root, _ = sweep
-    (entry,) = entries(root / ".shared")
-    shutil.copytree(entry, tmp_path / ".shared" / entry.name)
+    for entry in entries(root / ".shared"):
+        shutil.copytree(entry, tmp_path / ".shared" / entry.name)
     monkeypatch.setattr("pipeline.shared.source_hash", lambda: "edited")
     run_job(compose_config(FAST_MODAL + ["clearance=4"]), tmp_path / "0_job", tmp_path / ".shared")
     assert "shared_from" not in read_metadata(tmp_path / "0_job" / "campbell.parquet")
@@ -113,9 +120,10 @@ def _run_in_sweep(args):
     run_job(cfg, out_dir, shared)
 
 
-def test_parallel_jobs_of_one_model_compute_the_modal_stage_once(tmp_path):
-    """Two jobs of the same model started together (as joblib starts a sweep's first two): one computes
-    the modal stage while the other waits for its lock, then takes its tables (both computed it)."""
+def test_parallel_jobs_of_one_model_compute_each_modal_part_once(tmp_path):
+    """Two jobs of the same model started together (as joblib starts a sweep's first two): each part of the
+    modal stage is computed by one of them (a job passes over a part the other holds, and waits for it
+    last), and the other takes its tables (both computed every part before the lock)."""
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
@@ -124,9 +132,10 @@ def test_parallel_jobs_of_one_model_compute_the_modal_stage_once(tmp_path):
             for n, c in enumerate((1, 2))]
     with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("fork")) as pool:
         list(pool.map(_run_in_sweep, jobs))
-    taken = ["shared_from" in read_metadata(out / "campbell.parquet") for _, out, _ in jobs]
-    assert sorted(taken) == [False, True], taken
-    assert len(list(shared.glob(".modal-*.lock"))) == 1 and len(entries(shared)) == 1
+    for name in TABLES:
+        taken = ["shared_from" in read_metadata(out / f"{name}.parquet") for _, out, _ in jobs]
+        assert sorted(taken) == [False, True], (name, taken)
+    assert len(list(shared.glob(".modal.*.lock"))) == PART_COUNT and len(entries(shared)) == PART_COUNT
 
 
 def test_a_lock_path_that_cannot_be_opened_does_not_stop_the_job(tmp_path):
@@ -135,10 +144,62 @@ def test_a_lock_path_that_cannot_be_opened_does_not_stop_the_job(tmp_path):
 
     cfg = compose_config(FAST_MODAL + ["clearance=1"])
     job = run_job(cfg, tmp_path / "0_job", tmp_path / ".shared")
-    entry = SharedStage(job, "modal", ("rotor", "bearing", "model", "modal", "fit_bearings"))
-    entry.lock_path.unlink()
-    entry.lock_path.mkdir()
-    shutil.rmtree(entry.dir)
+    for part in ("paper", "campbell", "unbalance"):
+        entry = SharedStage(job, f"modal.{part}", ("rotor", "bearing", "model", "modal", "fit_bearings"))
+        entry.lock_path.unlink()
+        entry.lock_path.mkdir()
+        shutil.rmtree(entry.dir)
     run_job(cfg, tmp_path / "1_job", tmp_path / ".shared")
     assert "shared_from" not in read_metadata(tmp_path / "1_job" / "campbell.parquet")
     assert (tmp_path / "1_job" / "campbell.parquet").exists()
+
+
+def test_a_part_another_job_holds_is_passed_over_and_taken_last(tmp_path):
+    """shared_parts computes the parts no other job holds first: with part a's lock held elsewhere, b is
+    computed while a is still held (a job that waited on a would get to b only after the holder's release
+    5 s on); a is then waited for, and its tables published by the holder are taken, not computed."""
+    import fcntl
+    import threading
+
+    from pipeline.context import Job
+    from pipeline.shared import SharedStage, shared_parts
+
+    cfg = compose_config(FAST_MODAL)
+    sections = ("rotor", "modal")
+    holder = Job(cfg=cfg, out_dir=tmp_path / "0_holder", shared_dir=tmp_path / ".shared")
+    job = Job(cfg=cfg, out_dir=tmp_path / "1_job", shared_dir=tmp_path / ".shared")
+    held = SharedStage(holder, "stage.a", sections)
+    held.dir.parent.mkdir(parents=True)
+    lock = open(held.lock_path, "a+")  # noqa: SIM115 (closed below)
+    fcntl.flock(lock, fcntl.LOCK_EX)
+    calls = []
+
+    def release():
+        if not lock.closed:
+            holder.table("a_table", pd.DataFrame({"x": [1.0]}), units={"x": "m"}, description="a")
+            held.publish(holder.written)
+            fcntl.flock(lock, fcntl.LOCK_UN)
+            lock.close()
+
+    fallback = threading.Timer(5.0, release)
+    fallback.start()
+
+    def part_b():
+        calls.append(("b", "a still held" if not lock.closed else "a released"))
+        job.table("b_table", pd.DataFrame({"y": [2.0]}), units={"y": "m"}, description="b")
+        release()  # the other job finishes a while this one computes b
+        return {}
+
+    def part_a():
+        calls.append(("a", ""))
+        return {}
+
+    try:
+        tables = shared_parts(job, "stage", sections, {"a": part_a, "b": part_b})
+    finally:
+        fallback.cancel()
+        release()
+    assert calls == [("b", "a still held")], calls
+    assert list(tables) == ["a_table"] and tables["a_table"].x.tolist() == [1.0]
+    assert json.loads(read_metadata(job.out_dir / "a_table.parquet")["shared_from"])["job"] == "0_holder"
+    assert SharedStage(holder, "stage.b", sections).verified(), "b published by the job that computed it"

@@ -4,7 +4,9 @@ written as Parquet tables and one ``modal.rrd``."""
 
 from __future__ import annotations
 
+import functools
 import logging
+from collections.abc import Callable
 
 import numpy as np
 import pandas as pd
@@ -19,7 +21,7 @@ from ..build import RPM, Discretisation, discretisation_from, grid_rpm, linear_m
 from ..context import Job
 from ..progress import Progress
 from ..settings import ModalSettings
-from ..shared import SharedStage
+from ..shared import shared_parts
 from ..views.modal import record
 from .paper_tables import convergence, fig7, table2, table3, table4
 
@@ -234,54 +236,65 @@ def fit(job: Job, settings: ModalSettings, rotor: Rotor, disc: Discretisation) -
 SECTIONS = ("rotor", "bearing", "model", "modal", "fit_bearings")
 
 
-def run(job: Job) -> None:
-    """The modal-check stage. In a sweep, a job whose rotor, bearings, model and modal settings equal
-    an earlier job's takes that job's tables (re-stamped with its own provenance) and only rewrites
-    the recording."""
-    cfg = job.cfg
-    rotor, disc, settings = rotor_from(cfg), discretisation_from(cfg), modal_settings_from(cfg)
-    shared = SharedStage(job, "modal", SECTIONS)
-    if cfg.fit_bearings:  # the bearings refitted: a job's own tables, never shared
-        compute(job, settings, rotor, disc)
-        return
-    with shared.claim():  # a parallel job of the same model waits here for this one's tables
-        if (tables := shared.load()) is not None:
-            log.info("modal: tables shared from job %s (same %s)", shared.origin, ", ".join(SECTIONS))
-            record(job, settings, linear_model(rotor, disc), rotor, disc, tables["campbell"],
-                   tables["unbalance_response"])
-            return
-        first = len(job.written)
-        compute(job, settings, rotor, disc)
-        shared.publish([p for p in job.written[first:] if p.suffix == ".parquet"])
-
-
-def compute(job: Job, settings: ModalSettings, rotor: Rotor, disc: Discretisation) -> None:
-    """The modal stage's tables and recording, computed (with the bearings refitted first if asked)."""
-    cfg = job.cfg
-    bar = Progress("modal", 9 + cfg.fit_bearings, "parts", fmt="{:.0f}")
-    if cfg.fit_bearings:
-        bar.advance("bearing fit")
-        rotor, _ = fit(job, settings, rotor, disc)
+def paper_checks(job: Job, settings: ModalSettings, rotor: Rotor, disc: Discretisation) -> dict[str, pd.DataFrame]:
+    """Tables 2-3, Fig. 7 and their convergence table (the paper's uniform cantilever shaft only), Table 4
+    (a rotor with blades)."""
     uniform = rotor.shaft.is_uniform  # Tables 2-3, Fig. 7: the paper's checks on its uniform cantilever shaft
     for paper_table in (table2, table3, fig7, table4):
-        bar.advance(paper_table.__name__)
         if (uniform and paper_table is not table4) or (rotor.has_blades and paper_table is table4):
             paper_table(job, settings, rotor, disc)
     if not rotor.has_blades:
         log.info("modal: Table 4 left out: it checks the blades, and this rotor has no blade row")
-    bar.advance("convergence")
     if uniform:
         convergence(job, settings, rotor)
     else:
         log.info("modal: Tables 2-3, Fig. 7 and their convergence table left out: they check the paper's uniform "
                  "cantilever shaft, and this rotor's shaft is stepped")
-    model = linear_model(rotor, disc)
-    bar.advance("system modes")
-    system_modes(job, settings, model, disc, rotor.speed)
-    bar.advance("Campbell diagram")
-    camp = campbell(job, settings, model, disc, rotor.speed)
-    bar.advance("unbalance response")
-    unb = unbalance(job, settings, model, rotor)
+    return {}
+
+
+def modal_parts(job: Job, settings: ModalSettings, rotor: Rotor, disc: Discretisation,
+                model: Callable[[], LinearModel]) -> dict[str, Callable[[], dict[str, pd.DataFrame]]]:
+    """The modal stage's independent parts, each writing its tables and returning those the recording
+    needs: the paper's checks, the system modes with the Campbell diagram and critical speeds, the
+    unbalance response (``model`` gives the rotor's linear model, built once)."""
+    return {
+        "paper": lambda: paper_checks(job, settings, rotor, disc),
+        "campbell": lambda: {"campbell": (system_modes(job, settings, model(), disc, rotor.speed),
+                                          campbell(job, settings, model(), disc, rotor.speed))[1]},
+        "unbalance": lambda: {"unbalance_response": unbalance(job, settings, model(), rotor)},
+    }
+
+
+def run(job: Job) -> None:
+    """The modal-check stage. In a sweep each of its parts (``modal_parts``) is computed by one job and
+    taken by the others whose rotor, bearings, model and modal settings are equal (re-stamped with their
+    own provenance, ``pipeline.shared``); parallel jobs compute different parts side by side. Every job
+    writes its own recording."""
+    cfg = job.cfg
+    rotor, disc, settings = rotor_from(cfg), discretisation_from(cfg), modal_settings_from(cfg)
+    bar = Progress("modal", PART_COUNT + 1 + cfg.fit_bearings, "parts", fmt="{:.0f}")
+    if cfg.fit_bearings:  # the bearings refitted first: a job's own tables, never shared
+        bar.advance("bearing fit")
+        rotor, _ = fit(job, settings, rotor, disc)
+    model = functools.cache(lambda: linear_model(rotor, disc))
+    parts = {name: counted(bar, name, part) for name, part in modal_parts(job, settings, rotor, disc, model).items()}
+    if cfg.fit_bearings:
+        tables = {k: v for part in parts.values() for k, v in part().items()}
+    else:
+        tables = shared_parts(job, "modal", SECTIONS, parts)
     bar.advance("recording")
-    record(job, settings, model, rotor, disc, camp, unb)
+    record(job, settings, model(), rotor, disc, tables["campbell"], tables["unbalance_response"])
     bar.close()
+
+
+#: how many parts ``modal_parts`` has
+PART_COUNT = 3
+
+
+def counted(bar: Progress, name: str, part: Callable[[], dict[str, pd.DataFrame]]):
+    """``part``, advancing ``bar`` when it starts."""
+    def run() -> dict[str, pd.DataFrame]:
+        bar.advance(name)
+        return part()
+    return run

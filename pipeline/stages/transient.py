@@ -71,8 +71,9 @@ def simulate(cfg: DictConfig, progress: bool = True) -> Simulation:
 
     try:
         with signals.deferred():  # not inside the compiled kernel (``pipeline.signals``)
+            check = not cfg.debug.skip_step_check
             res = transient.run(setup.model, setup.initial_state(), options, setup.integrator, progress=tick,
-                                check_step=not cfg.debug.skip_step_check)
+                                check_step=check, choice=setup.step(check))
     except transient.TransientFailed as err:
         raise SimulationFailed(Simulation(err.result, setup.rotor, setup.disc, setup.bladed, setup.case), err) from err
     finally:

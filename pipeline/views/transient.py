@@ -132,18 +132,20 @@ def replay_frames(res: TransientResult, rotor: Rotor, disc: Discretisation, fram
 
 
 def send_replay(rec: rr.RecordingStream, origin: str, frames: ReplayFrames) -> None:
-    """The replay's frames under ``origin`` in one call per entity (``send_columns``)."""
+    """The replay's frames under ``origin`` in one call per entity (``send_columns``), the strips given as
+    one (strips, points, 3) array each: Rerun's numpy path (a list of arrays is converted strip by strip,
+    1.2 s for the blades of 600 frames against 6 ms)."""
     times = [rr.TimeColumn("time", duration=frames.time)]
     n = len(frames.time)
     rec.send_columns(f"{origin}/shaft", indexes=times, columns=rr.LineStrips3D.columns(
-        strips=list(frames.shaft), colors=np.tile([30, 144, 255, 255], (n, 1)).astype(np.uint8)).partition([1] * n))
+        strips=frames.shaft, colors=np.tile([30, 144, 255, 255], (n, 1)).astype(np.uint8)).partition([1] * n))
     rec.send_columns(f"{origin}/disk", indexes=times, columns=rr.LineStrips3D.columns(
-        strips=list(frames.disk), colors=np.tile([200, 200, 50, 255], (n, 1)).astype(np.uint8)).partition([1] * n))
+        strips=frames.disk, colors=np.tile([200, 200, 50, 255], (n, 1)).astype(np.uint8)).partition([1] * n))
     blades = frames.blades.shape[1]
     if blades == 0:  # no blade row
         return
     rec.send_columns(f"{origin}/blades", indexes=times, columns=rr.LineStrips3D.columns(
-        strips=list(frames.blades.reshape(n * blades, -1, 3)),
+        strips=frames.blades.reshape(n * blades, -1, 3),
         colors=frames.colours.reshape(n * blades, 4)).partition([blades] * n))
 
 

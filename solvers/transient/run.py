@@ -177,7 +177,8 @@ def result_of(model: TransientModel, rec: Recorder, state: RunState, at: Counter
 
 
 def run(model: TransientModel, y0: np.ndarray, options: RunOptions, integrator: Integrator | None = None,
-        progress: Callable[[float, float], None] | None = None, check_step: bool = True) -> TransientResult:
+        progress: Callable[[float, float], None] | None = None, check_step: bool = True,
+        choice: StepChoice | None = None) -> TransientResult:
     """Integrate from ``y0`` at t = 0, by fixed steps or error-controlled ones (``plans``).
 
     Args:
@@ -189,6 +190,8 @@ def run(model: TransientModel, y0: np.ndarray, options: RunOptions, integrator: 
         progress: called as progress(t, duration) [s] between chunks; an exception it raises (e.g. on
             SIGTERM) stops the run with ``TransientFailed`` holding the samples computed so far.
         check_step: refuse a fixed step beyond the method's stability limit (``stepping.StepTooLarge``).
+        choice: the step ``step_of`` chose for these arguments, where the caller has it already (the
+            pipeline's config check): not chosen again.
 
     Returns:
         The samples and events, and the step's choice (``result.step``); status 'ok', or 'diverged' when
@@ -198,7 +201,7 @@ def run(model: TransientModel, y0: np.ndarray, options: RunOptions, integrator: 
         status 'failed'. The blade of ``Unbalances.removed_blade`` is removed by the kernel at the loss
         time."""
     integrator = integrator or Integrator()
-    choice = step_of(model, integrator, options.duration, float(y0[-1]), check_step)
+    choice = choice or step_of(model, integrator, options.duration, float(y0[-1]), check_step)
     plan = plan_of(model, options, integrator, choice, float(y0[-1]))
     kernel = fresh(model)
     rec = recorder(model, plan.rows, plan.turns, plan.ring)

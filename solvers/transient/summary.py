@@ -69,22 +69,44 @@ class RunSummary:
         return self.blade_model == "modal" and self.max_tip_deflection_ratio > LINEAR_BLADE_LIMIT
 
 
+def local_maxima(x: np.ndarray) -> np.ndarray:
+    """Indices of the local maxima of ``x`` (a sample higher than its neighbours; a flat top, one in its
+    middle, rounded down), ascending: the candidates of ``scipy.signal.find_peaks``."""
+    rise = np.flatnonzero(np.diff(x) != 0.0)  # the samples where x changes: a plateau counts once
+    if rise.size < 2:
+        return np.zeros(0, dtype=int)
+    step = np.sign(np.diff(x)[rise])
+    top = np.flatnonzero((step[:-1] > 0) & (step[1:] < 0))  # up into a sample (run), down after it
+    first, last = rise[top] + 1, rise[top + 1]
+    return (first + last) // 2
+
+
+def prominence(x: np.ndarray, i: int) -> float:
+    """The prominence of the peak x[i]: its height above the higher of the lowest points on either side
+    between it and the nearest higher sample (or the end): the definition of ``scipy.signal.find_peaks``."""
+    higher_left = np.flatnonzero(x[:i] > x[i])
+    higher_right = np.flatnonzero(x[i + 1:] > x[i])
+    left = x[(higher_left[-1] + 1 if higher_left.size else 0):i + 1].min()
+    right = x[i:(i + 1 + higher_right[0] if higher_right.size else x.size)].min()
+    return float(x[i] - max(left, right))
+
+
+def first_prominent(x: np.ndarray, least: float) -> int | None:
+    """The first local maximum of ``x`` whose prominence is at least ``least``, None if there is none."""
+    return next((int(i) for i in local_maxima(x) if prominence(x, int(i)) >= least), None)
+
+
 def first_peak(peaks: Peaks) -> Peak:
     """The first clear maximum of the disk-centre radius after the loss (the 'free movement' right after
     the blade loss, Fig. 9's first peak): the first local maximum whose prominence is at least a tenth
     of the largest radius, over every step (found among the radius' turning points, which give every
     prominence exactly); the largest radius if there is none."""
-    from scipy.signal import find_peaks
-
     k = int(peaks.turn_count[0])
     radius = peaks.turn_radius[:k]
     largest = Peak(float(peaks.disk_radius[0]), float(peaks.disk_time[0]), float(peaks.disk_speed[0]))
-    if k < 3:
+    i = first_prominent(radius, 0.1 * largest.value) if k >= 3 else None
+    if i is None:
         return largest
-    found, _ = find_peaks(radius, prominence=0.1 * largest.value)
-    if not found.size:
-        return largest
-    i = int(found[0])
     return Peak(float(radius[i]), float(peaks.turn_time[i]), float(peaks.turn_speed[i]))
 
 
