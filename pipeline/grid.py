@@ -38,11 +38,15 @@ class Grid:
 
 
 def _task_and_ignored(path: Path) -> tuple[list[str], list[str]]:
-    """hydra.overrides.task and the override_dirname's exclude_keys of a multirun.yaml (ValueError if it
-    does not hold them as lists of strings)."""
+    """The sweep's arguments as Hydra's basic sweeper takes them, ``hydra.sweeper.params`` (a config's
+    own grid, e.g. ``+experiment=clearance_study``'s) as ``key=value`` then hydra.overrides.task (the
+    command line: a key of both takes the command line's values), and the override_dirname's
+    exclude_keys, of a multirun.yaml (ValueError if it does not hold them as lists of strings and a
+    mapping of scalars)."""
     try:
         hydra = yaml.safe_load(path.read_text())["hydra"]
         task = hydra["overrides"]["task"]
+        params = (hydra.get("sweeper") or {}).get("params") or {}
         ignored = (((hydra.get("job") or {}).get("config") or {}).get("override_dirname") or {}).get("exclude_keys")
     except (OSError, UnicodeDecodeError, yaml.YAMLError, KeyError, TypeError, AttributeError) as err:
         raise ValueError(" ".join(str(err).split()) or type(err).__name__) from err
@@ -50,7 +54,9 @@ def _task_and_ignored(path: Path) -> tuple[list[str], list[str]]:
     for name, value in (("hydra.overrides.task", task), ("exclude_keys", ignored)):
         if not isinstance(value, list) or not all(isinstance(item, str) for item in value):
             raise ValueError(f"{name} is not a list of strings")
-    return task, ignored
+    if not isinstance(params, dict) or not all(isinstance(v, (str, int, float, bool)) for v in params.values()):
+        raise ValueError("hydra.sweeper.params is not a mapping of values")
+    return [f"{k}={v}" for k, v in params.items()] + task, ignored
 
 
 def last_grid(sweep_dir: Path) -> Grid | None:

@@ -231,3 +231,22 @@ def test_a_corrupt_job_makes_the_standalone_aggregation_exit_1_naming_it(sweep):
     s = pd.read_parquet(sweep / "sweep_summary.parquet")
     assert list(s.job_status) == ["ok", "corrupt", "ok"]
     assert sorted(pd.read_parquet(sweep / "fig13.parquet").job) == ["0_clearance=2", "2_clearance=12"]
+
+
+def test_the_grid_holds_a_configs_own_sweep_params_with_the_command_line_winning(tmp_path):
+    """``python -m pipeline -m clearance=1,2 +experiment=clearance_study``: the experiment's
+    hydra.sweeper.params (clearance and rub) and the command line expand together as Hydra's basic
+    sweeper expands them, the command line's clearance in place of the experiment's (12 jobs ran as
+    'stale' and 4 'missing' when the grid was read from the command line alone)."""
+    from pipeline.grid import last_grid
+
+    (tmp_path / "multirun.yaml").write_text(
+        "hydra:\n  sweeper:\n    params:\n      clearance: 1,2,4\n      rub: air_gap,filler_10\n"
+        "  overrides:\n    task:\n    - clearance=1,2\n    - +experiment=clearance_study\n")
+    grid = last_grid(tmp_path)
+    jobs = {frozenset(job) for job in grid.jobs}
+    assert jobs == {frozenset({f"clearance={c}", f"rub={r}", "+experiment=clearance_study"})
+                    for c in (1, 2) for r in ("air_gap", "filler_10")}
+    assert len(grid.jobs) == 4
+    assert grid.contains(["+experiment=clearance_study", "clearance=2", "rub=filler_10"])
+    assert not grid.contains(["+experiment=clearance_study", "clearance=4", "rub=filler_10"])
