@@ -62,10 +62,12 @@ def test_compiled_equations_match_the_matrix_model(rotor, blades):
 
 
 @pytest.mark.parametrize("absent", [(1,), (0, 3), (0, 1, 2, 4), (0, 1, 2, 3, 4)])
-def test_compiled_equations_with_missing_blades_match_the_matrix_model(rotor, absent):
-    """With blades missing, where the shaft's effective mass turns with the rotor (its factor made anew when
-    the blades' frame sums move), the compiled equations against the fixed-frame matrices of the present
-    blades, at two rotor angles, the blades (three functions each) in a run-down with an unbalance."""
+@pytest.mark.parametrize("first", ["all present", "these present"])
+def test_compiled_equations_with_missing_blades_match_the_matrix_model(rotor, absent, first):
+    """With blades missing, where the shaft's effective mass turns with the rotor (its inverse updated at
+    low rank from the first one the kernel made, with every blade present or with these blades), the
+    compiled equations against the fixed-frame matrices of the present blades, at two rotor angles, the
+    blades (three functions each) in a run-down with an unbalance."""
     from solvers.transient.build import fresh, new_state
     from solvers.transient.rhs import rhs
 
@@ -74,9 +76,12 @@ def test_compiled_equations_with_missing_blades_match_the_matrix_model(rotor, ab
     tm = _model(br, r, transient.SpeedProfile("constant_deceleration", deceleration=25.0),
                 unbalances=transient.Unbalances(residual_moment=0.2, residual_angle=0.4, axial_offset=0.125))
     kernel = fresh(tm)
-    state = new_state(kernel, present)
     rng = np.random.default_rng(11)
     n = tm.size
+    if first == "all present":
+        y = np.concatenate([rng.normal(size=n) * 1e-3, rng.normal(size=n) * 1e-1, [0.2, 280.0]])
+        rhs(0.5, y, np.zeros(y.size), kernel, new_state(kernel))
+    state = new_state(kernel, present)
     for theta in (0.7, 2.9):
         y = np.concatenate([rng.normal(size=n) * 1e-3, rng.normal(size=n) * 1e-1, [theta, 280.0]])
         ours = np.zeros(y.size)

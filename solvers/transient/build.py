@@ -201,19 +201,18 @@ def unbalance_terms(unb: Unbalances) -> UnbalanceTerms:
 
 
 def scratch(shaft_size: int, modes: int, count: int) -> Scratch:
-    """Fresh work arrays for a model of these sizes."""
-    size = shaft_size + count * modes
-    per_blade = {name: np.zeros(count) for name in Scratch._fields if name not in (
-        "frame_sums", "shaft_rhs", "effective_mass", "factor", "inverse", "load_response", "factor_key",
-        "blade_stiffness", "blade_rhs", "blade_solve", "geometric_x", "spare_rate")}
-    return Scratch(**per_blade, frame_sums=np.zeros((3, 2, 2)), shaft_rhs=np.zeros(shaft_size),
-                   effective_mass=np.zeros((shaft_size, shaft_size)),
-                   factor=np.zeros((shaft_size, shaft_size)), inverse=np.zeros((shaft_size, shaft_size)),
-                   load_response=np.zeros((shaft_size, 4)), factor_key=np.full(13, np.nan),
-                   blade_stiffness=np.zeros((modes, modes)),
-                   blade_rhs=np.zeros((count, modes)), blade_solve=np.zeros((count, modes)),
-                   geometric_x=np.zeros((count, modes)),
-                   spare_rate=np.zeros(2 * size + 2))
+    """Fresh work arrays for a model of these sizes (the per-blade ones (N,) unless shaped here)."""
+    size, ns = shaft_size + count * modes, shaft_size
+    shaped = dict(frame_sums=np.zeros((3, 2, 2)), shaft_rhs=np.zeros(ns), effective_mass=np.zeros((ns, ns)),
+                  factor=np.zeros((ns, ns)), inverse=np.zeros((ns, ns)), load_response=np.zeros((ns, 4)),
+                  factor_key=np.full(13, np.nan), disk_block=np.zeros((4, 4)), base_disk=np.full((4, 4), np.nan),
+                  base_inverse=np.zeros((ns, ns)), base_response=np.zeros((ns, 4)), base_capacity=np.zeros((4, 4)),
+                  capacity=np.zeros((4, 4)), capacity_inverse=np.zeros((4, 4)), update_rows=np.zeros((4, ns)),
+                  blade_stiffness=np.zeros((modes, modes)), blade_coords=np.zeros((modes, count)),
+                  blade_rates=np.zeros((modes, count)), blade_rhs=np.zeros((modes, count)),
+                  blade_solve=np.zeros((modes, count)), geometric_x=np.zeros((modes, count)),
+                  spare_rate=np.zeros(2 * size + 2))
+    return Scratch(**shaped, **{name: np.zeros(count) for name in Scratch._fields if name not in shaped})
 
 
 def build(br: BladedRotor, rotor: Rotor, case: RubCase, speed: SpeedProfile, unbalances: Unbalances,

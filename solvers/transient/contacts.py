@@ -74,40 +74,69 @@ def blade_frames(theta, blades, scratch):
 
 
 @njit(cache=True, inline='always')
+def blade_columns(y, n, kernel):
+    """The blades' coordinates and rates of the state y as columns, X[a, j] = y[n_s + j n_b + a] and
+    X'[a, j] (scratch.blade_coords, blade_rates (n_b, N)): the blade index innermost, so that the products
+    of every blade with the same matrices (G, K, C_b, M_b^-1) run over the blades in vector loops."""
+    ns, nb = kernel.shaft.centre.shape[1], kernel.blades.modes
+    X, V = kernel.scratch.blade_coords, kernel.scratch.blade_rates
+    for j in range(kernel.blades.count):
+        base = ns + j * nb
+        for a in range(nb):
+            X[a, j] = y[base + a]
+            V[a, j] = y[n + base + a]
+
+
+@njit(cache=True, inline='always')
+def blade_products(kernel, deflection):
+    """Of every blade's columns (``blade_columns``): eta_j(L) = Y(L) . X_j [m] (into ``deflection``), its
+    rate, G X_j (scratch.geometric_x), X_j^T G X_j and (G X_j) . X_j' (the shortening's, Eq. 3)."""
+    blades, s = kernel.blades, kernel.scratch
+    geo, ytip, nb, count = blades.geometric, blades.tip, blades.modes, blades.count
+    X, V, GX = s.blade_coords, s.blade_rates, s.geometric_x
+    tipd, xgx, gxd = s.tip_rate, s.quadratic, s.quadratic_rate
+    for j in range(count):
+        deflection[j] = tipd[j] = xgx[j] = gxd[j] = 0.0
+    for a in range(nb):
+        ta, xa, va, ga = ytip[a], X[a], V[a], GX[a]
+        for j in range(count):
+            deflection[j] += ta * xa[j]
+            tipd[j] += ta * va[j]
+            ga[j] = 0.0
+        for b in range(nb):
+            g, xb = geo[a, b], X[b]
+            for j in range(count):
+                ga[j] += g * xb[j]
+        for j in range(count):
+            xgx[j] += xa[j] * ga[j]
+            gxd[j] += ga[j] * va[j]
+
+
+@njit(cache=True, inline='always')
 def tip_kinematics(y, n, kernel, present, deflection):
     """Every tip's deflection eta_j(L) [m] (into ``deflection``) and, for the present blades, its radial
     reach d_j [m] (``blade_kinematics.tip_reach``), reach rate [m/s], sliding velocity on the case [m/s],
-    G X_j [m], the reach's gradient and the disk centre's and slopes' components along the blade (into the scratch)."""
+    G X_j [m], the reach's gradient and the disk centre's and slopes' components along the blade (into the
+    scratch), with the blades' columns of y (``blade_columns``, left in the scratch for ``lateral``)."""
     sc, sp, blades, s = kernel.shaft.centre, kernel.shaft.slope, kernel.blades, kernel.scratch
-    geo, ytip, nb, cb, sb = blades.geometric, blades.tip, blades.modes, blades.cos_stagger, blades.sin_stagger
+    cb, sb = blades.cos_stagger, blades.sin_stagger
     R, complete = blades.tip_radius, kernel.contact.complete_tip
     cos_j, sin_j, reach, rate, slide = s.cos_angle, s.sin_angle, s.reach, s.reach_rate, s.slide
     w = y[2 * n + 1]
     disk = disk_motion(y, sc, sp, n)
+    blade_columns(y, n, kernel)
+    blade_products(kernel, deflection)
     for j in range(blades.count):
-        base = sc.shape[1] + j * nb
-        tip = 0.0
-        for a in range(nb):
-            tip += ytip[a] * y[base + a]
-        deflection[j] = tip
         if not present[j]:
             continue
-        xgx = gxd = tipd = 0.0  # X'GX, X'G X', eta'(L)
-        for a in range(nb):
-            ga = 0.0
-            for b in range(nb):
-                ga += geo[a, b] * y[base + b]
-            s.geometric_x[j, a] = ga
-            xgx += y[base + a] * ga
-            gxd += ga * y[n + base + a]
-            tipd += ytip[a] * y[n + base + a]
+        tipd = s.tip_rate[j]
         er0, er1 = cos_j[j], sin_j[j]
         place = TipPlace(er0 * disk.x + er1 * disk.y, -er1 * disk.x + er0 * disk.y, er0 * disk.sx + er1 * disk.sy,
-                         -er1 * disk.sx + er0 * disk.sy, tip, xgx)
+                         -er1 * disk.sx + er0 * disk.sy, deflection[j], s.quadratic[j])
         g = reach_gradient(place, R, cb, sb, complete)
         reach[j] = tip_reach(place, R, cb, sb, complete)
         rate[j] = (er0 * disk.vx + er1 * disk.vy + g.c_t * (-er1 * disk.vx + er0 * disk.vy)
-                   + g.s_r * (er0 * disk.svx + er1 * disk.svy) + g.eta * tipd + w * g.theta - gxd)
+                   + g.s_r * (er0 * disk.svx + er1 * disk.svy) + g.eta * tipd + w * g.theta - s.quadratic_rate[j])
         slide[j] = tip_sliding_velocity(er0, er1, disk.vx, disk.vy, w, R, cb, tipd)
         s.grad_ct[j], s.grad_sr[j], s.grad_eta[j], s.grad_theta[j] = g.c_t, g.s_r, g.eta, g.theta
         s.centre_t[j], s.slope_s_t[j], s.slope_s_r[j] = place.c_t, place.s_t, place.s_r

@@ -14,15 +14,17 @@ c_b = cos(beta), s_b = sin(beta), y1 = int rhoA Y, yr = int rhoA (r+s) Y:
 F_j >= 0 is the radial contact force on tip j, which enters the blade's geometric stiffness as the
 compressive tip load F_a = -F_j (pulse buckling). The mass matrix is time-varying; its solve is
 reduced to the shaft coordinates by a Schur complement of the blade blocks (``effective_mass``),
-built from 2x2 sums of the blades' frames. Each function works on every blade at once (see
-``contacts``), with the blade frames of ``contacts.blade_frames`` in the scratch."""
+built from 2x2 sums of the blades' frames, which enter through the disk's four coordinates: while they
+turn (a blade lost) its inverse is a rank-4 update of the first one (``update_inverse``). Each function
+works on every blade at once (see ``contacts``), with the blade frames of ``contacts.blade_frames`` in
+the scratch."""
 
 from __future__ import annotations
 
 import numpy as np
 from numba import njit
 
-from .linalg import cholesky_factor, cholesky_inverse, matvec, plane_form
+from .linalg import cholesky_factor, cholesky_inverse, matvec, small_inverse
 
 
 @njit(cache=True, inline='always')
@@ -116,28 +118,54 @@ def tangential_slopes(y, n, kernel, present):
 
 @njit(cache=True, inline='always')
 def blade_right_hand_sides(y, n, wdot, kernel, state):
-    """rb_j [N] of every present blade (scratch.blade_rhs), its equation without the disk
-    accelerations: -(K(Omega) - F_j G) X - C_b X' - 2 Omega s_b yr p_t' - dOmega s_b yr p_t
+    """rb_j [N] of every blade (scratch.blade_rhs, columns; an absent blade's is not used), its equation
+    without the disk accelerations: -(K(Omega) - F_j G) X - C_b X' - 2 Omega s_b yr p_t' - dOmega s_b yr p_t
     - dOmega c_b yr + Q_eta Y(L), Q_eta the tip's load (``contacts.tip_loads``; -mu F_j c_b in the paper's
-    form)."""
+    form), from the blades' columns and G X of ``contacts.tip_kinematics`` at this state."""
     blades, s, tips = kernel.blades, kernel.scratch, state.tips
-    nb, ns, w = blades.modes, kernel.shaft.centre.shape[1], y[2 * n + 1]
+    nb, count, w = blades.modes, blades.count, y[2 * n + 1]
     cb, sb = blades.cos_stagger, blades.sin_stagger
     kw, gx, cbl, ytip, yr = s.blade_stiffness, s.geometric_x, blades.damping, blades.tip, blades.radius_moment
-    rb, pt, pdt, present, tip_load = s.blade_rhs, s.slope_t, s.slope_rate_t, state.present, s.load_eta
+    rb, pt, pdt, tip_load, spin = s.blade_rhs, s.slope_t, s.slope_rate_t, s.load_eta, s.spin_coupling
+    X, V, force = s.blade_coords, s.blade_rates, tips.force
     blade_stiffness(w, blades, kw)
-    for j in range(blades.count):
-        if not present[j]:
-            continue
-        base = ns + j * nb
-        force = tips.force[j]
-        spin = 2.0 * w * sb * pdt[j] + wdot * (sb * pt[j] + cb)
-        for a in range(nb):  # G X_j of ``contacts.tip_kinematics``
-            rb[j, a] = force * gx[j, a] - spin * yr[a] + tip_load[j] * ytip[a]
-        for b in range(nb):  # column b of K (kw = K^T) and of C_b (symmetric), contiguous, times X_b, X_b'
-            xb, vb = y[base + b], y[n + base + b]
-            for a in range(nb):
-                rb[j, a] -= kw[b, a] * xb + cbl[b, a] * vb
+    for j in range(count):
+        spin[j] = 2.0 * w * sb * pdt[j] + wdot * (sb * pt[j] + cb)
+    for a in range(nb):
+        row, ga, ya, ta = rb[a], gx[a], yr[a], ytip[a]
+        for j in range(count):  # G X_j of ``contacts.tip_kinematics``
+            row[j] = force[j] * ga[j] - spin[j] * ya + tip_load[j] * ta
+        for b in range(nb):  # K (kw = K^T) and C_b (symmetric) times X_b, X_b' of every blade
+            k_ab, c_ab, xb, vb = kw[b, a], cbl[b, a], X[b], V[b]
+            for j in range(count):
+                row[j] -= k_ab * xb[j] + c_ab * vb[j]
+
+
+@njit(cache=True, inline='always')
+def blade_solves(kernel):
+    """M_b^-1 rb_j of every blade (scratch.blade_solve, columns) and the moments y1 . X_j, yr . X_j,
+    y1 . X_j', y1 . M_b^-1 rb_j, yr . M_b^-1 rb_j (the blade's coupling to the disk, Eq. 34)."""
+    blades, s = kernel.blades, kernel.scratch
+    nb, count, minv, y1, yr = blades.modes, blades.count, blades.mass_inv, blades.first_moment, blades.radius_moment
+    rb, solve, X, V = s.blade_rhs, s.blade_solve, s.blade_coords, s.blade_rates
+    y1x, yrx, y1xd, my1, myr = s.first_x, s.radius_x, s.first_rate, s.first_solve, s.radius_solve
+    for j in range(count):
+        y1x[j] = yrx[j] = y1xd[j] = my1[j] = myr[j] = 0.0
+    for a in range(nb):
+        row = solve[a]
+        for j in range(count):
+            row[j] = 0.0
+        for b in range(nb):
+            m, rbb = minv[a, b], rb[b]
+            for j in range(count):
+                row[j] += m * rbb[j]
+        f, r, xa, va = y1[a], yr[a], X[a], V[a]
+        for j in range(count):
+            y1x[j] += f * xa[j]
+            yrx[j] += r * xa[j]
+            y1xd[j] += f * va[j]
+            my1[j] += f * row[j]
+            myr[j] += r * row[j]
 
 
 @njit(cache=True, inline='always')
@@ -148,38 +176,26 @@ def disk_loads(t, y, n, wdot, kernel, state):
     (-c_b t_c (y1 M_b^-1 rb) - s_b r_p (yr M_b^-1 rb)), M_b^-1 rb_j into scratch.blade_solve; the sums
     of the blades' frames into scratch.frame_sums. Returns the loads and the present blades' total mass [kg]."""
     blades, s, unb = kernel.blades, kernel.scratch, kernel.unbalance
-    nb, ns, theta, w = blades.modes, kernel.shaft.centre.shape[1], y[2 * n], y[2 * n + 1]
+    theta, w = y[2 * n], y[2 * n + 1]
     cb, sb, j1, j2 = blades.cos_stagger, blades.sin_stagger, blades.radius_first, blades.radius_second
-    y1, yr, minv = blades.first_moment, blades.radius_moment, blades.mass_inv
-    rb, solve, frames, pt, pdt = s.blade_rhs, s.blade_solve, s.frame_sums, s.slope_t, s.slope_rate_t
+    frames, pt, pdt = s.frame_sums, s.slope_t, s.slope_rate_t
     acx, acy = unbalance_force(t, theta, w, wdot, unb)
     apx, apy = unb.axial_offset * acx, unb.axial_offset * acy
     frames[:] = 0.0
     mass = 0.0
+    blade_solves(kernel)
     for j in range(blades.count):
         if not state.present[j]:
             continue
-        base = ns + j * nb
         mass += blades.total_mass
         er = (s.cos_angle[j], s.sin_angle[j])
         et = (-er[1], er[0])
-        y1x = yrx = y1xd = 0.0
-        for a in range(nb):
-            y1x += y1[a] * y[base + a]
-            yrx += yr[a] * y[base + a]
-            y1xd += y1[a] * y[n + base + a]
-        rc = 2.0 * w * cb * y1xd + wdot * cb * y1x + w * w * j1 + s.load_cr[j]
+        y1x, yrx = s.first_x[j], s.radius_x[j]
+        rc = 2.0 * w * cb * s.first_rate[j] + wdot * cb * y1x + w * w * j1 + s.load_cr[j]
         tc = w * w * cb * y1x - wdot * j1 + s.load_ct[j]
         rp = -2.0 * w * j2 * pdt[j] - w * w * sb * yrx - wdot * j2 * pt[j] + s.load_sr[j]
         tp = s.load_st[j]
-        my1 = myr = 0.0
-        for a in range(nb):
-            acc = 0.0
-            for b in range(nb):
-                acc += minv[a, b] * rb[j, b]
-            solve[j, a] = acc
-            my1 += y1[a] * acc
-            myr += yr[a] * acc
+        my1, myr = s.first_solve[j], s.radius_solve[j]
         tc -= cb * my1
         rp -= sb * myr
         acx += rc * er[0] + tc * et[0]
@@ -195,30 +211,46 @@ def disk_loads(t, y, n, wdot, kernel, state):
 
 
 @njit(cache=True, inline='always')
-def effective_mass(kernel, blade_mass, out):
-    """The shaft's effective mass [kg] with the blade blocks eliminated (their Schur complement):
-    M_0 + m_b S_c^T S_c + (j2 - s_b^2 a22) S_phi^T (sum e_r e_r^T) S_phi - c_b^2 a11 S_c^T (sum e_t e_t^T)
-    S_c - c_b s_b a12 (S_c^T (sum e_t e_r^T) S_phi + its transpose), a = [y1; yr] M_b^-1 [y1, yr]."""
-    shaft, blades = kernel.shaft, kernel.blades
-    sc, sp, m0, gram = shaft.centre, shaft.slope, shaft.mass, shaft.centre_gram
-    cb, sb = blades.cos_stagger, blades.sin_stagger
-    a2 = blades.schur
+def disk_block(kernel, blade_mass, out):
+    """D (4, 4) [kg, kg m, kg m^2]: what the present blades add to the shaft's effective mass through the
+    disk, F = M_0 + P^T D P with P = (S_c; S_phi) (4, n_s) (``effective_mass``): on the centre m_b I -
+    c_b^2 a11 sum e_t e_t^T, on the slopes (j2 - s_b^2 a22) sum e_r e_r^T, between them -c_b s_b a12
+    sum e_t e_r^T (and its transpose), a = [y1; yr] M_b^-1 [y1, yr]; ``blade_mass`` the present blades'
+    total [kg], the frame sums of ``disk_loads`` in the scratch."""
+    blades = kernel.blades
+    cb, sb, a2 = blades.cos_stagger, blades.sin_stagger, blades.schur
     alpha = blades.radius_second - sb * sb * a2[1, 1]
     beta = cb * cb * a2[0, 0]
     gam = cb * sb * a2[0, 1]
     frames = kernel.scratch.frame_sums
     rr, tt, tr = frames[0], frames[1], frames[2]
-    for r in range(sc.shape[1]):
-        pr0, pr1 = sp[0, r], sp[1, r]
-        cr0, cr1 = sc[0, r], sc[1, r]
+    for a in range(2):
+        for b in range(2):
+            out[a, b] = (blade_mass if a == b else 0.0) - beta * tt[a, b]
+            out[a, 2 + b] = -gam * tr[a, b]
+            out[2 + a, b] = -gam * tr[b, a]
+            out[2 + a, 2 + b] = alpha * rr[a, b]
+
+
+@njit(cache=True, inline='always')
+def disk_row(shaft, r):
+    """Column r of P = (S_c; S_phi): the disk centre's and slopes' share of shaft coordinate r."""
+    return shaft.centre[0, r], shaft.centre[1, r], shaft.slope[0, r], shaft.slope[1, r]
+
+
+@njit(cache=True, inline='always')
+def effective_mass(kernel, d, out):
+    """The shaft's effective mass [kg] with the blade blocks eliminated (their Schur complement),
+    M_0 + P^T D P with D = ``disk_block`` (4, 4) in ``d``."""
+    shaft = kernel.shaft
+    for r in range(shaft.centre.shape[1]):
+        pr = disk_row(shaft, r)
         for k in range(r + 1):
-            pk0, pk1 = sp[0, k], sp[1, k]
-            ck0, ck1 = sc[0, k], sc[1, k]
-            prr = plane_form(pr0, pr1, rr, pk0, pk1)
-            ctt = plane_form(cr0, cr1, tt, ck0, ck1)
-            ctp = plane_form(cr0, cr1, tr, pk0, pk1)
-            ptc = plane_form(pr0, pr1, tr.T, ck0, ck1)
-            val = m0[r, k] + blade_mass * gram[r, k] + alpha * prr - beta * ctt - gam * (ctp + ptc)
+            pk = disk_row(shaft, k)
+            val = shaft.mass[r, k]
+            for a in range(4):
+                for b in range(4):
+                    val += pr[a] * d[a, b] * pk[b]
             out[r, k] = val
             out[k, r] = val
 
@@ -229,10 +261,10 @@ FACTOR_TOLERANCE = 1e-13
 
 @njit(cache=True, inline='always')
 def factor_is_current(s, blade_mass):
-    """Whether ``s.factor`` is the factor of the effective mass for these present blades: the effective
+    """Whether ``s.inverse`` is the inverse of the effective mass for these present blades: the effective
     mass depends on the state only through their mass and the frame sums (``effective_mass``), which are
     constant while N >= 3 evenly spaced blades are all present (sum e_r e_r^T = N/2 I at every angle);
-    a change beyond FACTOR_TOLERANCE (round-off of the sums) stores the new key and asks for a factor."""
+    a change beyond FACTOR_TOLERANCE (round-off of the sums) stores the new key and asks for a new inverse."""
     key, frames = s.factor_key, s.frame_sums
     scale = max(abs(blade_mass), 1.0)
     same = abs(key[0] - blade_mass) <= FACTOR_TOLERANCE * scale
@@ -253,21 +285,82 @@ def factor_is_current(s, blade_mass):
 
 @njit(cache=True, inline='always')
 def refresh_inverse(kernel, blade_mass):
-    """The effective mass (``effective_mass``) for the present blades' mass [kg] and frame sums, its
-    factor, its inverse F^-1 and the load response F^-1 (S_c^T, S_phi^T) (n_s, 4) into the scratch: the
-    solves of ``lateral`` and ``spin_rate_response`` become products, whose sums run side by side where
-    a triangular solve's wait on each other."""
-    s, sc, sp = kernel.scratch, kernel.shaft.centre, kernel.shaft.slope
-    effective_mass(kernel, blade_mass, s.effective_mass)
+    """F^-1 of the effective mass for the present blades' mass [kg] and frame sums and the load response
+    F^-1 P^T (n_s, 4) into the scratch: the solves of ``lateral`` and ``spin_rate_response`` become
+    products, whose sums run side by side where a triangular solve's wait on each other. The first time
+    (``factor_base``) by a Cholesky factor, which becomes the base; afterwards (a blade lost, the frame
+    sums turning with the rotor) by the low-rank update of that base (``update_inverse``)."""
+    s = kernel.scratch
+    disk_block(kernel, blade_mass, s.disk_block)
+    if np.isnan(s.base_disk[0, 0]):
+        factor_base(kernel)
+    else:
+        update_inverse(s)
+
+
+@njit(cache=True, inline='always')
+def factor_base(kernel):
+    """F_0 = M_0 + P^T D_0 P (D_0 = scratch.disk_block), its Cholesky factor, F_0^-1, W = F_0^-1 P^T and
+    Q = P W into the scratch as the base of ``update_inverse``, and as the current inverse."""
+    s, shaft = kernel.scratch, kernel.shaft
+    ns = shaft.centre.shape[1]
+    effective_mass(kernel, s.disk_block, s.effective_mass)
     cholesky_factor(s.effective_mass, s.factor)
-    cholesky_inverse(s.factor, s.inverse)
-    ns = sc.shape[1]
+    cholesky_inverse(s.factor, s.base_inverse)
     for r in range(ns):
         for c in range(4):
             acc = 0.0
             for k in range(ns):
-                acc += s.inverse[r, k] * (sc[c, k] if c < 2 else sp[c - 2, k])
-            s.load_response[r, c] = acc
+                acc += s.base_inverse[r, k] * disk_row(shaft, k)[c]
+            s.base_response[r, c] = acc
+    for a in range(4):
+        for c in range(4):
+            acc = 0.0
+            for k in range(ns):
+                acc += disk_row(shaft, k)[a] * s.base_response[k, c]
+            s.base_capacity[a, c] = acc
+        for c in range(4):
+            s.base_disk[a, c] = s.disk_block[a, c]
+        for r in range(ns):
+            s.load_response[r, a] = s.base_response[r, a]
+    for r in range(ns):
+        for k in range(ns):
+            s.inverse[r, k] = s.base_inverse[r, k]
+
+
+@njit(cache=True, inline='always')
+def update_inverse(s):
+    """F^-1 and F^-1 P^T for F = F_0 + P^T E P, E = D - D_0 (4, 4) (scratch.disk_block, base_disk), by the
+    Woodbury identity from the base of ``factor_base``: with W = F_0^-1 P^T, Q = P W and C = I + E Q,
+    F^-1 P^T = W C^-1 and F^-1 = F_0^-1 - W C^-1 E W^T: a 4x4 inverse and products instead of a factor."""
+    ns = s.base_inverse.shape[0]
+    d, d0, q, cap, w = s.disk_block, s.base_disk, s.base_capacity, s.capacity, s.base_response
+    for a in range(4):
+        for c in range(4):
+            acc = 1.0 if a == c else 0.0
+            for b in range(4):
+                acc += (d[a, b] - d0[a, b]) * q[b, c]
+            cap[a, c] = acc
+    small_inverse(cap, s.capacity_inverse)
+    ci, z, rows = s.capacity_inverse, s.load_response, s.update_rows
+    for r in range(ns):
+        for c in range(4):
+            acc = 0.0
+            for b in range(4):
+                acc += w[r, b] * ci[b, c]
+            z[r, c] = acc
+    for a in range(4):
+        for k in range(ns):
+            acc = 0.0
+            for b in range(4):
+                acc += (d[a, b] - d0[a, b]) * w[k, b]
+            rows[a, k] = acc
+    for r in range(ns):
+        for k in range(ns):
+            acc = s.base_inverse[r, k]
+            for a in range(4):
+                acc -= z[r, a] * rows[a, k]
+            s.inverse[r, k] = acc
 
 
 @njit(cache=True, inline='always')
@@ -304,7 +397,7 @@ def blade_accelerations(n, kernel, present, out):
         tcdd = -er1 * cddx + er0 * cddy
         rpdd = er0 * pddx + er1 * pddy
         for a in range(nb):
-            out[base + a] = solve[j, a] - cb * tcdd * v1[a] - sb * rpdd * vr[a]
+            out[base + a] = solve[a, j] - cb * tcdd * v1[a] - sb * rpdd * vr[a]
 
 
 @njit(cache=True, inline='always')
@@ -323,7 +416,7 @@ def lateral(t, y, out, wdot, kernel, state):
     for k in range(ns):
         rs[k] += sc[0, k] * acx + sc[1, k] * acy + sp[0, k] * apx + sp[1, k] * apy
     s = kernel.scratch
-    if not factor_is_current(s, mass):  # the blades' frame sums moved (a blade is gone): factor anew
+    if not factor_is_current(s, mass):  # the blades' frame sums moved (a blade is gone): F^-1 anew
         refresh_inverse(kernel, mass)
     matvec(s.inverse, rs, out[n:n + ns], 1.0, False)
     for k in range(n):
@@ -338,22 +431,19 @@ def spin_rate_loads(t, y, n, kernel, state):
     """d/d(Omega') of ``disk_loads``: the disk's loads (centre x, y [N], slopes x, y [N m]) per unit spin
     acceleration [rad/s^2]. Per blade, with g_j = s_b p_t + c_b (rb_j's part -Omega' g_j yr) and
     a = ``BladeArrays.schur``: r_c' = c_b y1.X, t_c' = -j1 + c_b g_j a_01, r_p' = -j2 p_t + s_b g_j a_11;
-    the unbalances' m_r (sin, -cos)(angle), at the axial offset for the slopes."""
+    the unbalances' m_r (sin, -cos)(angle), at the axial offset for the slopes; y1 . X_j as ``disk_loads``
+    at this state left it."""
     blades, s, unb = kernel.blades, kernel.scratch, kernel.unbalance
-    nb, ns, theta = blades.modes, kernel.shaft.centre.shape[1], y[2 * n]
+    theta = y[2 * n]
     cb, sb, j1, j2, a2 = blades.cos_stagger, blades.sin_stagger, blades.radius_first, blades.radius_second, blades.schur
     acx, acy = unbalance_force(t, theta, 0.0, 1.0, unb)
     apx, apy = unb.axial_offset * acx, unb.axial_offset * acy
     for j in range(blades.count):
         if not state.present[j]:
             continue
-        base = ns + j * nb
         er0, er1 = s.cos_angle[j], s.sin_angle[j]
-        y1x = 0.0
-        for a in range(nb):
-            y1x += blades.first_moment[a] * y[base + a]
         g = sb * s.slope_t[j] + cb
-        rc = cb * y1x
+        rc = cb * s.first_x[j]
         tc = -j1 + cb * g * a2[0, 1]
         rp = -j2 * s.slope_t[j] + sb * g * a2[1, 1]
         acx += rc * er0 - tc * er1

@@ -82,6 +82,32 @@ def cholesky_solve(a, b, work):
 
 
 @njit(**HOT)
-def plane_form(u0, u1, m, v0, v1):
-    """u . (m v) for the 2-vectors u = (u0, u1), v = (v0, v1) and a 2x2 matrix m."""
-    return u0 * (m[0, 0] * v0 + m[0, 1] * v1) + u1 * (m[1, 0] * v0 + m[1, 1] * v1)
+def small_inverse(a, out):
+    """The inverse of a small general square matrix ``a`` into ``out`` by Gauss-Jordan elimination with
+    partial pivoting; ``a`` is reduced to the identity on the way. A zero pivot leaves NaN in ``out``."""
+    n = a.shape[0]
+    for i in range(n):
+        for k in range(n):
+            out[i, k] = 1.0 if i == k else 0.0
+    for c in range(n):
+        p = c
+        for r in range(c + 1, n):
+            if abs(a[r, c]) > abs(a[p, c]):
+                p = r
+        if p != c:
+            for k in range(n):
+                a[c, k], a[p, k] = a[p, k], a[c, k]
+                out[c, k], out[p, k] = out[p, k], out[c, k]
+        pivot = a[c, c]
+        if pivot == 0.0:
+            out[:, :] = np.nan
+            return
+        for k in range(n):
+            a[c, k] /= pivot
+            out[c, k] /= pivot
+        for r in range(n):
+            f = a[r, c]
+            if r != c and f != 0.0:
+                for k in range(n):
+                    a[r, k] -= f * a[c, k]
+                    out[r, k] -= f * out[c, k]

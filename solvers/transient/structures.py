@@ -131,9 +131,18 @@ class Scratch(NamedTuple):
     Y(L) [N] (``contacts.tip_loads``); slope_t p_t = e_t . phi [rad] and slope_rate_t [rad/s] (the
     blade coupling's). frame_sums (3, 2, 2): sums of e_r e_r^T, e_t e_t^T,
     e_t e_r^T over the present blades. shaft_rhs (n_s), effective_mass and its factor (n_s, n_s),
-    factor_key (13): the present blades' mass and frame sums the factor was made for (NaN: none yet),
-    blade_stiffness (n, n) at the current speed (transposed), blade_rhs (N, n) rb_j, blade_solve (N, n) M_b^-1 rb_j,
-    geometric_x (N, n) G X_j [m] of every blade, spare_rate (2 n_total + 2) for the spin-reaction solve."""
+    factor_key (13): the present blades' mass and frame sums the inverse was made for (NaN: none yet);
+    disk_block D (4, 4) [kg, kg m, kg m^2] of F = M_0 + P^T D P (``lateral.disk_block``) and the base of the
+    low-rank updates (``lateral.refresh_inverse``): base_disk D_0 (NaN: none yet), base_inverse F_0^-1,
+    base_response W = F_0^-1 P^T (n_s, 4), base_capacity Q = P W (4, 4); capacity I + (D - D_0) Q and its
+    inverse (4, 4), update_rows (D - D_0) W^T (4, n_s);
+    blade_stiffness (n, n) at the current speed (transposed). Blade columns (n, N), the blade index innermost
+    so that the loops over the blades vectorise: blade_coords X[a, j] and blade_rates X'[a, j] of the state
+    (``contacts.blade_columns``), geometric_x G X_j [m], blade_rhs rb_j, blade_solve M_b^-1 rb_j; per blade
+    their products: tip_rate eta_j'(L) [m/s], quadratic X_j^T G X_j [m^2] and quadratic_rate (G X_j) . X_j'
+    [m^2/s], first_x y1 . X_j and radius_x yr . X_j [kg m], first_rate y1 . X_j' [kg m/s], first_solve
+    y1 . M_b^-1 rb_j and radius_solve yr . M_b^-1 rb_j, spin_coupling (rb_j's spin term per unit yr) [N / (kg m)];
+    spare_rate (2 n_total + 2) for the spin-reaction solve."""
 
     blade_angle: np.ndarray
     cos_angle: np.ndarray
@@ -155,6 +164,15 @@ class Scratch(NamedTuple):
     load_eta: np.ndarray
     slope_t: np.ndarray
     slope_rate_t: np.ndarray
+    tip_rate: np.ndarray
+    quadratic: np.ndarray
+    quadratic_rate: np.ndarray
+    first_x: np.ndarray
+    radius_x: np.ndarray
+    first_rate: np.ndarray
+    first_solve: np.ndarray
+    radius_solve: np.ndarray
+    spin_coupling: np.ndarray
     frame_sums: np.ndarray
     shaft_rhs: np.ndarray
     effective_mass: np.ndarray
@@ -162,7 +180,17 @@ class Scratch(NamedTuple):
     inverse: np.ndarray
     load_response: np.ndarray
     factor_key: np.ndarray
+    disk_block: np.ndarray
+    base_disk: np.ndarray
+    base_inverse: np.ndarray
+    base_response: np.ndarray
+    base_capacity: np.ndarray
+    capacity: np.ndarray
+    capacity_inverse: np.ndarray
+    update_rows: np.ndarray
     blade_stiffness: np.ndarray
+    blade_coords: np.ndarray
+    blade_rates: np.ndarray
     blade_rhs: np.ndarray
     blade_solve: np.ndarray
     geometric_x: np.ndarray
