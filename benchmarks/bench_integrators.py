@@ -13,7 +13,9 @@ reference's:
 - scipy's solve_ivp DOP853 and LSODA calling the same compiled right-hand side (``solvers.transient.rhs``
   through a thin Python function holding the kernel's arrays), atol = rtol x 1e-2 m.
 
-Printed: evaluations, wall time, the peak's error, and the ratios to rk43. One BLAS thread.
+Printed: evaluations, wall time, the peak's error, and the ratios to rk43; first, the default job's whole
+transient (5 cm, its full duration) in wall seconds per simulated second, its set-up (the bladed rotor, the
+initial state, the step's Jacobian and eigenvalues) and the integration apart. One BLAS thread.
 Run: OPENBLAS_NUM_THREADS=1 python benchmarks/bench_integrators.py [seconds, default 0.05]"""
 
 from __future__ import annotations
@@ -56,6 +58,27 @@ def ours(case, duration, integrator):
     return res, wall
 
 
+def default_transient() -> None:
+    """The default job's transient (5 cm) over its whole duration: wall per simulated second, best of two."""
+    from solvers import transient
+
+    best = None
+    for _ in range(2):
+        t0 = time.perf_counter()
+        setup = transient_setup_from(config([]))
+        y0, step = setup.initial_state(), setup.step(True)
+        t1 = time.perf_counter()
+        res = transient.run(setup.model, y0, setup.options, setup.integrator, choice=step)
+        t2 = time.perf_counter()
+        if best is None or t2 - t0 < best[0] + best[1]:
+            best = (t1 - t0, t2 - t1, res)
+    prep, run, res = best
+    span = float(res.time[-1])
+    print(f"default transient, {span:g} s at 5 cm: {(prep + run) / span:.3f} s of wall per simulated second "
+          f"(set-up {prep:.2f} s, integration {run:.2f} s = {run / span:.3f} s/s; {res.steps} steps, "
+          f"{res.evaluations} evaluations)")
+
+
 def peak_of(res, contact):
     return float(res.peaks.contact_load[0] if contact else res.peaks.disk_radius[0])
 
@@ -86,6 +109,7 @@ def scipy_run(case, duration, method, rtol):
 
 def main(duration: float = 0.05) -> None:
     simulate(config(["transient.duration=0.002"]), progress=False)  # compile (cached afterwards)
+    default_transient()
     cases = {"5 cm contact": (["clearance=5"], True), "smooth (no contact)": (["clearance=100"], False)}
     print(f"first {duration} s after the blade loss, default model; peaks within {MATCH:.1%} of fixed RK4 at 3.75 us")
     for label, (case, contact) in cases.items():

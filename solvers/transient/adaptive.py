@@ -69,11 +69,12 @@ def new_control(tolerance: float, scale: np.ndarray, max_step: float, contact_st
 
 
 @njit(cache=True, inline='always')
-def trial_step(t, y, h, tableau, kernel, state, stages, new):
-    """The pair's stages 1.. from stage 0 = f(t, y) and its propagated solution into ``new``; the last
-    stage is f(t + h, new) (first-same-as-last) and leaves the tips' diagnostics at the new state."""
+def trial_step(t, y, h, tableau, kernel, state, stages, new, first):
+    """The pair's stages from ``first`` (0: stage 0 = f(t, y) too; 1: it is in stages[0] already) and its
+    propagated solution into ``new``; the last stage is f(t + h, new) (first-same-as-last) and leaves the
+    tips' diagnostics at the new state. The right-hand side has one call site (it is inlined)."""
     a, b, c = tableau.a, tableau.b, tableau.c
-    for s in range(1, b.shape[0]):
+    for s in range(first, b.shape[0]):
         combine(y, h, a[s], stages, s, new)
         rhs(t + c[s] * h, new, stages[s], kernel, state)
     combine(y, h, b, stages, b.shape[0], new)
@@ -114,13 +115,15 @@ def refine_loads(t, h, y, stages, kernel, state, peaks):
     """The tips' loads at the midpoint of the accepted step from y (stages[0] = f(t, y)) to stages[s] (f
     there: stages[s - 1]), interpolated (``hermite``, into the work row stages[s + 1]), into the extremes
     (``events.track_loads``): an impact's peak between two steps of the ceiling is missed by a quarter as
-    much. ``state.tips`` and the scratch are the step's end's again afterwards."""
+    much. ``state.tips`` and the scratch are the step's end's again afterwards (the second pass; one
+    call site of the inlined ``tip_state``)."""
     s = stages.shape[0] - 2
     mid = stages[s + 1]
     hermite(y, stages[0], stages[s], stages[s - 1], h, 0.5, mid)
-    tip_state(mid, kernel, state)
-    track_loads(t + 0.5 * h, mid[mid.shape[0] - 1], state.tips, peaks)
-    tip_state(stages[s], kernel, state)
+    for end in range(2):
+        tip_state(stages[s] if end else mid, kernel, state)
+        if not end:
+            track_loads(t + 0.5 * h, mid[mid.shape[0] - 1], state.tips, peaks)
 
 
 @njit(cache=True, inline='always')
@@ -164,13 +167,11 @@ def integrate_adaptive(y, start, until, kernel, state, rec, guards, stepper):
     while at.time < until:
         if drop_lost_blade(at.time, kernel, state):
             carry[FIRST_STAGE] = 0.0
-        if carry[FIRST_STAGE] == 0.0:
-            rhs(at.time, y, stages[0], kernel, state)
-            stats[EVALUATIONS] += 1
-            carry[FIRST_STAGE] = 1.0
+        first = 1 if carry[FIRST_STAGE] == 1.0 else 0
         h, last = landing(min(carry[PROPOSAL], ceiling(state, control)), control.end - at.time)
-        trial_step(at.time, y, h, tableau, kernel, state, stages, new)
-        stats[EVALUATIONS] += s - 1
+        trial_step(at.time, y, h, tableau, kernel, state, stages, new, first)
+        stats[EVALUATIONS] += s - first
+        carry[FIRST_STAGE] = 1.0
         err = error_norm(y, new, stages, h, tableau.e, control.scale, control.tolerance)
         if not err <= 1.0:
             stats[REJECTED] += 1

@@ -9,7 +9,8 @@ without the runtime's reference counting (``_nrt=False``). That is safe because 
 (numba refuses to compile an allocation without the runtime), none returns an array, and every array
 they touch is owned by the caller (the kernel, the run state, the recorder, the stepper's work
 arrays), which holds it for the whole call. Functions marked ``inline='always'`` take the flags of the
-function they are inlined into.
+function they are inlined into; the right-hand side, the tips' state and the events of a step are inlined
+into the loops by LLVM (``HOT_INLINE``) with their own.
 
 The right-hand side's sums may be reassociated (``FAST``): a dot product written as a loop is otherwise
 one chain of dependent additions, each waiting for the last (about four cycles each), which LLVM may
@@ -20,6 +21,12 @@ from __future__ import annotations
 
 #: numba options of a hot-path function: cached on disk, no reference counting
 HOT = {"cache": True, "_nrt": False}
+
+#: ... of one called from the loops at every step or evaluation with the kernel's named tuples: inlined by
+#: LLVM into its callers (``forceinline``: compiled once, with its own flags; numba's ``inline='always'``
+#: would type it again in every caller, doubling the compile time), since a call passes a named tuple by
+#: value, every array's fields copied: about 1.3 us of a 6.3 us right-hand side
+HOT_INLINE = {**HOT, "forceinline": True}
 
 #: the hot path's floating-point freedom: sums may be reassociated (vectorised) and a*b + c fused;
 #: NaN and infinity keep their meaning (the loop's blow-up checks)

@@ -8,7 +8,7 @@ import numpy as np
 from numba import njit
 
 from ..blade_kinematics import lining_cell
-from .compiled import HOT
+from .compiled import HOT, HOT_INLINE
 from .lateral import bearing_force
 from .linalg import copy_into
 
@@ -22,7 +22,7 @@ EVENT_KINDS = {CONTACT_START: "contact_start", CONTACT_END: "contact_end", BEARI
                DIVERGED: "diverged", EULER_LOAD: "euler_load"}
 
 
-@njit(**HOT)
+@njit(**HOT_INLINE)
 def add_event(events, count, t, kind, index, value):
     """Append the event (t [s], kind, index, value) at row ``count`` if there is room; the new count, which
     counts the events beyond the store's rows too (the result reports them as dropped)."""
@@ -34,7 +34,7 @@ def add_event(events, count, t, kind, index, value):
     return count + 1
 
 
-@njit(**HOT)
+@njit(**HOT_INLINE)
 def contact_events(t, state, events, count, euler_load):
     """A contact_start or contact_end event for each tip whose contact state changed, and an euler_load
     event the first time in a contact that its load passes the blade's rotating Euler load
@@ -54,7 +54,7 @@ def contact_events(t, state, events, count, euler_load):
     return count
 
 
-@njit(**HOT)
+@njit(**HOT_INLINE)
 def leave_cell(state, j):
     """Tip j leaves the lining cell it was cutting: the cell keeps the deepest incursion."""
     c = state.cut_cell[j]
@@ -63,7 +63,7 @@ def leave_cell(state, j):
     state.cut_cell[j] = -1
 
 
-@njit(**HOT)
+@njit(**HOT_INLINE)
 def update_wear(kernel, state):
     """Wear of a cut lining: tip j cutting in cell ``cut_cell[j]`` keeps its deepest incursion there in
     ``cut_depth[j]`` and leaves it in ``wear`` when it moves on (or stops cutting), so that a tip cuts
@@ -96,7 +96,7 @@ def bearing_state(i, y, kernel, alive):
     return load, np.sqrt(u * u + v * v)
 
 
-@njit(**HOT)
+@njit(**HOT_INLINE)
 def bearing_checks(t, y, kernel, state, guards, rec, row, count):
     """Each bearing's load (``bearing_state``), recorded at ``row`` (none if ``row`` < 0); a bearing
     beyond its capacity fails (with ``guards.bearing_failure``): an event, of ``count`` so far. The new
@@ -114,7 +114,7 @@ def bearing_checks(t, y, kernel, state, guards, rec, row, count):
     return count
 
 
-@njit(**HOT)
+@njit(**HOT_INLINE)
 def sample_bearing_loads(y, kernel, state, out):
     """Each bearing's load [N] at the state y into ``out`` (``bearing_state``): a stored sample's,
     without the extremes or failures (those come from the steps, ``bearing_checks``)."""
@@ -127,7 +127,7 @@ def sample_bearing_loads(y, kernel, state, out):
 TURN_TOLERANCE = 1e-9
 
 
-@njit(**HOT)
+@njit(**HOT_INLINE)
 def add_turn(peaks, radius, t, speed):
     """Store a turning point of the radius (dropped once the store is full)."""
     k = peaks.turn_count[0]
@@ -138,7 +138,7 @@ def add_turn(peaks, radius, t, speed):
         peaks.turn_count[0] = k + 1
 
 
-@njit(**HOT)
+@njit(**HOT_INLINE)
 def follow_turns(peaks, radius, t, speed):
     """The next sample of the disk-centre radius [m] at t [s], spin [rad/s]: extend the candidate extreme
     or, on a reversal beyond TURN_TOLERANCE, store it as a turning point and start the next."""
@@ -158,7 +158,7 @@ def follow_turns(peaks, radius, t, speed):
         cand[0], cand[1], cand[2] = radius, t, speed
 
 
-@njit(**HOT)
+@njit(**HOT_INLINE)
 def track_peaks(t, y, kernel, state, peaks):
     """Take the accepted state y at t [s] into the run's extremes (``Peaks``): disk radius, total contact
     load, each tip's load and deflection, the first contact and its end, the radius' turning points."""
@@ -184,7 +184,7 @@ def track_peaks(t, y, kernel, state, peaks):
         follow_turns(peaks, radius, t, speed)
 
 
-@njit(**HOT)
+@njit(**HOT_INLINE)
 def track_loads(t, speed, tips, peaks):
     """Take the tips' loads of a state at t [s] (a step's, or an error-controlled step's midpoint, its dense
     output) into the extremes of the total contact load and of each tip's load; the total [N]."""
@@ -197,7 +197,7 @@ def track_loads(t, speed, tips, peaks):
     return load
 
 
-@njit(**HOT)
+@njit(**HOT_INLINE)
 def transit_average(peaks, t, load):
     """Take this step's total contact load [N] at t [s] into the ring of the last loads and return their
     average over the window [t - window_span, t] (the blade's axial transit time 2 L / c_b [s]), the load
@@ -244,7 +244,7 @@ def close_turns(peaks, t, radius, speed):
         add_turn(peaks, radius, t, speed)
 
 
-@njit(**HOT)
+@njit(**HOT_INLINE)
 def record_row(t, y, tips, rec, row):
     """Store the sample (t, y, tips) at ``row`` if there is room; the next row."""
     if row >= rec.time.shape[0]:
@@ -260,7 +260,7 @@ def record_row(t, y, tips, rec, row):
     return row + 1
 
 
-@njit(**HOT)
+@njit(**HOT_INLINE)
 def disk_radius(y, kernel):
     """|c| [m] of the disk centre at the state y."""
     centre = kernel.shaft.centre
@@ -271,7 +271,7 @@ def disk_radius(y, kernel):
     return np.sqrt(cx * cx + cy * cy)
 
 
-@njit(**HOT)
+@njit(**HOT_INLINE)
 def stop_code(y, kernel, guards, before):
     """Whether the run stops after a step, and why: 0 (RUNNING) no; 1 (DIVERGING) diverged, the disk-centre radius
     beyond the limit; 2 (UNSTABLE) numerically unstable, a non-finite state or the radius grown more than

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .compiled import FAST, HOT
+from .compiled import FAST, HOT_INLINE
 from .contacts import blade_frames, tip_contacts
 from .exact import rod_contacts, rod_lateral, rod_masses
 from .lateral import disk_acceleration, lateral, spin_rate_response, unbalance
@@ -61,7 +61,7 @@ def spin_response_of(t, y, base, out, wdot, kernel, state):
         spin_rate_response(t, y, out, kernel, state)
 
 
-@njit(**HOT, fastmath=FAST)
+@njit(**HOT_INLINE, fastmath=FAST)
 def rhs(t, y, out, kernel, state):
     """dy/dt into ``out``, the tips' diagnostics into ``state.tips``. With ``spin_reaction`` under the
     torque balance the spin equation carries the unbalances' reaction,
@@ -95,7 +95,7 @@ def rhs(t, y, out, kernel, state):
     out[2 * n + 1] = wd
 
 
-@njit(**HOT, fastmath=FAST)
+@njit(**HOT_INLINE, fastmath=FAST)
 def tip_state(y, kernel, state):
     """The tips' diagnostics (``state.tips``: forces, lining part, cutting, friction and ploughing torques,
     deflections) at the state y, as ``rhs`` leaves them, without the equations of motion."""
