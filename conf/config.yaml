@@ -7,6 +7,8 @@ defaults:
   - speed: torque_balance     # the spin-speed law of the transient (conf/speed/)
   - integrator: rk43          # the transient's integrator, its step (ceiling) and tolerances (conf/integrator/)
   - override hydra/help: tiprub  # python -m pipeline --help (conf/hydra/help/tiprub.yaml)
+  - override hydra/launcher: fork  # sweeps: a job per core, each a fork of the sweep's process
+                                   # (hydra_plugins/tiprub_launcher; basic | joblib | cluster: README)
 
 stage: [modal, transient]  # stage(s) to run: modal, stability, transient (a name or a list of names)
 clearance: 5.0        # radial blade-tip clearance to the rigid case [cm]

@@ -64,7 +64,8 @@ def aggregate_aborted_sweeps() -> None:
         sweep = _unfinished.pop()
         if not sweep.is_dir():
             continue
-        log.error("the sweep %s stopped before its end; aggregating what its jobs wrote", sweep)
+        log.error("the sweep %s ended on an error (a job died, or the launcher stopped); aggregating what its "
+                  "jobs wrote", sweep)
         try:
             finish_sweep(sweep)
         except Exception:  # noqa: BLE001 (the launcher's error is the one to report)

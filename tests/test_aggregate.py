@@ -122,12 +122,12 @@ def _sweep(tmp_path, name, launcher):
 
 
 @pytest.mark.skipif(shutil.which("true") is None, reason="needs a POSIX shell")
-def test_joblib_and_basic_launchers_give_identical_summaries(tmp_path):
+def test_the_fork_joblib_and_basic_launchers_give_identical_summaries(tmp_path):
     pytest.importorskip("hydra_plugins.hydra_joblib_launcher")
-    basic = _sweep(tmp_path, "basic", None)
-    joblib = _sweep(tmp_path, "joblib", "joblib")
-    pd.testing.assert_frame_equal(basic, joblib)
+    basic = _sweep(tmp_path, "basic", "basic")
     assert (basic.job_status == "ok").all() or set(basic.job_status) <= {"ok", "diverged"}
+    for launcher in (None, "joblib"):  # None: the default, fork
+        pd.testing.assert_frame_equal(basic, _sweep(tmp_path, launcher or "default", launcher))
 
 
 def test_submitit_local_launcher_runs_the_same_code_path(tmp_path):

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import json
 import os
+import signal
 import subprocess
 import sys
+import time
 
 import pandas as pd
 import pytest
@@ -79,6 +81,59 @@ def test_sigkilled_job_in_a_process_per_job_sweep(tmp_path):
     assert out.returncode == 0, out.stderr[-3000:]
     s = pd.read_parquet(sweep / "sweep_summary.parquet")
     assert list(s.job_status) == ["ok", "ok", "diverged"]
+
+
+def _text(path):
+    return path.read_text() if path.exists() else ""
+
+
+def _mtimes(sweep, *names):
+    return {p.name: (p / "summary.parquet").stat().st_mtime_ns for p in sorted(sweep.iterdir())
+            if p.name.split("_")[0] in names}
+
+
+def test_a_killed_job_under_the_fork_launcher_takes_no_other_job_and_resume_reruns_only_it(tmp_path):
+    """Under hydra/launcher=fork (the default) every job is a forked process: a SIGKILL takes one job, the
+    others run and are aggregated, the sweep exits 1 naming the killed job, and resume=true reruns only it."""
+    sweep = tmp_path / "sweep"
+    grid = ["-m", "transient.divergence_limit=0.5,0.4,0.002", *FAST, f"hydra.sweep.dir={sweep}",
+            "hydra/launcher=fork", "hydra.launcher.n_jobs=2"]
+    out = _pipeline(grid + ["debug.fault=sigkill", "debug.fault_job=1", "debug.fault_at=0.05"])
+    assert out.returncode == 1
+    assert "killed by SIGKILL" in out.stderr + out.stdout
+    s = pd.read_parquet(sweep / "sweep_summary.parquet")
+    assert list(s.job_status) == ["ok", "failed", "diverged"], s[["job", "job_status", "job_reason"]]
+    assert "killed" in s.job_reason.iloc[1]
+    kept = _mtimes(sweep, "0", "2")
+    out = _pipeline(grid + ["resume=true"])
+    assert out.returncode == 0, out.stderr[-3000:]
+    assert list(pd.read_parquet(sweep / "sweep_summary.parquet").job_status) == ["ok", "ok", "diverged"]
+    assert _mtimes(sweep, "0", "2") == kept, "resume reran a complete job"
+
+
+def test_a_sigterm_to_a_fork_sweep_stops_its_running_job_cleanly_and_starts_no_other(tmp_path):
+    """A SIGTERM to the sweep's process (a scheduler's) is passed to the running job, which writes its
+    samples and a status naming the signal; no job starts after it; the sweep aggregates and exits 1."""
+    sweep = tmp_path / "sweep"
+    long = [a for a in FAST if a.split("=")[0] not in ("transient.duration", "clearance")]
+    proc = subprocess.Popen([sys.executable, "-m", "pipeline", "-m", "clearance=1,2,3", *long,
+                             "transient.duration=2.0", f"hydra.sweep.dir={sweep}", "hydra/launcher=fork",
+                             "hydra.launcher.n_jobs=1"],
+                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    deadline = time.monotonic() + 600
+    while not any("transient: 0." in _text(log) for log in sweep.glob("0_*/tiprub.log")):
+        assert time.monotonic() < deadline and proc.poll() is None, "the first job's transient never ran"
+        time.sleep(0.02)  # waiting for the transient's progress: the kernel is running
+    proc.send_signal(signal.SIGTERM)
+    job = next(sweep.glob("0_*"))
+    out, _ = proc.communicate(timeout=600)
+    assert proc.returncode == 1, out[-3000:]
+    s = pd.read_parquet(sweep / "sweep_summary.parquet")
+    assert list(s.job_status) == ["failed", "missing", "missing"], s[["job", "job_status", "job_reason"]]
+    assert "SIGTERM" in s.job_reason.iloc[0]
+    status = json.loads((job / "status.json").read_text())
+    assert status["status"] == "failed" and 0.0 < status["simulated_time"] < 2.0
+    assert (job / "timeseries.parquet").exists(), "the stopped job keeps its samples"
 
 
 def test_a_killed_joblib_worker_stops_the_sweep_which_is_aggregated_and_resumable(tmp_path):

@@ -223,8 +223,9 @@ def test_transient_stage_writes_its_outputs(tmp_path):
 
 
 def test_sweep_over_clearance_runs_every_job(tmp_path):
-    """Both stages in a two-job sweep: the second job takes the modal tables of the first
-    (pipeline.shared) and runs its own transient."""
+    """Both stages in a two-job sweep: each part of the modal stage is computed by one job and taken by the
+    other (pipeline.shared; under the fork launcher the two compute different parts side by side), and each
+    runs its own transient."""
     sweep = tmp_path / "sweep"
     fast_modal = ["modal.campbell_points=4", "modal.unbalance_points=21", "modal.convergence_mode_counts=[2,4]",
                   "modal.table2_mass_ratios=[0.0,1.0]", "modal.table3_inertia_ratios=[0.0,0.5]"]
@@ -236,8 +237,10 @@ def test_sweep_over_clearance_runs_every_job(tmp_path):
     assert [j.split(",")[0] for j in jobs] == ["0_clearance=2", "1_clearance=12"]
     loads = [pd.read_parquet(sweep / j / "summary.parquet").peak_contact_load.iloc[0] for j in jobs]
     assert loads[0] > loads[1], "a smaller clearance meets the case harder"
-    assert "shared_from" not in read_metadata(sweep / jobs[0] / "campbell.parquet")
-    assert jobs[0] in read_metadata(sweep / jobs[1] / "campbell.parquet")["shared_from"]
+    for part in ("table2.parquet", "campbell.parquet", "unbalance_response.parquet"):  # the three shared parts
+        sources = [read_metadata(sweep / j / part).get("shared_from") for j in jobs]
+        assert sources.count(None) == 1, (part, sources)  # one job computed it (side by side under fork) ...
+        assert jobs[sources.index(None)] in next(s for s in sources if s)  # ... and the other took it
     assert (sweep / jobs[1] / "modal.rrd").exists()
     said = out.stdout + out.stderr  # the sweep ends with a line per job and the tables it wrote
     table = said[said.index("sweep results:"):]
@@ -335,7 +338,7 @@ def test_help_lists_the_stages_groups_experiments_and_launchers():
     assert out.returncode == 0, out.stderr
     text = out.stdout
     for word in ("modal", "stability", "transient", "stiffness", "+experiment=", "--cfg job", "clearance [cm]",
-                 "joblib", "submitit_local", "basic"):
+                 "fork", "joblib", "submitit_local", "basic"):
         assert word in text, word
     for group in ("rotor", "bearing", "rub", "speed", "integrator", "experiment", "hydra/launcher"):
         folder = ROOT / "conf" / group

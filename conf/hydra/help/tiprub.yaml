@@ -29,8 +29,10 @@ template: |-
     converged (twice the functions), clearance_study, filler_study (Fig. 9), full_rub (Fig. 16).
 
   Launchers for sweeps (hydra/launcher=NAME):
+    fork            the default: a job per core, each forked from this process (starts in milliseconds
+                    with tiprub loaded; a killed job loses only itself; hydra.launcher.n_jobs=N)
     basic           one job after the other in this process (Hydra's default)
-    joblib          local parallel jobs, one per core (pip install -e ".[parallel]")
+    joblib          local parallel jobs, one per core, each worker importing anew (pip install -e ".[parallel]")
     submitit_local  one process per job on this machine (a killed job loses only itself)
     cluster         Slurm via submitit (conf/hydra/launcher/cluster.yaml; pip install -e ".[cluster]")
 
