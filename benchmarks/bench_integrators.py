@@ -60,12 +60,15 @@ def ours(case, duration, integrator):
 
 def default_transient() -> None:
     """The default job's transient (5 cm) over its whole duration: wall per simulated second, best of two."""
+    from pipeline import build
     from solvers import transient
 
     best = None
     for _ in range(2):
+        cfg = config([])  # its composition is Hydra's, not the transient's
+        build._last_setup.clear()  # the set-up built anew, not the cached one of the same config
         t0 = time.perf_counter()
-        setup = transient_setup_from(config([]))
+        setup = transient_setup_from(cfg)
         y0, step = setup.initial_state(), setup.step(True)
         t1 = time.perf_counter()
         res = transient.run(setup.model, y0, setup.options, setup.integrator, choice=step)
