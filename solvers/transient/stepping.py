@@ -124,20 +124,20 @@ def jacobian(kernel: Kernel, state: RunState, y: np.ndarray, t: float = 0.0) -> 
 
 @njit(cache=True)
 def central_differences(kernel, state, y, t, out):
-    """out[:, i] = (f(y + h e_i) - f(y - h e_i)) / 2h for the lateral components i, h = 1e-8 max(1, |y_i|)."""
+    """out[:, i] = (f(y + h e_i) - f(y - h e_i)) / 2h for the lateral components i, h = 1e-8 max(1, |y_i|).
+    The two sides in one loop: one call site of the inlined right-hand side (``compiled.HOT_INLINE``)."""
     n = out.shape[0]
-    plus, minus = np.zeros(y.size), np.zeros(y.size)
-    yp, ym = y.copy(), y.copy()
+    f = np.zeros((2, y.size))
+    z = np.empty((2, y.size))
+    z[0], z[1] = y, y
     for i in range(n):
         h = 1e-8 * max(1.0, abs(y[i]))
-        yp[i] += h
-        ym[i] -= h
-        rhs(t, yp, plus, kernel, state)
-        rhs(t, ym, minus, kernel, state)
-        yp[i] = y[i]
-        ym[i] = y[i]
+        z[0, i], z[1, i] = y[i] + h, y[i] - h
+        for side in range(2):
+            rhs(t, z[side], f[side], kernel, state)
+        z[0, i], z[1, i] = y[i], y[i]
         for r in range(n):
-            out[r, i] = (plus[r] - minus[r]) / (2.0 * h)
+            out[r, i] = (f[0, r] - f[1, r]) / (2.0 * h)
 
 
 def eigenvalues(matrix: np.ndarray) -> np.ndarray:
