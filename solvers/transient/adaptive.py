@@ -69,11 +69,14 @@ def new_control(tolerance: float, scale: np.ndarray, max_step: float, contact_st
 
 
 @njit(cache=True, inline='always')
-def trial_step(t, y, h, tableau, kernel, state, stages, new, first):
+def trial_step(t, y, h, first, kernel, state, stepper):
     """The pair's stages from ``first`` (0: stage 0 = f(t, y) too; 1: it is in stages[0] already) and its
-    propagated solution into ``new``; the last stage is f(t + h, new) (first-same-as-last) and leaves the
-    tips' diagnostics at the new state. The right-hand side has one call site (it is inlined)."""
+    propagated solution into the trial row of ``stepper.stages``; the last stage is f(t + h, new)
+    (first-same-as-last) and leaves the tips' diagnostics at the new state. The right-hand side has one
+    call site (it is inlined)."""
+    tableau, stages = stepper.tableau, stepper.stages
     a, b, c = tableau.a, tableau.b, tableau.c
+    new = stages[b.shape[0]]
     for s in range(first, b.shape[0]):
         combine(y, h, a[s], stages, s, new)
         rhs(t + c[s] * h, new, stages[s], kernel, state)
@@ -169,7 +172,7 @@ def integrate_adaptive(y, start, until, kernel, state, rec, guards, stepper):
             carry[FIRST_STAGE] = 0.0
         first = 1 if carry[FIRST_STAGE] == 1.0 else 0
         h, last = landing(min(carry[PROPOSAL], ceiling(state, control)), control.end - at.time)
-        trial_step(at.time, y, h, tableau, kernel, state, stages, new, first)
+        trial_step(at.time, y, h, first, kernel, state, stepper)
         stats[EVALUATIONS] += s - first
         carry[FIRST_STAGE] = 1.0
         err = error_norm(y, new, stages, h, tableau.e, control.scale, control.tolerance)
