@@ -131,16 +131,22 @@ class ForkLauncher(Launcher):
     def warm_up(self, idx: int, overrides: Sequence[str]) -> None:
         """Call the ``warm`` functions with the task config of job ``idx`` (what every job would otherwise load
         itself; a job of the same config then finds it all done)."""
+        if not self.warm:
+            return
+        try:
+            cfg = self.job_config(idx, overrides)
+            HydraConfig.instance().set_config(cfg)
+            task = copy.deepcopy(cfg)
+            with read_write(task), open_dict(task):
+                del task["hydra"]
+        except Exception as err:  # noqa: BLE001 (an optimisation: the jobs then load it themselves)
+            log.warning("hydra/launcher=fork: warm-up skipped (%s: %s)", type(err).__name__, err)
+            return
         for target in self.warm:
             module, _, name = target.partition(":")
             try:
-                cfg = self.job_config(idx, overrides)
-                HydraConfig.instance().set_config(cfg)
-                task = copy.deepcopy(cfg)
-                with read_write(task), open_dict(task):
-                    del task["hydra"]
                 getattr(importlib.import_module(module), name)(task)
-            except Exception as err:  # noqa: BLE001 (an optimisation: the jobs then load it themselves)
+            except Exception as err:  # noqa: BLE001 (as above)
                 log.warning("hydra/launcher=fork: warm-up %s skipped (%s: %s)", target, type(err).__name__, err)
 
     def launch(self, job_overrides: Sequence[Sequence[str]], initial_job_idx: int) -> Sequence[JobReturn]:
