@@ -17,7 +17,8 @@ from solvers import exact_blade_statics as st
 from solvers.bases import BladeBasis
 from solvers.blades import blade_forms, clamped_blade_frequencies, critical_tip_loads, euler_tip_loads
 from solvers.transient.contacts import blade_frames
-from solvers.transient.exact import rod_contacts, rod_lateral, rod_masses
+from solvers.transient.exact import rod_contacts, rod_lateral, rod_spin_response
+from solvers.transient.exact_mass import rod_masses
 
 SPEED = 100 * np.pi  # 3000 rpm (Table 4's rotating column)
 ANGLES = 12          # angle functions of the tests (modes 1-5 converged to 1e-6)
@@ -305,9 +306,9 @@ def _kernel_blocks(model, y, wdot):
     present[0] = True
     _stages(y, np.zeros_like(y), kernel, new_state(kernel, present=present), wdot)
     rods = kernel.rods
-    low = np.tril(rods.factor[0])
-    mass, coupling, solved, x = low @ low.T, rods.coupling[0], rods.solved[0], rods.blade_force[0]
-    return mass, coupling, rods.disk_mass + coupling.T @ solved, mass @ x, rods.disk_force + coupling.T @ x
+    low = np.tril(rods.factor[:, :, 0])
+    mass, coupling, solved, x = low @ low.T, rods.coupling[:, :, 0], rods.solved[:, :, 0], rods.blade_force[:, 0, 0]
+    return mass, coupling, rods.disk_mass + coupling.T @ solved, mass @ x, rods.disk_force[0] + coupling.T @ x
 
 
 def _inertia_pair(model, br, rod, q, qd, qdd, disk, spin):
@@ -373,6 +374,46 @@ def test_kernel_inertia_of_a_deflected_blade_on_a_moving_tilting_disk(rotor, dis
     odd = [(a - b) / 2 for a, b in zip(plus, minus)]
     assert np.abs(even[0] - even[1]).max() <= 1e-5 * np.abs(even[1]).max()
     assert np.abs(odd[0] - odd[1]).max() <= 1e-4 * np.abs(odd[1]).max()
+
+
+@njit(cache=True)
+def _spin_responses(y, kernel, state):
+    """(the lateral equations at Omega' = 1 minus at Omega' = 0, ``rod_spin_response``, the equations'
+    size) at y."""
+    at0, at1, closed = np.zeros_like(y), np.zeros_like(y), np.zeros_like(y)
+    _stages(y, at1, kernel, state, 1.0)
+    _stages(y, at0, kernel, state, 0.0)
+    rod_spin_response(0.3, y, closed, kernel, state)
+    return at1 - at0, closed, np.abs(at0).max()
+
+
+def test_kernel_spin_response_is_the_lateral_equations_derivative(rotor, disc):
+    """The exact kernel's closed-form response to the spin acceleration (``rod_spin_response``, which the
+    torque balance solves with) against the lateral equations at two spin accelerations (they are affine
+    in it), on deflected blades of a translating, tilting, unbalanced disk with one blade lost, within 1e-9 (and the
+    round-off of the difference of two large accelerations, 1e-13 of their size)."""
+    from pipeline.build import bladed_rotor
+    from solvers import transient
+    from solvers.transient.build import fresh, new_state
+
+    br = bladed_rotor(rotor, disc)
+    rod = eb.modal_rod_forms(rotor.blades, 6, 1, 12, True)
+    unbalance = transient.Unbalances(residual_moment=10.0, residual_angle=0.4, axial_offset=0.125)
+    model = transient.build(br, rotor, transient.RubCase(clearance=1.0), transient.SpeedProfile("constant"),
+                            unbalance, rod=rod)
+    rng = np.random.default_rng(3)
+    n = model.size
+    y = np.zeros(2 * n + 2)
+    y[:n] = rng.normal(size=n) * 0.05
+    y[:model.ns] *= 1e-2
+    y[n:2 * n] = rng.normal(size=n) * 5.0
+    y[-2:] = 0.7, 250.0
+    kernel = fresh(model)
+    present = np.ones(model.count, dtype=np.bool_)
+    present[3] = False
+    difference, closed, size = _spin_responses(y, kernel, new_state(kernel, present=present))
+    assert np.abs(closed[n:2 * n]).max() > 1e-3
+    assert np.abs(closed - difference).max() <= 1e-9 * np.abs(difference).max() + 1e-13 * size
 
 
 def test_kernel_tip_contact_is_the_gradient_of_the_case_potential(rotor, disc):
@@ -656,3 +697,26 @@ def test_transit_averaged_load_is_set_by_the_structure_not_the_case_stiffness(ro
     assert stiff_transit == pytest.approx(transit, rel=0.05)
     assert fine_transit == pytest.approx(transit, rel=0.05)
     assert transit > 1e6
+
+
+def test_kernel_sincos_is_the_librarys_to_the_last_place():
+    """The exact kernel's vectorised cosine and sine (``exact_shapes.sincos``: a two-part reduction by
+    pi/2 and fdlibm's polynomials) against numpy's on every quadrant, at the reduction's boundaries and
+    up to 1e4 rad: within 2.5e-16 absolute (one unit in the last place of 1) up to 20 rad, 1e-15 up to
+    1e4; NaN stays NaN."""
+    from solvers.transient.exact_shapes import sincos_rows
+
+    x = np.concatenate([np.linspace(-20.0, 20.0, 40001), np.pi / 4 * np.arange(-24, 25), [0.0, -0.0, 1e-300]])
+    x = np.ascontiguousarray(x.reshape(1, -1))
+    c, s = np.empty_like(x), np.empty_like(x)
+    sincos_rows(x, c, s)
+    assert np.abs(c - np.cos(x)).max() <= 2.5e-16
+    assert np.abs(s - np.sin(x)).max() <= 2.5e-16
+    far = np.ascontiguousarray(np.linspace(-1e4, 1e4, 20001).reshape(1, -1))
+    c, s = np.empty_like(far), np.empty_like(far)
+    sincos_rows(far, c, s)
+    assert np.abs(c - np.cos(far)).max() <= 1e-15 and np.abs(s - np.sin(far)).max() <= 1e-15
+    nan = np.full((1, 2), np.nan)
+    out_c, out_s = np.empty_like(nan), np.empty_like(nan)
+    sincos_rows(nan, out_c, out_s)
+    assert np.isnan(out_c).all() and np.isnan(out_s).all()

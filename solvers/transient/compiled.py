@@ -31,3 +31,7 @@ HOT_INLINE = {**HOT, "forceinline": True}
 #: the hot path's floating-point freedom: sums may be reassociated (vectorised) and a*b + c fused;
 #: NaN and infinity keep their meaning (the loop's blow-up checks)
 FAST = {'reassoc', 'contract'}
+
+#: ... of a loop over every blade at once (the blade index innermost, ``exact_shapes``, ``exact_mass``):
+#: reassociated sums and numpy's division (no zero check, which would keep the loops scalar)
+VECTOR = {**HOT, "fastmath": FAST, "error_model": "numpy"}

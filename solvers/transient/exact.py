@@ -19,7 +19,7 @@ Kane's equations -int rho A v . (R^T P'') + v . (R^T F) = 0 for each give, per b
     M_j q_j'' + B_j d''  = r_j        (blade)
     B_j^T q_j'' + A_j d'' = r_dj      (its load on the disk)
 
-M_j the exact blade's mass (``rod_mass``), B_j the coupling (translation: (R^T e_i) . (e_r, n_j) times
+M_j the exact blade's mass (``exact_mass``), B_j the coupling (translation: (R^T e_i) . (e_r, n_j) times
 int rho A J; tilt: (Omega_i . c_j) int rho A J . (-Y, X), c_j the chord), A_j the blade's mass and
 rotary inertia on the disk (its deformed shape), r_j, r_dj the rest (spin, Coriolis, the tilt rate's
 Coriolis 2 omega' x rho', the tip force F in the fixed frame). Each blade is eliminated (its Schur
@@ -39,39 +39,54 @@ from numba import njit
 
 from ..blade_kinematics import lining_cell
 from ..contact import filler_force, friction_coefficient, lining_stiffness_per_tip, penalty_force, plough_torque
-from ..exact_blade import (
-    RodForms,
-    RodWork,
-    inertia_loads,
-    integrate_rows,
-    rod_mass,
-    rod_shape,
-    strain_forces,
-    tail_projection,
-    tip_place,
-)
-from .compiled import HOT
+from ..exact_blade import RodForms
+from .compiled import HOT, VECTOR
 from .contacts import disk_motion
+from .exact_mass import solve_columns
+from .exact_shapes import integrate_columns, shapes_of, tip_of
 from .lateral import shaft_forces, unbalance_force
-from .linalg import cholesky_apply, cholesky_factor
+from .linalg import cholesky_apply
+
+#: the blade columns' lane count is a multiple of this (the lanes beyond the N blades hold a straight
+#: blade at rest, never read): a vector loop over 28 blades ran mostly in its scalar remainder, since
+#: the compiler's vector body takes 32 at a time (8 lanes, unrolled 4x), and took 1.6x as long as one over 32
+LANES = 16
 
 
 class RodArrays(NamedTuple):
-    """The exact blades in the kernel (``active`` False: the modal blades, the rest placeholders).
+    """The exact blades in the kernel (``active`` False: the modal blades, the rest placeholders), the
+    blade index innermost over L >= N lanes (``exact_shapes``, ``exact_mass``, ``LANES``).
 
-    forms: one blade's ``RodForms``; work: N blades' ``RodWork``; span (Q,): L - s_q [m]; per blade
-    (N, ...): factor (n, n) of M_j, coupling B_j (n, 4), solved M_j^-1 B_j (n, 4), blade_force r_j then
-    M_j^-1 r_j (n), tip_vector rho(L) (3) [m], tip_force F (3) [N, fixed frame]; disk_mass A (4, 4) and
-    disk_force r (4); operator S (4, n_s); effective_mass and shaft_factor (n_s, n_s); mass (n, n),
-    tail (2, Q), moments (2, n) and vector (n) work arrays."""
+    forms: one blade's ``RodForms``; span (Q,): L - s_q [m]; coords (2, n, L): q, q'; line (6, Q, L): psi,
+    psi', lambda, lambda', cos psi, sin psi; curve (Q, 6, L): t, t', t''_quad; place (Q, 6, L): (X, Y), their
+    rates and quadratic accelerations [m, m/s, m/s^2]; shape and jacobian (2, Q, n, L): G = dt/dq and
+    J = I G [m]; mass and factor (n, n, L): M_j and its Cholesky factor; frames (4, L): cos, sin of
+    theta_j and of the stagger; moments (3, n, L); coupling B_j and solved M_j^-1 B_j (n, 4, L); loads and
+    tails (Q, 4, L): the loads per unit length and their tails [N/m, N]; tips (2, L): R^T F along
+    (e_r, n_j) [N]; spare (4, L); resultants (12, L) (``point_loads``); blade_force (n, 2, L): M_j^-1 r_j
+    and M_j^-1 r_j'; per blade (N, 3): tip_vector rho(L) [m], tip_force F [N, fixed frame]; disk_mass A
+    (4, 4); disk_force (2, 4): r and r'; operator S (4, n_s); effective_mass and shaft_factor (n_s, n_s)."""
 
     active: bool
     forms: RodForms
-    work: RodWork
     span: np.ndarray
+    coords: np.ndarray
+    line: np.ndarray
+    curve: np.ndarray
+    place: np.ndarray
+    shape: np.ndarray
+    jacobian: np.ndarray
+    mass: np.ndarray
     factor: np.ndarray
+    frames: np.ndarray
+    moments: np.ndarray
     coupling: np.ndarray
     solved: np.ndarray
+    loads: np.ndarray
+    tails: np.ndarray
+    tips: np.ndarray
+    spare: np.ndarray
+    resultants: np.ndarray
     blade_force: np.ndarray
     tip_vector: np.ndarray
     tip_force: np.ndarray
@@ -80,10 +95,6 @@ class RodArrays(NamedTuple):
     operator: np.ndarray
     effective_mass: np.ndarray
     shaft_factor: np.ndarray
-    mass: np.ndarray
-    tail: np.ndarray
-    moments: np.ndarray
-    vector: np.ndarray
 
 
 @njit(cache=True, inline='always')
@@ -141,7 +152,7 @@ def case_force(j, px, py, vx, vy, speed, kernel, state):
 
 @njit(**HOT)
 def rod_contacts(y, kernel, state):
-    """Every present blade's shape (``rod_shape``), its tip on the case and the force there
+    """Every blade's shape (``exact_shapes.shapes_of``), each present tip on the case and the force there
     (``rods.tip_force``, ``state.tips``); returns the rub torque against the spin [N m]: the tip forces'
     moment about the spin axis, -(R^T F) . (e_z x rho(L)), and the ploughing torques."""
     rods, blades, s = kernel.rods, kernel.blades, kernel.scratch
@@ -152,11 +163,10 @@ def rod_contacts(y, kernel, state):
     disk = disk_motion(y, kernel.shaft.centre, kernel.shaft.slope, n)
     w0, w1, wd0, wd1 = -disk.sy, disk.sx, -disk.svy, disk.svx
     cb, sb = blades.cos_stagger, blades.sin_stagger
+    shapes_of(y, n, kernel, state)
     torque = 0.0
     for j in range(blades.count):
-        base = ns + j * nb
-        rod_shape(j, y[base:base + nb], y[n + base:n + base + nb], rods.forms, rods.work)
-        x, yy, xd, yd = tip_place(j, rods.forms, rods.work)
+        x, yy, xd, yd = tip_of(j, kernel)
         state.tips.deflection[j] = yy
         for k in range(3):
             rods.tip_force[j, k] = 0.0
@@ -188,208 +198,179 @@ def body_force(w0, w1, f0, f1, f2):
     return f0 - a0, f1 - a1, f2 - a2
 
 
-@njit(cache=True, inline='always')
-def blade_mass(j, sx, sy, kernel):
-    """Blade j's mass M_j (its Cholesky factor into ``rods.factor[j]``), coupling B_j and M_j^-1 B_j, and
-    A_j - B_j^T M_j^-1 B_j added to ``rods.disk_mass``, at the disk slopes (sx, sy) [rad]."""
-    rods, blades = kernel.rods, kernel.blades
-    forms, work, nb = rods.forms, rods.work, blades.modes
-    rod_mass(j, forms, work, rods.mass)
-    cholesky_factor(rods.mass, rods.factor[j])
-    v = blade_vectors(kernel.scratch.cos_angle[j], kernel.scratch.sin_angle[j], blades.cos_stagger, blades.sin_stagger)
-    rho_a, tail, span = forms.mass_per_length, rods.tail, rods.span
-    pos = work.position[j]
-    # int rho A J (the translation's) and int rho A J . (-Y, X) (the rotation about the chord's)
-    for c in range(2):
-        for p in range(span.size):
-            tail[c, p] = rho_a * span[p] if c == 0 else 0.0
-    tail_projection(j, tail, 0.0, 0.0, forms, work, rods.moments[0])
-    for p in range(span.size):
-        tail[0, p], tail[1, p] = 0.0, rho_a * span[p]
-    tail_projection(j, tail, 0.0, 0.0, forms, work, rods.moments[1])
-    chord_loads(j, forms, work, tail)
-    tail_projection(j, tail, 0.0, 0.0, forms, work, rods.vector)
-    omega_x = v[10] + 0.5 * sy * v[11]                         # Omega_x . c_j, Omega_x = (0, 1, sy / 2)
-    omega_y = -v[9] - 0.5 * sx * v[11]                        # Omega_y . c_j, Omega_y = (-1, 0, -sx / 2)
-    ux = (v[0] + sx * v[2], v[6] + sx * v[8])                 # (R^T e_x) . (e_r, n_j), R^T e_x = (1, 0, sx)
-    uy = (v[1] + sy * v[2], v[7] + sy * v[8])
-    B = rods.coupling[j]
-    for k in range(nb):
-        B[k, 0] = ux[0] * rods.moments[0, k] + ux[1] * rods.moments[1, k]
-        B[k, 1] = uy[0] * rods.moments[0, k] + uy[1] * rods.moments[1, k]
-        B[k, 2] = omega_x * rods.vector[k]
-        B[k, 3] = omega_y * rods.vector[k]
-    Y = rods.solved[j]
-    for i in range(4):
-        for k in range(nb):
-            Y[k, i] = B[k, i]
-        cholesky_apply(rods.factor[j], Y[:, i])
-    add_disk_mass(pos, v, forms, rods.disk_mass)
-    for a in range(4):
-        for b in range(4):
-            acc = 0.0
-            for k in range(nb):
-                acc += B[k, a] * Y[k, b]
-            rods.disk_mass[a, b] -= acc
+@njit(**VECTOR)
+def point_loads(w, wdot, wd0, wd1, forms, frames, place, loads, resultants):
+    """Every blade's loads per unit length at its points, ``loads`` (4, Q, N) [N/m]: rows 0-1 the load
+    g = -rho A a . (e_r, n_j) of the points' known acceleration (the spinning blade's without M q'',
+    Omega = w [rad/s], Omega' = wdot [rad/s^2]; the tilt rate's Coriolis 2 omega' x rho', omega' = (wd0,
+    wd1, 0); the in-plane spin softening only with ``forms.spin_softening``, as ``exact_blade.inertia_loads``),
+    rows 2-3 its derivative by Omega', rho A c_b (Y, -X); and their resultants (12, N): int rho A a,
+    int rho A rho x a, then the same of a' = -c_b Y e_r + X e_t (the acceleration per unit Omega') [N, N m
+    per unit rho A a]. ``frames`` (4, N): cos, sin theta_j, cos, sin stagger."""
+    rho_a, cb = forms.mass_per_length, forms.cos_stagger
+    soft = cb * cb if forms.spin_softening else 0.0
+    for r in range(12):
+        for j in range(frames.shape[1]):
+            resultants[r, j] = 0.0
+    for p in range(place.shape[0]):
+        wp = rho_a * forms.weights[p]
+        for j in range(place.shape[2]):
+            ct, st, sb = frames[0, j], frames[1, j], frames[3, j]
+            x, yy, xd, yd, xq, yq = (place[p, 0, j], place[p, 1, j], place[p, 2, j], place[p, 3, j], place[p, 4, j],
+                                     place[p, 5, j])
+            ar = xq - 2.0 * w * cb * yd - w * w * x - wdot * cb * yy
+            at = 2.0 * w * xd + wdot * x - w * w * cb * yy
+            vr, vt = xd - w * cb * yy, w * x
+            # e_r = (ct, st, 0), e_t = (-st, ct, 0), n_j = (-cb st, cb ct, -sb)
+            c0, c1, c2 = cross(wd0, wd1, 0.0, vr * ct - vt * st - yd * cb * st, vr * st + vt * ct + yd * cb * ct,
+                               -yd * sb)
+            a0 = ar * ct - at * st - yq * cb * st + 2.0 * c0
+            a1 = ar * st + at * ct + yq * cb * ct + 2.0 * c1
+            a2 = -yq * sb + 2.0 * c2
+            loads[p, 0, j] = -rho_a * (xq - 2.0 * w * cb * yd - wdot * cb * yy - w * w * x) \
+                - 2.0 * rho_a * (c0 * ct + c1 * st)
+            loads[p, 1, j] = -rho_a * (yq + 2.0 * w * cb * xd + wdot * cb * x - w * w * soft * yy) \
+                - 2.0 * rho_a * (-c0 * cb * st + c1 * cb * ct - c2 * sb)
+            loads[p, 2, j] = rho_a * cb * yy
+            loads[p, 3, j] = -rho_a * cb * x
+            r0, r1, r2 = x * ct - yy * cb * st, x * st + yy * cb * ct, -yy * sb
+            m0, m1, m2 = cross(r0, r1, r2, a0, a1, a2)
+            e0, e1 = -cb * yy * ct - x * st, -cb * yy * st + x * ct
+            n0, n1, n2 = cross(r0, r1, r2, e0, e1, 0.0)
+            resultants[0, j] += wp * a0
+            resultants[1, j] += wp * a1
+            resultants[2, j] += wp * a2
+            resultants[3, j] += wp * m0
+            resultants[4, j] += wp * m1
+            resultants[5, j] += wp * m2
+            resultants[6, j] += wp * e0
+            resultants[7, j] += wp * e1
+            resultants[9, j] += wp * n0
+            resultants[10, j] += wp * n1
+            resultants[11, j] += wp * n2
 
 
-@njit(cache=True, inline='always')
-def chord_loads(j, forms, work, tail):
-    """tail (2, Q) <- the tail of rho A (-Y, X): the load whose generalized force is int rho A J . (-Y, X)."""
-    rho_a, pos = forms.mass_per_length, work.position[j]
-    for p in range(pos.shape[1]):
-        work.load[j, 0, p] = -rho_a * pos[1, p]
-        work.load[j, 1, p] = rho_a * pos[0, p]
-    integrate_rows(forms.tail, work.load[j], tail)
-
-
-@njit(cache=True, inline='always')
-def add_disk_mass(pos, v, forms, out):
-    """A_j: the blade's mass m_b on the centre, int rho A rho_z on centre-slope, and its rotary inertia on
-    the slopes [[int (rho_z^2 + rho_x^2), int rho_x rho_y], [., int (rho_z^2 + rho_y^2)]] rho A (zeroth
-    order in the tilt), added to ``out``."""
-    rho_a, w = forms.mass_per_length, forms.weights
-    m = rz = xx = yy = zz = xy = 0.0
+@njit(**VECTOR)
+def project_columns(forms, line, tails, tips, spare, forces):
+    """forces (n, 2, N) <- int dt/dq . G ds [N m] of every blade for the tails G (4, Q, N) [N] of its two
+    loads (``point_loads``; the first with the tip force ``tips`` (2, N) [N] along (e_r, n_j) added), as
+    ``exact_blade.tail_projection``; ``spare`` (4, N) work rows."""
+    A, E, w = forms.angle, forms.stretch, forms.weights
+    na, ne, count = A.shape[1], E.shape[1], tails.shape[2]
+    for k in range(na + ne):
+        for c in range(2):
+            for j in range(count):
+                forces[k, c, j] = 0.0
     for p in range(w.size):
-        x, y = pos[0, p], pos[1, p]
-        r0, r1, r2 = x * v[0] + y * v[6], x * v[1] + y * v[7], y * v[8]
-        wp = rho_a * w[p]
-        m += wp
-        rz += wp * r2
-        xx += wp * r0 * r0
-        yy += wp * r1 * r1
-        zz += wp * r2 * r2
-        xy += wp * r0 * r1
-    out[0, 0] += m
-    out[1, 1] += m
-    out[0, 2] += rz
-    out[2, 0] += rz
-    out[1, 3] += rz
-    out[3, 1] += rz
-    out[2, 2] += zz + xx
-    out[3, 3] += zz + yy
-    out[2, 3] += xy
-    out[3, 2] += xy
+        for j in range(count):
+            c, s, lam = line[4, p, j], line[5, p, j], line[2, p, j]
+            gx, gy = tails[p, 0, j] + tips[0, j], tails[p, 1, j] + tips[1, j]
+            hx, hy = tails[p, 2, j], tails[p, 3, j]
+            spare[0, j] = w[p] * lam * (-s * gx + c * gy)
+            spare[1, j] = w[p] * (c * gx + s * gy)
+            spare[2, j] = w[p] * lam * (-s * hx + c * hy)
+            spare[3, j] = w[p] * (c * hx + s * hy)
+        for k in range(na):
+            a = A[p, k]
+            for j in range(count):
+                forces[k, 0, j] += a * spare[0, j]
+                forces[k, 1, j] += a * spare[2, j]
+        for k in range(ne):
+            e = E[p, k]
+            for j in range(count):
+                forces[na + k, 0, j] += e * spare[1, j]
+                forces[na + k, 1, j] += e * spare[3, j]
+
+
+@njit(**VECTOR)
+def strain_columns(forms, coords, forces):
+    """forces[:, 0] -= K q + C q' [N m] of every blade: its bending and stretch, elastic and Kelvin-Voigt
+    (``exact_blade.strain_forces``), for the coordinate columns (2, n, N)."""
+    na, ne, count = forms.angle.shape[1], forms.stretch.shape[1], coords.shape[2]
+    for k in range(na):
+        for m in range(na):
+            kb, cbd = forms.bending[k, m], forms.bending_damping[k, m]
+            for j in range(count):
+                forces[k, 0, j] -= kb * coords[0, m, j] + cbd * coords[1, m, j]
+    for k in range(ne):
+        for m in range(ne):
+            ka, cad = forms.axial[k, m], forms.axial_damping[k, m]
+            for j in range(count):
+                forces[na + k, 0, j] -= ka * coords[0, na + m, j] + cad * coords[1, na + m, j]
 
 
 @njit(cache=True, inline='always')
-def point_accelerations(j, w, wdot, wd0, wd1, v, forms, work):
-    """The known acceleration a = rho''_k + 2 omega' x rho' [m/s^2] of blade j's points (tilted frame;
-    rho''_k the spinning blade's without M q'', omega' = (wd0, wd1, 0) the tilt rate), its in-plane
-    load added to work.load[j] (-rho A 2 (omega' x rho') . (e_r, n_j); ``inertia_loads`` gave the rest),
-    and its resultants: (int rho A a, int rho A rho x a) as six numbers [N, N m]."""
-    cb = v[11]
-    pos, vel, acc, g = work.position[j], work.velocity[j], work.acceleration[j], work.load[j]
-    rho_a, weights = forms.mass_per_length, forms.weights
-    s0 = s1 = s2 = h0 = h1 = h2 = 0.0
-    for p in range(weights.size):
-        x, yy, xd, yd = pos[0, p], pos[1, p], vel[0, p], vel[1, p]
-        ar = acc[0, p] - 2.0 * w * cb * yd - w * w * x - wdot * cb * yy
-        at = 2.0 * w * xd + wdot * x - w * w * cb * yy
-        an = acc[1, p]
-        vr, vt = xd - w * cb * yy, w * x
-        c0, c1, c2 = cross(wd0, wd1, 0.0, vr * v[0] + vt * v[3] + yd * v[6], vr * v[1] + vt * v[4] + yd * v[7],
-                           yd * v[8])
-        a0 = ar * v[0] + at * v[3] + an * v[6] + 2.0 * c0
-        a1 = ar * v[1] + at * v[4] + an * v[7] + 2.0 * c1
-        a2 = an * v[8] + 2.0 * c2
-        g[0, p] -= rho_a * 2.0 * (c0 * v[0] + c1 * v[1])
-        g[1, p] -= rho_a * 2.0 * (c0 * v[6] + c1 * v[7] + c2 * v[8])
-        m0, m1, m2 = cross(x * v[0] + yy * v[6], x * v[1] + yy * v[7], yy * v[8], a0, a1, a2)
-        wp = rho_a * weights[p]
-        s0 += wp * a0
-        s1 += wp * a1
-        s2 += wp * a2
-        h0 += wp * m0
-        h1 += wp * m1
-        h2 += wp * m2
-    return s0, s1, s2, h0, h1, h2
-
-
-@njit(cache=True, inline='always')
-def blade_loads(j, y, base, n, wdot, disk, kernel):
-    """Blade j's right-hand sides at the spin rate ``wdot`` [rad/s^2]: r_j - into ``rods.blade_force[j]``
-    as M_j^-1 r_j - and its load on the disk r_dj - B_j^T M_j^-1 r_j, added to ``rods.disk_force``.
-
-    The blade's load -rho A a . (e_r, n_j) of its points' known acceleration a (``point_accelerations``;
-    the spin softening as ``inertia_loads``) and the tip's R^T F; the disk's -(R int rho A a)_xy + F_xy on
-    the centre and -Omega_i . int rho A rho x a + Omega_i . (rho(L) x R^T F) on the slopes."""
+def tip_loads(disk, kernel):
+    """rods.tips (2, N) <- every present tip's force R^T F along (e_r, n_j) [N] (0 for a lost blade)."""
     rods, blades = kernel.rods, kernel.blades
-    forms, work, nb = rods.forms, rods.work, blades.modes
-    w = y[2 * n + 1]
-    v = blade_vectors(kernel.scratch.cos_angle[j], kernel.scratch.sin_angle[j], blades.cos_stagger,
-                      blades.sin_stagger)
-    w0, w1 = -disk.sy, disk.sx
-    inertia_loads(j, w, wdot, forms, work)
-    s0, s1, s2, h0, h1, h2 = point_accelerations(j, w, wdot, -disk.svy, disk.svx, v, forms, work)
-    f = rods.tip_force[j]
-    b0, b1, b2 = body_force(w0, w1, f[0], f[1], f[2])
-    out = rods.blade_force[j]
-    integrate_rows(forms.tail, work.load[j], work.resultant[j])
-    tail_projection(j, work.resultant[j], b0 * v[0] + b1 * v[1] + b2 * v[2], b0 * v[6] + b1 * v[7] + b2 * v[8],
-                    forms, work, out)
-    strain_forces(y[base:base + nb], y[n + base:n + base + nb], forms, out)
-    cholesky_apply(rods.factor[j], out)
-    t = rods.tip_vector[j]
-    mt0, mt1, mt2 = cross(t[0], t[1], t[2], b0, b1, b2)
-    ra0, ra1, _ = rotate(w0, w1, s0, s1, s2, 1)
-    k0, k1, k2 = mt0 - h0, mt1 - h1, mt2 - h2
-    disk_load = (f[0] - ra0, f[1] - ra1, k1 + 0.5 * disk.sy * k2, -k0 - 0.5 * disk.sx * k2)
-    for i in range(4):
-        acc_i = 0.0
-        for k in range(nb):
-            acc_i += rods.coupling[j, k, i] * out[k]
-        rods.disk_force[i] += disk_load[i] - acc_i
-
-
-@njit(**HOT)
-def rod_masses(y, kernel, state):
-    """Every present blade's mass and coupling (``blade_mass``), and the shaft's effective mass
-    M_0 + S^T A S with its Cholesky factor (``rods.shaft_factor``)."""
-    rods, shaft = kernel.rods, kernel.shaft
-    ns = shaft.centre.shape[1]
-    n = ns + kernel.blades.count * kernel.blades.modes
-    sx = sy = 0.0
-    for k in range(ns):
-        sx += shaft.slope[0, k] * y[k]
-        sy += shaft.slope[1, k] * y[k]
-    rods.disk_mass[:, :] = 0.0
-    for j in range(kernel.blades.count):
-        if state.present[j]:
-            blade_mass(j, sx, sy, kernel)
-    S, A, meff = rods.operator, rods.disk_mass, rods.effective_mass
-    for r in range(ns):
-        for c in range(r + 1):
-            acc = shaft.mass[r, c]
-            for a in range(4):
-                sa = S[a, r]
-                if sa != 0.0:
-                    for b in range(4):
-                        acc += sa * A[a, b] * S[b, c]
-            meff[r, c] = acc
-            meff[c, r] = acc
-    cholesky_factor(meff, rods.shaft_factor)
-    return n
-
-
-@njit(**HOT)
-def rod_lateral(t, y, out, wdot, kernel, state):
-    """dy/dt of the lateral coordinates with the exact blades at the spin rate ``wdot`` [rad/s^2], after
-    ``rod_contacts`` and ``rod_masses`` at this state; out[2n] = Omega, out[2n + 1] = wdot."""
-    rods, shaft, blades, unb = kernel.rods, kernel.shaft, kernel.blades, kernel.unbalance
-    ns, nb = shaft.centre.shape[1], blades.modes
-    n = ns + blades.count * nb
-    theta, w = y[2 * n], y[2 * n + 1]
-    disk = disk_motion(y, shaft.centre, shaft.slope, n)
-    rods.disk_force[:] = 0.0
+    cb, sb = blades.cos_stagger, blades.sin_stagger
     for j in range(blades.count):
-        if state.present[j]:
-            blade_loads(j, y, ns + j * nb, n, wdot, disk, kernel)
-    fux, fuy = unbalance_force(t, theta, w, wdot, unb)
-    loads = (rods.disk_force[0] + fux, rods.disk_force[1] + fuy, rods.disk_force[2] + unb.axial_offset * fux,
-             rods.disk_force[3] + unb.axial_offset * fuy)
-    rs = kernel.scratch.shaft_rhs
-    shaft_forces(y, n, kernel, state.alive, rs)
+        f = rods.tip_force[j]
+        b0, b1, b2 = body_force(-disk.sy, disk.sx, f[0], f[1], f[2])
+        ct, st = rods.frames[0, j], rods.frames[1, j]
+        rods.tips[0, j] = b0 * ct + b1 * st
+        rods.tips[1, j] = -b0 * cb * st + b1 * cb * ct - b2 * sb
+
+
+@njit(cache=True, inline='always')
+def disk_loads(disk, kernel, state):
+    """rods.disk_force (2, 4) <- sum over the present blades of r_dj - B_j^T M_j^-1 r_j, for the loads
+    (row 0) and their derivative by Omega' (row 1): the disk's -(R int rho A a)_xy + F_xy on the centre and
+    -Omega_i . int rho A rho x a + Omega_i . (rho(L) x R^T F) on the slopes (``rods.resultants``), with
+    M_j^-1 r_j in ``rods.blade_force``."""
+    rods = kernel.rods
+    w0, w1 = -disk.sy, disk.sx
+    for c in range(2):
+        for i in range(4):
+            rods.disk_force[c, i] = 0.0
+    for j in range(kernel.blades.count):
+        if not state.present[j]:
+            continue
+        f, t, res = rods.tip_force[j], rods.tip_vector[j], rods.resultants
+        b0, b1, b2 = body_force(w0, w1, f[0], f[1], f[2])
+        mt0, mt1, mt2 = cross(t[0], t[1], t[2], b0, b1, b2)
+        for c in range(2):
+            r = 6 * c
+            ra0, ra1, _ = rotate(w0, w1, res[r, j], res[r + 1, j], res[r + 2, j], 1)
+            k0, k1, k2 = -res[r + 3, j], -res[r + 4, j], -res[r + 5, j]
+            if c == 0:
+                k0, k1, k2 = k0 + mt0, k1 + mt1, k2 + mt2
+            load = (f[0] - ra0 if c == 0 else -ra0, f[1] - ra1 if c == 0 else -ra1, k1 + 0.5 * disk.sy * k2,
+                    -k0 - 0.5 * disk.sx * k2)
+            for i in range(4):
+                acc = 0.0
+                for k in range(rods.blade_force.shape[0]):
+                    acc += rods.coupling[k, i, j] * rods.blade_force[k, c, j]
+                rods.disk_force[c, i] += load[i] - acc
+
+
+@njit(cache=True, inline='always')
+def blade_loads(y, n, wdot, disk, kernel, state):
+    """Every blade's right-hand sides at the spin rate ``wdot`` [rad/s^2] and their derivative by it:
+    r_j and r_j' into ``rods.blade_force`` (n, 2, N) as M_j^-1 r_j, and the disk's loads (``disk_loads``)
+    into ``rods.disk_force``. The blade's load -rho A a . (e_r, n_j) of its points' known acceleration
+    (``point_loads``), the tip's R^T F and the strain's (``strain_columns``)."""
+    rods = kernel.rods
+    point_loads(y[2 * n + 1], wdot, -disk.svy, disk.svx, rods.forms, rods.frames, rods.place, rods.loads,
+                rods.resultants)
+    integrate_columns(rods.forms.tail, rods.loads, rods.tails)
+    tip_loads(disk, kernel)
+    project_columns(rods.forms, rods.line, rods.tails, rods.tips, rods.spare, rods.blade_force)
+    strain_columns(rods.forms, rods.coords, rods.blade_force)
+    solve_columns(rods.factor, rods.blade_force)
+    disk_loads(disk, kernel, state)
+
+
+@njit(cache=True, inline='always')
+def solve_lateral(n, c, fux, fuy, rs, out, kernel, state):
+    """out[n:2n]: the shaft's accelerations F^-1 (rs + S^T loads), loads the blades' disk loads of column
+    c (``rods.disk_force[c]``: 0 the equations, 1 their derivative by Omega') with the unbalance force
+    (fux, fuy) [N] at the disk (and its moment at the axial offset), and each present blade's
+    M_j^-1 r_j - M_j^-1 B_j S f'' (a lost blade's 0)."""
+    rods, unb, blades = kernel.rods, kernel.unbalance, kernel.blades
+    ns, nb = kernel.shaft.centre.shape[1], blades.modes
+    d = rods.disk_force[c]
+    loads = (d[0] + fux, d[1] + fuy, d[2] + unb.axial_offset * fux, d[3] + unb.axial_offset * fuy)
     S = rods.operator
     for k in range(ns):
         out[n + k] = rs[k] + S[0, k] * loads[0] + S[1, k] * loads[1] + S[2, k] * loads[2] + S[3, k] * loads[3]
@@ -401,20 +382,53 @@ def rod_lateral(t, y, out, wdot, kernel, state):
         d1 += S[1, k] * a
         d2 += S[2, k] * a
         d3 += S[3, k] * a
-    dd = (d0, d1, d2, d3)
+    Y, X = rods.solved, rods.blade_force
     for j in range(blades.count):
         base = n + ns + j * nb
         for k in range(nb):
             if state.present[j]:
-                Y = rods.solved[j]
-                out[base + k] = rods.blade_force[j, k] - (Y[k, 0] * dd[0] + Y[k, 1] * dd[1] + Y[k, 2] * dd[2]
-                                                          + Y[k, 3] * dd[3])
+                out[base + k] = X[k, c, j] - (Y[k, 0, j] * d0 + Y[k, 1, j] * d1 + Y[k, 2, j] * d2 + Y[k, 3, j] * d3)
             else:
                 out[base + k] = 0.0
+
+
+@njit(**HOT)
+def rod_lateral(t, y, out, wdot, kernel, state):
+    """dy/dt of the lateral coordinates with the exact blades at the spin rate ``wdot`` [rad/s^2], after
+    ``rod_contacts`` and ``rod_masses`` at this state; out[2n] = Omega, out[2n + 1] = wdot. Leaves the
+    blades' loads' derivative by Omega' for ``rod_spin_response``."""
+    shaft, blades = kernel.shaft, kernel.blades
+    n = shaft.centre.shape[1] + blades.count * blades.modes
+    theta, w = y[2 * n], y[2 * n + 1]
+    disk = disk_motion(y, shaft.centre, shaft.slope, n)
+    blade_loads(y, n, wdot, disk, kernel, state)
+    fux, fuy = unbalance_force(t, theta, w, wdot, kernel.unbalance)
+    rs = kernel.scratch.shaft_rhs
+    shaft_forces(y, n, kernel, state.alive, rs)
+    solve_lateral(n, 0, fux, fuy, rs, out, kernel, state)
     for k in range(n):
         out[k] = y[n + k]
     out[2 * n] = w
     out[2 * n + 1] = wdot
+
+
+@njit(**HOT)
+def rod_spin_response(t, y, out, kernel, state):
+    """d(dy/dt)/d(Omega') of ``rod_lateral`` [per rad/s^2] into ``out`` (its equations are affine in the spin
+    acceleration), after ``rod_lateral`` at this state: the blades' Omega' loads that it left
+    (``point_loads``) and the unbalance's m_r (sin, -cos), nothing in the positions."""
+    shaft, blades = kernel.shaft, kernel.blades
+    ns = shaft.centre.shape[1]
+    n = ns + blades.count * blades.modes
+    fux, fuy = unbalance_force(t, y[2 * n], 0.0, 1.0, kernel.unbalance)
+    rs = kernel.scratch.shaft_rhs
+    for k in range(ns):
+        rs[k] = 0.0
+    solve_lateral(n, 1, fux, fuy, rs, out, kernel, state)
+    for k in range(n):
+        out[k] = 0.0
+    out[2 * n] = 0.0
+    out[2 * n + 1] = 1.0
 
 
 def placeholder_forms() -> RodForms:
@@ -429,16 +443,20 @@ def placeholder_forms() -> RodForms:
 def rod_arrays(forms: RodForms | None, count: int, operator: np.ndarray) -> RodArrays:
     """The kernel's exact-blade arrays for N = ``count`` blades of ``forms`` (None: the placeholder of a
     modal kernel) on the disk operator S (4, n_s) [m, rad per shaft coordinate]."""
-    from ..exact_blade import rod_work
-
     active = forms is not None
     forms = forms if active else placeholder_forms()
     nb, q, ns = forms.size, forms.nodes.size, operator.shape[1]
     blades = count if active else 1
-    return RodArrays(active=active, forms=forms, work=rod_work(q, blades), span=forms.length - forms.nodes,
-                     factor=np.zeros((blades, nb, nb)), coupling=np.zeros((blades, nb, 4)),
-                     solved=np.zeros((blades, nb, 4)), blade_force=np.zeros((blades, nb)),
-                     tip_vector=np.zeros((blades, 3)), tip_force=np.zeros((blades, 3)), disk_mass=np.zeros((4, 4)),
-                     disk_force=np.zeros(4), operator=np.ascontiguousarray(operator, dtype=float),
-                     effective_mass=np.zeros((ns, ns)), shaft_factor=np.zeros((ns, ns)), mass=np.zeros((nb, nb)),
-                     tail=np.zeros((2, q)), moments=np.zeros((2, nb)), vector=np.zeros(nb))
+    lanes = -(-blades // LANES) * LANES
+    return RodArrays(active=active, forms=forms, span=forms.length - forms.nodes,
+                     coords=np.zeros((2, nb, lanes)), line=np.zeros((6, q, lanes)), curve=np.zeros((q, 6, lanes)),
+                     place=np.zeros((q, 6, lanes)), shape=np.zeros((2, q, nb, lanes)),
+                     jacobian=np.zeros((2, q, nb, lanes)), mass=np.zeros((nb, nb, lanes)),
+                     factor=np.zeros((nb, nb, lanes)), frames=np.zeros((4, lanes)),
+                     moments=np.zeros((3, nb, lanes)), coupling=np.zeros((nb, 4, lanes)),
+                     solved=np.zeros((nb, 4, lanes)), loads=np.zeros((q, 4, lanes)), tails=np.zeros((q, 4, lanes)),
+                     tips=np.zeros((2, lanes)), spare=np.zeros((4, lanes)), resultants=np.zeros((12, lanes)),
+                     blade_force=np.zeros((nb, 2, lanes)), tip_vector=np.zeros((blades, 3)),
+                     tip_force=np.zeros((blades, 3)), disk_mass=np.zeros((4, 4)), disk_force=np.zeros((2, 4)),
+                     operator=np.ascontiguousarray(operator, dtype=float), effective_mass=np.zeros((ns, ns)),
+                     shaft_factor=np.zeros((ns, ns)))

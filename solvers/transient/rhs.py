@@ -9,7 +9,8 @@ from numba import njit
 
 from .compiled import FAST, HOT_INLINE
 from .contacts import blade_frames, tip_contacts
-from .exact import rod_contacts, rod_lateral, rod_masses
+from .exact import rod_contacts, rod_lateral, rod_spin_response
+from .exact_mass import rod_masses
 from .lateral import disk_acceleration, lateral, spin_rate_response, unbalance
 from .speed import TORQUE_BALANCE, speed_rate
 
@@ -49,14 +50,11 @@ def lateral_of(t, y, out, wdot, kernel, state):
 
 
 @njit(cache=True, inline='always')
-def spin_response_of(t, y, base, out, wdot, kernel, state):
-    """d(dy/dt)/d(Omega') into ``out``, ``base`` the lateral equations at ``wdot``: the modal blades' in
-    closed form (``spin_rate_response``), the exact blades' as the difference of a second solve at
-    wdot + 1."""
+def spin_response_of(t, y, out, kernel, state):
+    """d(dy/dt)/d(Omega') into ``out``, after the lateral equations at this state: the modal blades'
+    (``spin_rate_response``) and the exact blades' (``rod_spin_response``) in closed form."""
     if kernel.rods.active:
-        rod_lateral(t, y, out, wdot + 1.0, kernel, state)
-        for k in range(out.shape[0]):
-            out[k] -= base[k]
+        rod_spin_response(t, y, out, kernel, state)
     else:
         spin_rate_response(t, y, out, kernel, state)
 
@@ -83,7 +81,7 @@ def rhs(t, y, out, kernel, state):
     if plain:
         return
     r0 = unbalance_reaction(t, y, spare, kernel)
-    spin_response_of(t, y, spare, out, wdot, kernel, state)
+    spin_response_of(t, y, out, kernel, state)
     slope = unbalance_reaction(t, y, out, kernel)
     jp = law.polar_inertia
     wd = (jp * wdot - r0 + wdot * slope) / (jp + slope)
