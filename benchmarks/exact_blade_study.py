@@ -4,8 +4,9 @@ blade"; not a test).
 1. The 5 cm blade-loss run-down on both blade models: movement, peak contact load, first contact and its
    duration, the largest tip deflection, the blades past the rotating Euler load, the wall time per
    simulated second.
-2. The exact blade's convergence at 5 cm: bending modes and points doubled, a second axial mode, the step
-   halved, and the case 10 x stiffer (1e11 N/m, towards the rigid case).
+2. The exact blade's convergence at 5 cm: bending modes and points doubled, a second axial mode, the step's
+   ceiling below half the contact's (5.9 us) everywhere, and the case 10 x stiffer (1e11 N/m, towards the
+   rigid case).
 3. The clearance study (1, 2, 5, 12 cm; README) on both models: Fig. 13's movement and load, Fig. 14's
    effective stiffness F / (movement - clearance), and the wall time of each model's four runs.
 
@@ -67,14 +68,15 @@ def table(rows: list[dict], relative: bool = True) -> str:
 
 
 def clearance_table(rows: list[dict]) -> str:
-    out = ["| model | clearance [cm] | movement [cm] | peak load [MN] | F / (movement - clearance) [MN/m] | "
-           "max tip deflection [m] | wall [s] |", "|---|---|---|---|---|---|---|"]
+    out = ["| model | clearance [cm] | movement [cm] | peak load [MN] | transit-averaged load [MN] | "
+           "F / (movement - clearance) [MN/m] | max tip deflection [m] | wall [s] |", "|---" * 8 + "|"]
     for r in rows:
         out.append(f"| {r['label'].split(',')[0]} | {r['clearance'] * 100:g} | {r['movement'] * 100:.2f} | "
-                   f"{r['load'] / 1e6:.2f} | {r['stiffness'] / 1e6:.1f} | {r['deflection']:.3f} | {r['wall']:.0f} |")
-    for model in ("modal", "exact"):
-        total = sum(r["wall"] for r in rows if r["label"].startswith(model))
-        out.append(f"\n{model}: the four runs {total:.0f} s")
+                   f"{r['load'] / 1e6:.2f} | {r['transit'] / 1e6:.2f} | {r['stiffness'] / 1e6:.1f} | "
+                   f"{r['deflection']:.3f} | {r['wall']:.0f} |")
+    totals = {model: sum(r["wall"] for r in rows if r["label"].startswith(model)) for model in ("modal", "exact")}
+    out += [f"\n{model}: the four runs {total:.0f} s" for model, total in totals.items()]
+    out.append(f"\nexact against modal: {totals['exact'] / totals['modal']:.2f}x")
     return "\n".join(out)
 
 
@@ -83,7 +85,7 @@ PARTS = {
     "2": [("exact (base)", EXACT),
           ("bending modes 12, points 24", [*EXACT, "model.exact_bending_modes=12", "model.exact_points=24"]),
           ("points 24", [*EXACT, "model.exact_points=24"]), ("axial modes 2", [*EXACT, "model.exact_axial_modes=2"]),
-          ("step / 2 (1e-5 s)", [*EXACT, "integrator.step=1e-5"]),
+          ("step 2.5 us throughout (under half the contact ceiling)", [*EXACT, "integrator.step=2.5e-6"]),
           ("case 1e11 N/m", [*EXACT, "rub.case_stiffness=1e11"])],
     "3": [(f"{model}, {c} cm", [*over, f"clearance={c}"]) for model, over in (("modal", []), ("exact", EXACT))
           for c in (1, 2, 5, 12)],

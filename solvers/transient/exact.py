@@ -199,16 +199,18 @@ def body_force(w0, w1, f0, f1, f2):
 
 
 @njit(**VECTOR)
-def point_loads(w, wdot, wd0, wd1, forms, frames, place, loads, resultants):
+def point_loads(w, wdot, disk, forms, frames, place, loads, resultants):
     """Every blade's loads per unit length at its points, ``loads`` (4, Q, N) [N/m]: rows 0-1 the load
     g = -rho A a . (e_r, n_j) of the points' known acceleration (the spinning blade's without M q'',
-    Omega = w [rad/s], Omega' = wdot [rad/s^2]; the tilt rate's Coriolis 2 omega' x rho', omega' = (wd0,
-    wd1, 0); the in-plane spin softening only with ``forms.spin_softening``, as ``exact_blade.inertia_loads``),
-    rows 2-3 its derivative by Omega', rho A c_b (Y, -X); and their resultants (12, N): int rho A a,
-    int rho A rho x a, then the same of a' = -c_b Y e_r + X e_t (the acceleration per unit Omega') [N, N m
-    per unit rho A a]. ``frames`` (4, N): cos, sin theta_j, cos, sin stagger."""
+    Omega = w [rad/s], Omega' = wdot [rad/s^2]; the tilt rate's Coriolis 2 omega' x rho', omega' =
+    (-disk.svy, disk.svx, 0) of the disk's motion ``disk``; the in-plane spin softening only with
+    ``forms.spin_softening``, as ``exact_blade.inertia_loads``), rows 2-3 its derivative by Omega',
+    rho A c_b (Y, -X); and their resultants (12, N): int rho A a, int rho A rho x a, then the same of
+    a' = -c_b Y e_r + X e_t (the acceleration per unit Omega') [N, N m per unit rho A a]. ``frames``
+    (4, N): cos, sin theta_j, cos, sin stagger."""
     rho_a, cb = forms.mass_per_length, forms.cos_stagger
     soft = cb * cb if forms.spin_softening else 0.0
+    wd0, wd1 = -disk.svy, disk.svx
     for r in range(12):
         for j in range(frames.shape[1]):
             resultants[r, j] = 0.0
@@ -351,8 +353,7 @@ def blade_loads(y, n, wdot, disk, kernel, state):
     into ``rods.disk_force``. The blade's load -rho A a . (e_r, n_j) of its points' known acceleration
     (``point_loads``), the tip's R^T F and the strain's (``strain_columns``)."""
     rods = kernel.rods
-    point_loads(y[2 * n + 1], wdot, -disk.svy, disk.svx, rods.forms, rods.frames, rods.place, rods.loads,
-                rods.resultants)
+    point_loads(y[2 * n + 1], wdot, disk, rods.forms, rods.frames, rods.place, rods.loads, rods.resultants)
     integrate_columns(rods.forms.tail, rods.loads, rods.tails)
     tip_loads(disk, kernel)
     project_columns(rods.forms, rods.line, rods.tails, rods.tips, rods.spare, rods.blade_force)
