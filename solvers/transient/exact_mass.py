@@ -26,6 +26,7 @@ import numpy as np
 from numba import njit
 
 from .compiled import HOT, VECTOR
+from .exact_shapes import integrate_columns
 from .linalg import cholesky_factor
 
 
@@ -47,16 +48,8 @@ def jacobians(forms, line, shape, jac):
             for j in range(count):
                 shape[0, p, na + k, j] = e * line[4, p, j]
                 shape[1, p, na + k, j] = e * line[5, p, j]
-    flat = (na + ne) * count
     for c in range(2):  # J = I G, over the blades' (n, N) columns as one row of n N
-        rows, out = shape[c].reshape(nq, flat), jac[c].reshape(nq, flat)
-        for i in range(nq):
-            for t in range(flat):
-                out[i, t] = 0.0
-            for q in range(nq):
-                w = integral[i, q]
-                for t in range(flat):
-                    out[i, t] += w * rows[q, t]
+        integrate_columns(integral, shape[c], jac[c])
 
 
 @njit(**VECTOR)
