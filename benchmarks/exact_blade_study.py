@@ -53,8 +53,9 @@ def change(row: dict, base: dict, key: str) -> str:
 
 def table(rows: list[dict], relative: bool = True) -> str:
     base = rows[0]
-    out = ["| run | step [us] | movement [cm] | peak load [MN] | transit-averaged load [MN] | first contact [s] | "
-           "its duration [ms] | max tip deflection [m] | blades past Euler | wall [s] | wall per simulated s |",
+    out = ["| run | step or ceiling [us] | movement [cm] | peak load [MN] | transit-averaged load [MN] | "
+           "first contact [s] | its duration [ms] | max tip deflection [m] | blades past Euler | wall [s] | "
+           "wall per simulated s |",
            "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         def c(key: str, row: dict = r) -> str:
