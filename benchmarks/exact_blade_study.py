@@ -61,7 +61,7 @@ def table(rows: list[dict], relative: bool = True) -> str:
         def c(key: str, row: dict = r) -> str:
             return change(row, base, key) if relative else ""
 
-        out.append(f"| {r['label']} | {r['step'] * 1e6:.0f} | {r['movement'] * 100:.2f}{c('movement')} | "
+        out.append(f"| {r['label']} | {r['step'] * 1e6:.3g} | {r['movement'] * 100:.2f}{c('movement')} | "
                    f"{r['load'] / 1e6:.2f}{c('load')} | {r['transit'] / 1e6:.2f}{c('transit')} | "
                    f"{r['first']:.4f} | {r['duration'] * 1e3:.2f}{c('duration')} | "
                    f"{r['deflection']:.3f} | {r['euler']} | {r['wall']:.0f} | {r['per_second']:.1f} |")

@@ -862,3 +862,26 @@ def test_transit_average_of_a_pulse_is_its_closed_form(pulse):
         assert _transit_peak(signal, step, tau) == pytest.approx(exact, rel=1e-4 if pulse > tau else 1e-12)
     assert _transit_peak(np.full(400, 7.5), tau / 100.37, tau) == pytest.approx(7.5, rel=1e-12)
     assert _transit_peak(np.full(5, 7.5), 2.0 * tau, tau) == 7.5  # a window shorter than the step
+
+
+@pytest.mark.parametrize("blade_model", ["modal", "exact"])
+def test_a_lost_blade_has_no_tip_deflection_after_its_loss(blade_model):
+    """A blade removed at 0.01 s (``transient.remove_blade``) reports its tip's deflection until the loss
+    and 0 after it, on both blade models (its own coordinates keep the rate of the loss, their
+    accelerations zero: reporting them would show a tip that is not there), so the per-blade peak is the
+    one before the loss; the other blades go on deflecting."""
+    from pipeline.stages.transient import simulate
+    from tests.conftest import compose_config
+
+    sim = simulate(compose_config(["stage=transient", "clearance=12", "transient.duration=0.03",
+                                   "transient.loss_time=0.01", "transient.remove_blade=true",
+                                   f"model.blade_model={blade_model}"]), progress=False)
+    res = sim.result
+    lost = int(res.model.kernel.unbalance.removed_blade)
+    assert lost >= 0
+    before, after = res.time < 0.01, res.time > 0.01
+    deflection = res.tips.deflection
+    assert np.abs(deflection[before, lost]).max() > 0.0
+    assert np.all(deflection[after, lost] == 0.0)
+    others = np.delete(deflection[after], lost, axis=1)
+    assert np.abs(others).max() > 0.0

@@ -114,7 +114,8 @@ def blade_products(kernel, deflection):
 
 @njit(cache=True, inline='always')
 def tip_kinematics(y, n, kernel, present, deflection):
-    """Every tip's deflection eta_j(L) [m] (into ``deflection``) and, for the present blades, its radial
+    """Every tip's deflection eta_j(L) [m] (into ``deflection``; a lost blade's 0: it has no tip, and its
+    coordinates, their accelerations zero, keep the rate of the loss) and, for the present blades, its radial
     reach d_j [m] (``blade_kinematics.tip_reach``), reach rate [m/s], sliding velocity on the case [m/s],
     G X_j [m], the reach's gradient and the disk centre's and slopes' components along the blade (into the
     scratch), with the blades' columns of y (``blade_columns``, left in the scratch for ``lateral``)."""
@@ -128,6 +129,7 @@ def tip_kinematics(y, n, kernel, present, deflection):
     blade_products(kernel, deflection)
     for j in range(blades.count):
         if not present[j]:
+            deflection[j] = 0.0
             continue
         tipd = s.tip_rate[j]
         er0, er1 = cos_j[j], sin_j[j]

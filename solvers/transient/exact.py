@@ -47,9 +47,9 @@ from .exact_shapes import integrate_columns, shapes_of, tip_of
 from .lateral import shaft_forces, unbalance_force
 from .linalg import cholesky_apply
 
-#: the blade columns' lane count is a multiple of this (the lanes beyond the N blades hold a straight
-#: blade at rest, never read): a vector loop over 28 blades ran mostly in its scalar remainder, since
-#: the compiler's vector body takes 32 at a time (8 lanes, unrolled 4x), and took 1.6x as long as one over 32
+#: the blade columns' lane count is the blade count rounded up to a multiple of this (the lanes beyond the
+#: N blades hold a straight blade at rest, never read): a vector loop over 28 blades ran mostly in its
+#: scalar remainder and took 1.6x as long as one over 32 lanes
 LANES = 16
 
 
@@ -57,7 +57,7 @@ class RodArrays(NamedTuple):
     """The exact blades in the kernel (``active`` False: the modal blades, the rest placeholders), the
     blade index innermost over L >= N lanes (``exact_shapes``, ``exact_mass``, ``LANES``).
 
-    forms: one blade's ``RodForms``; span (Q,): L - s_q [m]; coords (2, n, L): q, q'; line (6, Q, L): psi,
+    forms: one blade's ``RodForms``; coords (2, n, L): q, q'; line (6, Q, L): psi,
     psi', lambda, lambda', cos psi, sin psi; curve (Q, 6, L): t, t', t''_quad; place (Q, 6, L): (X, Y), their
     rates and quadratic accelerations [m, m/s, m/s^2]; shape and jacobian (2, Q, n, L): G = dt/dq and
     J = I G [m]; mass and factor (n, n, L): M_j and its Cholesky factor; frames (4, L): cos, sin of
@@ -69,7 +69,6 @@ class RodArrays(NamedTuple):
 
     active: bool
     forms: RodForms
-    span: np.ndarray
     coords: np.ndarray
     line: np.ndarray
     curve: np.ndarray
@@ -200,14 +199,15 @@ def body_force(w0, w1, f0, f1, f2):
 
 @njit(**VECTOR)
 def point_loads(w, wdot, disk, forms, frames, place, loads, resultants):
-    """Every blade's loads per unit length at its points, ``loads`` (4, Q, N) [N/m]: rows 0-1 the load
+    """Every blade's loads per unit length at its points, ``loads`` (Q, 4, L) [N/m]: rows 0-1 the load
     g = -rho A a . (e_r, n_j) of the points' known acceleration (the spinning blade's without M q'',
     Omega = w [rad/s], Omega' = wdot [rad/s^2]; the tilt rate's Coriolis 2 omega' x rho', omega' =
     (-disk.svy, disk.svx, 0) of the disk's motion ``disk``; the in-plane spin softening only with
     ``forms.spin_softening``, as ``exact_blade.inertia_loads``), rows 2-3 its derivative by Omega',
-    rho A c_b (Y, -X); and their resultants (12, N): int rho A a, int rho A rho x a, then the same of
-    a' = -c_b Y e_r + X e_t (the acceleration per unit Omega') [N, N m per unit rho A a]. ``frames``
-    (4, N): cos, sin theta_j, cos, sin stagger."""
+    rho A c_b (Y, -X) [N/m per rad/s^2]; and their resultants (12, L): int rho A a [N] and
+    int rho A rho x a [N m] in rows 0-5, then the same of a' = -c_b Y e_r + X e_t (the acceleration per
+    unit Omega') in rows 6-11 (row 8 zero) [N, N m per rad/s^2]. ``frames`` (4, L): cos, sin theta_j,
+    cos, sin stagger."""
     rho_a, cb = forms.mass_per_length, forms.cos_stagger
     soft = cb * cb if forms.spin_softening else 0.0
     wd0, wd1 = -disk.svy, disk.svx
@@ -254,9 +254,10 @@ def point_loads(w, wdot, disk, forms, frames, place, loads, resultants):
 
 @njit(**VECTOR)
 def project_columns(forms, line, tails, tips, spare, forces):
-    """forces (n, 2, N) <- int dt/dq . G ds [N m] of every blade for the tails G (4, Q, N) [N] of its two
-    loads (``point_loads``; the first with the tip force ``tips`` (2, N) [N] along (e_r, n_j) added), as
-    ``exact_blade.tail_projection``; ``spare`` (4, N) work rows."""
+    """forces (n, 2, L) <- int dt/dq . G ds of every blade for the tails G (Q, 4, L) of its two loads
+    (``point_loads``; the first with the tip force ``tips`` (2, L) [N] along (e_r, n_j) added), as
+    ``exact_blade.tail_projection``: column 0 [N m per unit coordinate] from the tails [N], column 1 its
+    derivative by Omega' [per rad/s^2]; ``spare`` (4, L) work rows."""
     A, E, w = forms.angle, forms.stretch, forms.weights
     na, ne, count = A.shape[1], E.shape[1], tails.shape[2]
     for k in range(na + ne):
@@ -449,7 +450,7 @@ def rod_arrays(forms: RodForms | None, count: int, operator: np.ndarray) -> RodA
     nb, q, ns = forms.size, forms.nodes.size, operator.shape[1]
     blades = count if active else 1
     lanes = -(-blades // LANES) * LANES
-    return RodArrays(active=active, forms=forms, span=forms.length - forms.nodes,
+    return RodArrays(active=active, forms=forms,
                      coords=np.zeros((2, nb, lanes)), line=np.zeros((6, q, lanes)), curve=np.zeros((q, 6, lanes)),
                      place=np.zeros((q, 6, lanes)), shape=np.zeros((2, q, nb, lanes)),
                      jacobian=np.zeros((2, q, nb, lanes)), mass=np.zeros((nb, nb, lanes)),

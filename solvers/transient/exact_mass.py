@@ -1,6 +1,6 @@
 """The exact blades' configuration-dependent masses, their couplings to the disk and the shaft's effective
-mass, every blade at once (the blade index innermost, so that each product runs over the 28 blades in
-vector loops).
+mass, every blade at once (the blade index innermost, so that each product runs over the blades in vector
+loops).
 
 Blade j's points move by dX_p = J_X[p] dq, dY_p = J_Y[p] dq (``jacobians``): with the tangent
 t = lambda (cos, sin) psi and the positions (X, Y)(s_p) = (r, 0) + sum_q I_pq t_q (the spectral integral

@@ -31,7 +31,8 @@ COS_COEFFS = (4.16666666666666019037e-02, -1.38888888888741095749e-03, 2.4801587
 
 @njit(cache=True, inline='always')
 def sincos(x):
-    """(cos x, sin x) of an angle |x| <= 1e6 [rad] within two units in the last place: x reduced by
+    """(cos x, sin x) of an angle x [rad], within 2.5e-16 of the library's up to |x| = 20 and 1e-15 up to
+    1e4 (``tests/test_exact_blade.py``, compiled as in the kernel's vector loops): x reduced by
     k pi/2 (Cody-Waite, two parts) to |r| <= pi/4, fdlibm's polynomials there, the quadrant by selects
     (no branch, no integer: the compiler vectorises it). NaN gives NaN."""
     k = np.floor(x * (2.0 / np.pi) + 0.5)
@@ -61,7 +62,8 @@ def sincos_rows(x, c, s):
 @njit(cache=True, inline='always')
 def coordinate_columns(y, n, kernel, state):
     """Every blade's coordinates and rates as columns, rods.coords (2, n_b, N): the blade index innermost;
-    a lost blade's as 0 (straight, at rest: its arrays stay well-posed, its results unused)."""
+    a lost blade's as 0 (straight, at rest: its arrays stay well-posed, its results unused, its tip
+    deflection 0 as the modal kernel's; its own coordinates in y keep the rate of the loss)."""
     ns, nb = kernel.shaft.centre.shape[1], kernel.blades.modes
     cols = kernel.rods.coords
     for j in range(kernel.blades.count):
