@@ -13,6 +13,26 @@ ROOT = Path(__file__).resolve().parents[1]
 CONF = ROOT / "conf"
 
 
+@pytest.hookimpl(tryfirst=True)
+def pytest_sessionstart(session):
+    """Before the workers of a parallel run start (``-n 2``, the default): fill numba's disk cache with the
+    transient's kernels in two processes at once (``pipeline.warm.fill_cache``), which would otherwise each
+    compile the same kernels, side by side, on a fresh clone (a few seconds when the cache is full)."""
+    config = session.config
+    if hasattr(config, "workerinput") or not (config.getoption("numprocesses", None) or 0):
+        return
+    import time
+
+    from pipeline.warm import fill_cache
+
+    report = config.pluginmanager.get_plugin("terminalreporter")
+    t0 = time.perf_counter()
+    failed = fill_cache()
+    if report is not None:
+        report.write_line(f"numba cache for the transient's kernels: {time.perf_counter() - t0:.0f} s"
+                          + (f"; not filled: {'; '.join(failed)}" if failed else ""))
+
+
 def compose_config(overrides: list[str] | None = None):
     """The project's config, composed as ``python -m pipeline`` would (without Hydra's run dir)."""
     with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):

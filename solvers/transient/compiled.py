@@ -10,7 +10,9 @@ without the runtime's reference counting (``_nrt=False``). That is safe because 
 they touch is owned by the caller (the kernel, the run state, the recorder, the stepper's work
 arrays), which holds it for the whole call. Functions marked ``inline='always'`` take the flags of the
 function they are inlined into; the right-hand side, the tips' state and the events of a step are inlined
-into the loops by LLVM (``HOT_INLINE``) with their own.
+into the loops by LLVM (``HOT_INLINE``) with their own, and so are the modal blades' lateral equations, their
+spin response and their tips' contacts, which numba's inlining typed again in each of the right-hand side,
+the tips' state and the spin response (a cold compile of the kernels 10 % shorter, 2026-12-25).
 
 The right-hand side's sums may be reassociated (``FAST``): a dot product written as a loop is otherwise
 one chain of dependent additions, each waiting for the last (about four cycles each), which LLVM may

@@ -24,6 +24,7 @@ from ..blade_kinematics import (
 )
 from ..blade_kinematics import tip_loads as tip_loads_of
 from ..contact import filler_force, friction_coefficient, lining_stiffness_per_tip, penalty_force, plough_torque
+from .compiled import FAST, HOT_INLINE
 
 
 class DiskMotion(NamedTuple):
@@ -205,7 +206,7 @@ def tip_loads(j, kernel, force, mu_force, eta):
     return force * s.grad_theta[j]
 
 
-@njit(cache=True, inline='always')
+@njit(**HOT_INLINE, fastmath=FAST)
 def tip_contacts(y, kernel, state):
     """Every tip's contact at the state y (``state.tips``), with the blade frames already in the
     scratch (``blade_frames``); returns the total rub torque [N m] (friction + ploughing)."""

@@ -24,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .compiled import FAST, HOT_INLINE
 from .linalg import cholesky_factor, cholesky_inverse, matvec, small_inverse
 
 
@@ -400,7 +401,7 @@ def blade_accelerations(n, kernel, present, out):
             out[base + a] = solve[a, j] - cb * tcdd * v1[a] - sb * rpdd * vr[a]
 
 
-@njit(cache=True, inline='always')
+@njit(**HOT_INLINE, fastmath=FAST)
 def lateral(t, y, out, wdot, kernel, state):
     """dy/dt of the lateral (shaft and blade) coordinates at the spin acceleration ``wdot`` [rad/s^2], with
     the tips' contact forces in ``state.tips`` and the blade frames in the scratch; out[2n] = Omega,
@@ -453,7 +454,7 @@ def spin_rate_loads(t, y, n, kernel, state):
     return acx, acy, apx, apy
 
 
-@njit(cache=True, inline='always')
+@njit(**HOT_INLINE, fastmath=FAST)
 def spin_rate_response(t, y, out, kernel, state):
     """d(dy/dt)/d(Omega') of the modal blades' ``lateral`` [per rad/s^2] into ``out`` (the equations are
     affine in the spin acceleration): the shaft's F^-1 (S_c^T, S_phi^T) of ``spin_rate_loads``, each
