@@ -17,9 +17,12 @@ CONF = ROOT / "conf"
 def pytest_sessionstart(session):
     """Before the workers of a parallel run start (``-n 2``, the default): fill numba's disk cache with the
     transient's kernels in two processes at once (``pipeline.warm.fill_cache``), which would otherwise each
-    compile the same kernels, side by side, on a fresh clone (a few seconds when the cache is full)."""
+    compile the same kernels, side by side, on a fresh clone (a few seconds when the cache is full). Only for
+    the whole suite (no paths given: ``testpaths``); a run of chosen files compiles what its tests call."""
     config = session.config
     if hasattr(config, "workerinput") or not (config.getoption("numprocesses", None) or 0):
+        return
+    if config.args_source != pytest.Config.ArgsSource.TESTPATHS:
         return
     import time
 
