@@ -9,21 +9,27 @@ blade"; not a test).
    rigid case).
 3. The clearance study (1, 2, 5, 12 cm; README) on both models: Fig. 13's movement and load, Fig. 14's
    effective stiffness F / (movement - clearance), and the wall time of each model's four runs.
+4. The numerical scatter of the exact blade's transit-averaged load at 5 cm: the error control's tolerance
+   from 5e-4 to 2e-3 (a numerical setting alone) on the default case and on the 10x stiffer one, the spread
+   of each case's loads and the case's effect on their mean against that spread.
 
 Jobs run in parallel processes (2 by default). Run:
-    OPENBLAS_NUM_THREADS=1 python benchmarks/exact_blade_study.py [--jobs N] [--part 1|2|3]"""
+    OPENBLAS_NUM_THREADS=1 python benchmarks/exact_blade_study.py [--jobs N] [--part 1|2|3|4]"""
 
 from __future__ import annotations
 
 import sys
 import time
 
+import numpy as np
 from convergence_table import config, jobs_option
 from joblib import Parallel, delayed
 
 from pipeline.stages.transient import simulate
 
 EXACT = ["model.blade_model=exact"]
+#: the error control's tolerances of part 4 (the default 1e-3 among them)
+SCATTER_TOLERANCES = (5e-4, 7e-4, 1e-3, 1.4e-3, 2e-3)
 
 
 def measure(label: str, overrides: list[str]) -> dict:
@@ -35,7 +41,8 @@ def measure(label: str, overrides: list[str]) -> dict:
     beyond = s.disk_radial.value - s.clearance
     return {"label": label, "status": res.status, "step": res.step.step, "clearance": s.clearance,
             "movement": s.disk_radial.value, "load": s.contact_load.value,
-            "transit": s.transit_contact_load.value, "first": s.first_contact_time,
+            "transit": s.transit_contact_load.value, "transit_time": s.transit_contact_load.time,
+            "first": s.first_contact_time,
             "duration": s.first_contact_duration, "deflection": s.max_tip_deflection,
             "euler": s.blades_beyond_critical_load, "stiffness": s.contact_load.value / beyond if beyond > 0 else 0.0,
             "wall": wall, "per_second": wall / float(res.time[-1])}
@@ -90,7 +97,26 @@ PARTS = {
           ("case 1e11 N/m", [*EXACT, "rub.case_stiffness=1e11"])],
     "3": [(f"{model}, {c} cm", [*over, f"clearance={c}"]) for model, over in (("modal", []), ("exact", EXACT))
           for c in (1, 2, 5, 12)],
+    "4": [(f"case {case:g} N/m, tolerance {tol:g}", [*EXACT, f"rub.case_stiffness={case:g}",
+                                                     f"integrator.tolerance={tol:g}"])
+          for case in (1e10, 1e11) for tol in SCATTER_TOLERANCES],
 }
+
+
+def scatter_table(rows: list[dict]) -> str:
+    """Part 4: each run's transit-averaged load and its time, then per case the loads' mean, spread (max -
+    min) and standard deviation, and the stiffer case's mean against the default's."""
+    out = ["| run | transit-averaged load [MN] | at [s] | raw peak load [MN] | movement [cm] |", "|---" * 5 + "|"]
+    out += [f"| {r['label']} | {r['transit'] / 1e6:.3f} | {r['transit_time']:.4f} | {r['load'] / 1e6:.2f} | "
+            f"{r['movement'] * 100:.3f} |" for r in rows]
+    means = {}
+    for case in ("1e+10", "1e+11"):
+        loads = np.array([r["transit"] for r in rows if r["label"].startswith(f"case {case} ")])
+        means[case] = loads.mean()
+        out.append(f"\ncase {case} N/m: mean {loads.mean() / 1e6:.3f} MN, spread {np.ptp(loads) / loads.mean():.1%}, "
+                   f"standard deviation {loads.std(ddof=1) / loads.mean():.1%} of the mean")
+    out.append(f"\nthe 10x stiffer case's mean against the default's: {means['1e+11'] / means['1e+10'] - 1:+.1%}")
+    return "\n".join(out)
 
 
 def main(argv: list[str]) -> None:
@@ -99,7 +125,8 @@ def main(argv: list[str]) -> None:
     for part in parts:
         rows = run_all(PARTS[part], jobs)
         print(f"\npart {part}:")
-        print(clearance_table(rows) if part == "3" else table(rows, relative=part == "2"))
+        tables = {"3": clearance_table, "4": scatter_table}
+        print(tables[part](rows) if part in tables else table(rows, relative=part == "2"))
 
 
 if __name__ == "__main__":

@@ -76,9 +76,11 @@ def fill_cache(timeout: float = 900.0) -> list[str]:
             _, err = proc.communicate(timeout=timeout)
         except subprocess.TimeoutExpired:
             proc.kill()
-            err, proc.returncode = f"no result in {timeout:g} s", -1
+            proc.communicate()
+            err = f"no result in {timeout:g} s"
         if proc.returncode != 0:
-            failed.append(f"{part}: {err.strip().splitlines()[-1] if err.strip() else proc.returncode}")
+            last = err.strip().splitlines()[-1] if err.strip() else f"exit status {proc.returncode}"
+            failed.append(f"{part}: {last}")
     return failed
 
 
