@@ -1,0 +1,151 @@
+"""Would an implicit step let the exact blade take longer steps through the impact? (issue 15's speed;
+docs/paper-notes.md, "The exact blade"; not a test, and not fast: a research probe in Python.)
+
+The exact blade's 5 cm run is integrated from its start to ``END`` (past the first impact, whose
+transit-averaged load is the whole run's peak at 0.037 s) by fixed steps of the trapezoidal rule:
+y1 = y0 + h/2 (f(y0) + f(y1)). The rule conserves a linear oscillator's energy at any step, as the
+Newmark average-acceleration rule does. Newton's iterations use the kernel's compiled right-hand side and its
+Jacobian (``stepping.jacobian``, central differences). The Jacobian is taken again when the tips on
+the case change or an iteration does not cut the residual tenfold. The same harness with classical RK4 at a
+short step checks the harness against the product's runs. Each run prints the transit-averaged peak
+contact load (the total tip load averaged over the blade's axial transit 2L/c_b, trapezoid rule), its
+time, the raw peak, the evaluations and Jacobians, and the wall time.
+
+Run:
+    OPENBLAS_NUM_THREADS=1 python benchmarks/implicit_probe.py [step_us ...]   (default 2.5 5 10 20 40)"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+import scipy.linalg as sla
+from convergence_table import config
+
+from pipeline.build import transient_setup_from
+from solvers.transient.build import fresh, new_state
+from solvers.transient.rhs import rhs
+from solvers.transient.stepping import jacobian
+
+#: the probe's end [s]: past the first impact's transit-averaged peak (0.037 s)
+END = 0.045
+#: Newton's convergence: |residual_i| <= ATOL + RTOL |y_i| for every component (above the noise of the
+#: Jacobian's central differences, where the iterations stall)
+RTOL, ATOL = 1e-8, 1e-10
+MAX_ITERATIONS = 25
+
+
+class Harness:
+    """The exact blade's 5 cm model, its kernel and run state, and the counts of a probe's work."""
+
+    def __init__(self):
+        self.setup = transient_setup_from(config(["model.blade_model=exact", f"transient.duration={END}"]))
+        self.kernel = fresh(self.setup.model)
+        self.state = new_state(self.kernel)
+        self.evaluations = self.jacobians = 0
+
+    def f(self, t: float, y: np.ndarray) -> np.ndarray:
+        """dy/dt at (t [s], y); the tips' forces [N] in ``state.tips.force``."""
+        out = np.zeros_like(y)
+        rhs(t, y, out, self.kernel, self.state)
+        self.evaluations += 1
+        return out
+
+    def load(self) -> float:
+        """The total tip load [N] at the last evaluation."""
+        return float(self.state.tips.force.sum())
+
+    def touching(self) -> tuple:
+        return tuple(np.flatnonzero(self.state.tips.force > 0.0))
+
+    def newton_matrix(self, t: float, y: np.ndarray, h: float):
+        """The LU factors of I - h/2 J, J the Jacobian at (t, y) (theta' = Omega; Omega's own derivatives
+        left out, a quasi-Newton matrix)."""
+        n = y.size
+        full = np.zeros((n, n))
+        full[:n - 2, :n - 2] = jacobian(self.kernel, self.state, y, t)
+        full[n - 2, n - 1] = 1.0
+        self.jacobians += 1
+        return sla.lu_factor(np.eye(n) - 0.5 * h * full)
+
+
+def trapezoid(h: float) -> tuple[np.ndarray, np.ndarray, Harness]:
+    """Fixed trapezoidal steps of h [s] to END: the step times [s], the total tip loads [N] there, the
+    harness. A step whose Newton iterations do not converge raises RuntimeError."""
+    hs = Harness()
+    y = np.ascontiguousarray(hs.setup.initial_state(), dtype=float)
+    t, f0 = 0.0, hs.f(0.0, y)
+    times, loads = [0.0], [hs.load()]
+    lu, contact = hs.newton_matrix(t, y, h), hs.touching()
+    while t < END - 0.5 * h:
+        z = y + h * f0
+        last = np.inf
+        for _ in range(MAX_ITERATIONS):
+            f1 = hs.f(t + h, z)
+            g = z - y - 0.5 * h * (f0 + f1)
+            size = np.max(np.abs(g) / (ATOL + RTOL * np.abs(z)))
+            if size <= 1.0:
+                break
+            if size > 0.1 * last or hs.touching() != contact:
+                lu, contact = hs.newton_matrix(t + h, z, h), hs.touching()
+            last = size
+            z = z + sla.lu_solve(lu, -g)
+        else:
+            raise RuntimeError(f"trapezoid, step {h:g} s: Newton did not converge at t = {t + h:.6f} s")
+        t, y, f0 = t + h, z, f1
+        times.append(t)
+        loads.append(hs.load())
+    return np.array(times), np.array(loads), hs
+
+
+def rk4(h: float) -> tuple[np.ndarray, np.ndarray, Harness]:
+    """Classical RK4 in the same harness (the check of the harness against the product's runs)."""
+    hs = Harness()
+    y = np.ascontiguousarray(hs.setup.initial_state(), dtype=float)
+    t = 0.0
+    hs.f(t, y)
+    times, loads = [0.0], [hs.load()]
+    while t < END - 0.5 * h:
+        k1 = hs.f(t, y)
+        k2 = hs.f(t + h / 2, y + h / 2 * k1)
+        k3 = hs.f(t + h / 2, y + h / 2 * k2)
+        k4 = hs.f(t + h, y + h * k3)
+        y = y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        t += h
+        hs.f(t, y)  # the tips' loads at the step
+        times.append(t)
+        loads.append(hs.load())
+    return np.array(times), np.array(loads), hs
+
+
+def transit_peak(times: np.ndarray, loads: np.ndarray, window: float) -> tuple[float, float]:
+    """The largest average of the load over [t - window, t] (trapezoid rule between the steps, the load
+    zero before the start) and its time [s]."""
+    area = np.concatenate([[0.0], np.cumsum(0.5 * (loads[1:] + loads[:-1]) * np.diff(times))])
+    before = np.interp(times - window, times, area, left=0.0)
+    average = (area - before) / window
+    i = int(np.argmax(average))
+    return float(average[i]), float(times[i])
+
+
+def main(steps_us: list[float]) -> None:
+    runs = [("RK4", 1.0, rk4)] + [("trapezoid", s, trapezoid) for s in steps_us]
+    print("| rule | step [us] | transit-averaged load [MN] | at [s] | raw peak [MN] | evaluations | Jacobians | "
+          "wall [s] |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, step, method in runs:
+        t0 = time.perf_counter()
+        try:
+            times, loads, hs = method(step * 1e-6)
+        except RuntimeError as err:
+            print(f"| {name} | {step:g} | {err} |")
+            continue
+        window = hs.kernel.contact.transit_time
+        peak, at = transit_peak(times, loads, window)
+        print(f"| {name} | {step:g} | {peak / 1e6:.3f} | {at:.4f} | {loads.max() / 1e6:.2f} | {hs.evaluations} | "
+              f"{hs.jacobians} | {time.perf_counter() - t0:.0f} |", flush=True)
+
+
+if __name__ == "__main__":
+    main([float(a) for a in sys.argv[1:]] or [2.5, 5.0, 10.0, 20.0, 40.0])
