@@ -1,15 +1,21 @@
-"""Would an implicit step let the exact blade take longer steps through the impact? (issue 15's speed;
-docs/paper-notes.md, "The exact blade"; not a test, and not fast: a research probe in Python.)
+"""Would another rule let the exact blade take longer or cheaper steps through the impact? (issue 15's
+speed; docs/paper-notes.md, "The exact blade"; not a test, and not fast: a research probe in Python.)
 
-The exact blade's 5 cm run is integrated from its start to ``END`` (past the first impact, whose
-transit-averaged load is the whole run's peak at 0.037 s) by fixed steps of the trapezoidal rule:
-y1 = y0 + h/2 (f(y0) + f(y1)). The rule conserves a linear oscillator's energy at any step, as the
-Newmark average-acceleration rule does. Newton's iterations use the kernel's compiled right-hand side and its
-Jacobian (``stepping.jacobian``, central differences). The Jacobian is taken again when the tips on
-the case change or an iteration does not cut the residual tenfold. The same harness with classical RK4 at a
-short step checks the harness against the product's runs. Each run prints the transit-averaged peak
-contact load (the total tip load averaged over the blade's axial transit 2L/c_b, trapezoid rule), its
-time, the raw peak, the evaluations and Jacobians, and the wall time.
+The exact blade's 5 cm run is integrated from its start to ``END``, past the first impact, whose
+transit-averaged load is the whole run's peak at 0.037 s. The harness calls the kernel's compiled
+right-hand side from Python, under three rules at fixed steps:
+
+- classical RK4 at 1 us, the check of the harness against the product's runs;
+- the explicit central-difference rule (one evaluation a step, where RK4 takes four): what a step of the
+  accuracy the impact needs costs at least;
+- the trapezoidal rule, y1 = y0 + h/2 (f(y0) + f(y1)), which conserves a linear oscillator's energy at
+  any step, as the Newmark average-acceleration rule does. Newton's iterations use the kernel's
+  Jacobian (``stepping.jacobian``, central differences), taken again when the tips on the case change
+  or an iteration does not cut the residual tenfold.
+
+Each run prints the transit-averaged peak contact load (the total tip load averaged over the blade's
+axial transit 2L/c_b, trapezoid rule), its time, the raw peak, the evaluations and Jacobians, and the
+wall time.
 
 Run:
     OPENBLAS_NUM_THREADS=1 python benchmarks/implicit_probe.py [step_us ...]   (default 2.5 5 10 20 40)"""
@@ -25,6 +31,7 @@ from convergence_table import config
 
 from pipeline.build import transient_setup_from
 from solvers.transient.build import fresh, new_state
+from solvers.transient.events import disk_radius
 from solvers.transient.rhs import rhs
 from solvers.transient.stepping import jacobian
 
@@ -39,11 +46,12 @@ MAX_ITERATIONS = 25
 class Harness:
     """The exact blade's 5 cm model, its kernel and run state, and the counts of a probe's work."""
 
-    def __init__(self):
-        self.setup = transient_setup_from(config(["model.blade_model=exact", f"transient.duration={END}"]))
+    def __init__(self, end: float = END):
+        self.setup = transient_setup_from(config(["model.blade_model=exact", f"transient.duration={end}"]))
         self.kernel = fresh(self.setup.model)
         self.state = new_state(self.kernel)
         self.evaluations = self.jacobians = 0
+        self.peak_radius = 0.0
 
     def f(self, t: float, y: np.ndarray) -> np.ndarray:
         """dy/dt at (t [s], y); the tips' forces [N] in ``state.tips.force``."""
@@ -119,6 +127,37 @@ def rk4(h: float) -> tuple[np.ndarray, np.ndarray, Harness]:
     return np.array(times), np.array(loads), hs
 
 
+def central_difference(h: float, free_step: float | None = None, end: float = END
+                       ) -> tuple[np.ndarray, np.ndarray, Harness]:
+    """The explicit central-difference (Verlet, explicit Newmark beta = 0, gamma = 1/2) rule in the same
+    harness: one evaluation a step, the rates in the accelerations predicted by half a step's
+    acceleration. Positions are (q, theta), rates (q', Omega). Steps of h [s], or of ``free_step`` [s]
+    while no tip touched the case at the last step; to ``end`` [s]. ``Harness.peak_radius``: the disk
+    centre's largest radius [m] over the steps."""
+    hs = Harness(end)
+    y = np.ascontiguousarray(hs.setup.initial_state(), dtype=float)
+    n = (y.size - 2) // 2
+    pos, rate = np.r_[np.arange(n), 2 * n], np.r_[np.arange(n, 2 * n), 2 * n + 1]
+    t = 0.0
+    accel = hs.f(t, y)[rate]
+    times, loads = [0.0], [hs.load()]
+    while t < end - 0.5 * h:
+        if free_step is not None and hs.load() == 0.0:
+            h_now = min(free_step, end - t)
+        else:
+            h_now = h
+        half = y[rate] + 0.5 * h_now * accel
+        y[pos] += h_now * half
+        y[rate] = half + 0.5 * h_now * accel  # the predicted rates the forces see
+        t += h_now
+        accel = hs.f(t, y)[rate]
+        y[rate] = half + 0.5 * h_now * accel
+        times.append(t)
+        loads.append(hs.load())
+        hs.peak_radius = max(hs.peak_radius, disk_radius(y, hs.kernel))
+    return np.array(times), np.array(loads), hs
+
+
 def transit_peak(times: np.ndarray, loads: np.ndarray, window: float) -> tuple[float, float]:
     """The largest average of the load over [t - window, t] (trapezoid rule between the steps, the load
     zero before the start) and its time [s]."""
@@ -130,7 +169,8 @@ def transit_peak(times: np.ndarray, loads: np.ndarray, window: float) -> tuple[f
 
 
 def main(steps_us: list[float]) -> None:
-    runs = [("RK4", 1.0, rk4)] + [("trapezoid", s, trapezoid) for s in steps_us]
+    runs = ([("RK4", 1.0, rk4)] + [("central difference", s, central_difference) for s in steps_us]
+            + [("trapezoid", s, trapezoid) for s in steps_us])
     print("| rule | step [us] | transit-averaged load [MN] | at [s] | raw peak [MN] | evaluations | Jacobians | "
           "wall [s] |")
     print("|---|---|---|---|---|---|---|---|")
