@@ -42,8 +42,8 @@ PARTS = ("adaptive", "fixed")
 def compile_part(part: str) -> None:
     """Compile the transient's kernels of one of PARTS into numba's disk cache (or load them from it):
     'fixed', the step's choice (``stepping.central_differences``) and the fixed-step loop; 'adaptive', the
-    error-controlled loop, on a step chosen without the step basis (a stand-in of 1 us: the loop's code
-    does not depend on it), on a 0.2 ms run of the default model."""
+    error-controlled loop, its ceiling chosen from a stand-in step basis instead of the model's (the
+    loop's code does not depend on the step), on a 0.2 ms run of the default model."""
     import numpy as np
     from hydra import compose, initialize_config_dir
 
