@@ -40,10 +40,11 @@ PARTS = ("adaptive", "fixed")
 
 
 def compile_part(part: str) -> None:
-    """Compile the transient's kernels of one of PARTS into numba's disk cache (or load them from it):
-    'fixed', the step's choice (``stepping.central_differences``) and the fixed-step loop; 'adaptive', the
-    error-controlled loop, its ceiling chosen from a stand-in step basis instead of the model's (the
-    loop's code does not depend on the step), on a 0.2 ms run of the default model."""
+    """Compile the transient's kernels of one of PARTS into numba's disk cache (or load them from it), on
+    0.2 ms runs of the default model: 'fixed', the step's choice (``stepping.central_differences``) and the
+    fixed-step loops (RK4's and the central difference's); 'adaptive', the error-controlled loop, its
+    ceiling chosen from a stand-in step basis instead of the model's (the loop's code does not depend on
+    the step)."""
     import numpy as np
     from hydra import compose, initialize_config_dir
 
@@ -52,16 +53,17 @@ def compile_part(part: str) -> None:
 
     from .build import transient_setup_from
 
-    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-        method = ["integrator=rk4"] if part == "fixed" else []
-        over = ["stage=transient", "transient.duration=2e-4", "transient.decimate=1", *method]
-        setup = transient_setup_from(compose(config_name="config", overrides=over))
-    if part == "fixed":
-        choice = setup.step()
-    else:
-        stand_in = StepBasis(eigenvalues=np.array([-1.0e6]), contact_frequency=1.0e4)
-        choice = choose_step(stand_in, setup.integrator, setup.options.duration)
-    transient.run(setup.model, setup.initial_state(), setup.options, setup.integrator, choice=choice)
+    methods = ["rk4", "cd"] if part == "fixed" else ["rk43"]
+    for method in methods:
+        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+            over = ["stage=transient", "transient.duration=2e-4", "transient.decimate=1", f"integrator={method}"]
+            setup = transient_setup_from(compose(config_name="config", overrides=over))
+        if part == "fixed":
+            choice = setup.step()
+        else:
+            stand_in = StepBasis(eigenvalues=np.array([-1.0e6]), contact_frequency=1.0e4)
+            choice = choose_step(stand_in, setup.integrator, setup.options.duration)
+        transient.run(setup.model, setup.initial_state(), setup.options, setup.integrator, choice=choice)
 
 
 def fill_cache(timeout: float = 900.0) -> list[str]:

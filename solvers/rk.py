@@ -28,6 +28,9 @@ class Tableau:
     error: np.ndarray | None = None
     embedded_order: int = 0
     fsal: bool = False
+    #: a rule of the second-order equations x'' = a(x, x') instead of a Runge-Kutta method of y' = f(y)
+    #: (``CentralDifference``: the compiled loop ``loop.integrate_central``)
+    second_order: bool = False
 
     @property
     def adaptive(self) -> bool:
@@ -133,7 +136,40 @@ RK43 = Tableau("rk43", 4, np.array([0.0, 0.5, 0.5, 1.0, 1.0]),
                np.array([1, 2, 2, 1, 0], dtype=float) / 6.0, error=np.array([0, 0, 0, 1, -1], dtype=float) / 6.0,
                embedded_order=3, fsal=True)
 
-TABLEAUX = {"rk4": RK4, "rk6": RK6, "rk43": RK43, "dp54": DP54}
+@dataclass(frozen=True)
+class CentralDifference(Tableau):
+    """The explicit central-difference rule (Verlet; explicit Newmark, beta = 0, gamma = 1/2) of x'' = a(x, x')
+    with x the positions and v the rates: v_half = v_0 + h/2 a_0, x_1 = x_0 + h v_half, a_1 = a(x_1, v_0 + h a_0)
+    (the rates the forces see predicted by a step of a_0), v_1 = v_half + h/2 a_1. One evaluation a step (a_1
+    is the next step's a_0), second order, no numerical damping of an undamped mode: stable for h omega < 2
+    (Hughes, The Finite Element Method, 9.1). Its one "stage" (b = 1) counts the evaluation."""
+
+    def amplification(self, z: np.ndarray) -> np.ndarray:
+        """The largest factor a step multiplies a mode by, for z = h lambda: a complex lambda taken as the
+        eigenvalue of a second-order mode x'' + c x' + omega^2 x = 0 (omega^2 = |lambda|^2, c = -2 Re lambda),
+        the spectral radius of the rule's 2 x 2 step matrix on (x, h v); a real one as a first-order mode
+        v' = lambda v, the rates' update 1 + z + z^2/2."""
+        z = np.asarray(z, dtype=complex)
+        w2, damping = np.abs(z) ** 2, -2.0 * z.real  # omega^2 h^2, c h
+
+        def step(x, w):  # one step of (x, w = h v): the accelerations scaled by h^2
+            a0 = -w2 * x - damping * w
+            x1 = x + w + 0.5 * a0
+            a1 = -w2 * x1 - damping * (w + a0)
+            return x1, w + 0.5 * (a0 + a1)
+
+        m11, m21 = step(1.0, 0.0)
+        m12, m22 = step(0.0, 1.0)
+        trace, det = m11 + m22, m11 * m22 - m12 * m21
+        root = np.sqrt(complex(1.0) * (0.25 * trace**2 - det))
+        second = np.maximum(np.abs(0.5 * trace + root), np.abs(0.5 * trace - root))
+        first = np.abs(1.0 + z + 0.5 * z**2)
+        return np.where(z.imag == 0.0, first, second)
+
+
+CD = CentralDifference("cd", 2, np.array([0.0]), np.zeros((1, 1)), np.array([1.0]), second_order=True)
+
+TABLEAUX = {"rk4": RK4, "rk6": RK6, "rk43": RK43, "dp54": DP54, "cd": CD}
 
 
 @dataclass(frozen=True)

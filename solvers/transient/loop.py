@@ -1,6 +1,7 @@
-"""The integration loops: fixed explicit Runge-Kutta steps over a Butcher tableau (``solvers.rk``), or
-error-controlled steps of an embedded pair (``adaptive``), each accepted step followed by the post-step
-events (``events``). They know the physics only through ``rhs``."""
+"""The integration loops: fixed explicit Runge-Kutta steps over a Butcher tableau (``solvers.rk``), fixed
+central-difference steps of the second-order equations (``rk.CentralDifference``), or error-controlled
+steps of an embedded pair (``adaptive``), each accepted step followed by the post-step events
+(``events``). They know the physics only through ``rhs``."""
 
 from __future__ import annotations
 
@@ -118,6 +119,60 @@ def integrate(y, start, nsteps, stepper, kernel, state, rec, guards):
         drop_lost_blade(at.time, kernel, state)
         rk_step(at.time, y, h, tableau, kernel, state, stages, tmp)
         tip_state(y, kernel, state)  # the tips' diagnostics at the accepted state
+        done = start.steps + step + 1
+        due = done % guards.decimate == 0 or done == guards.steps
+        at, before = after_step(y, kernel, state, rec, guards, Counters(at.time + h, done, at.rows, at.events,
+                                                                        RUNNING), before, due)
+        if at.status != RUNNING:
+            return Counters(at.time, step + 1, at.rows, at.events, at.status)
+    return Counters(at.time, nsteps, at.rows, at.events, RUNNING)
+
+
+class CentralStepper(NamedTuple):
+    """A central-difference run's work arrays: ``rate`` (2, len(y)), dy/dt at the current state (the next
+    step's accelerations; carried from one kernel call to the next) and the half-step rates, and
+    ``started`` (1,): whether ``rate`` holds the current state's yet."""
+
+    rate: np.ndarray
+    started: np.ndarray
+
+
+def central_stepper(size: int) -> CentralStepper:
+    """The CentralStepper of a state of ``size`` components."""
+    return CentralStepper(np.zeros((2, size)), np.zeros(1, dtype=np.int64))
+
+
+@njit(cache=True, inline='always')
+def central_step(t, y, h, kernel, state, rate, half):
+    """One central-difference step of h [s] from (t, y) in place (``rk.CentralDifference``), y = (q, q', theta,
+    Omega) with the positions (q, theta) and rates (q', Omega): ``rate`` holds dy/dt at (t, y) on entry (its
+    accelerations q'', Omega') and at the new state, with the predicted rates, on return; one evaluation."""
+    n = (y.shape[0] - 2) // 2
+    for i in range(n + 1):
+        p, r = (i, n + i) if i < n else (2 * n, 2 * n + 1)
+        half[r] = y[r] + 0.5 * h * rate[r]
+        y[p] += h * half[r]
+        y[r] = half[r] + 0.5 * h * rate[r]  # the rates the forces see: v_0 + h a_0
+    rhs(t + h, y, rate, kernel, state)
+    for i in range(n + 1):
+        r = n + i if i < n else 2 * n + 1
+        y[r] = half[r] + 0.5 * h * rate[r]
+
+
+@njit(**HOT)
+def integrate_central(y, start, nsteps, stepper, kernel, state, rec, guards):
+    """``integrate`` by central-difference steps (``CentralStepper``): the same events, extremes, samples and
+    stops after each step; one evaluation a step (and one at the run's start, or when a blade is lost)."""
+    h = guards.step
+    rate, half = stepper.rate[0], stepper.rate[1]
+    at = start
+    before = disk_radius(y, kernel)
+    for step in range(nsteps):
+        if drop_lost_blade(at.time, kernel, state) or stepper.started[0] == 0:
+            rhs(at.time, y, rate, kernel, state)
+            stepper.started[0] = 1
+        central_step(at.time, y, h, kernel, state, rate, half)
+        tip_state(y, kernel, state)  # the tips' diagnostics at the accepted state (its own rates)
         done = start.steps + step + 1
         due = done % guards.decimate == 0 or done == guards.steps
         at, before = after_step(y, kernel, state, rec, guards, Counters(at.time + h, done, at.rows, at.events,

@@ -1,4 +1,5 @@
-"""How a run is stepped: fixed steps in chunks of a step count (``loop.integrate``), or error-controlled
+"""How a run is stepped: fixed steps in chunks of a step count (``loop.integrate``; the central-difference
+rule's ``loop.integrate_central``), or error-controlled
 steps in chunks of simulated time that end on sample times (``adaptive.integrate_adaptive``); the
 storage each needs and the step count it may take."""
 
@@ -14,7 +15,7 @@ from ..rules import InputError
 from .adaptive import ACCEPTED, EVALUATIONS, REJECTED, Stepper, integrate_adaptive, new_control
 from .build import TransientModel
 from .inputs import RunOptions
-from .loop import FixedStepper, fixed_stepper, integrate
+from .loop import CentralStepper, FixedStepper, central_stepper, fixed_stepper, integrate, integrate_central
 from .stepping import StepChoice, nice_floor, top_speed
 from .structures import Counters, Guards, Kernel, Recorder, RunState
 
@@ -80,6 +81,20 @@ class FixedPlan:
 
 
 @dataclass
+class CentralPlan(FixedPlan):
+    """Fixed central-difference steps (``stepper``: a ``loop.CentralStepper``), as ``FixedPlan``."""
+
+    stepper: CentralStepper
+
+    def advance(self, y: np.ndarray, at: Counters, end: int, kernel: Kernel, state: RunState,
+                rec: Recorder) -> Counters:
+        return integrate_central(y, at, end - at.steps, self.stepper, kernel, state, rec, self.guards)
+
+    def evaluations(self, steps: int) -> int:
+        return steps + 1  # one a step, and the start's
+
+
+@dataclass
 class AdaptivePlan:
     """Error-controlled steps (``stepper``: the pair, its control and work arrays) to ``duration`` [s],
     in kernel calls that end at the first step past each multiple of ``chunk`` [s]."""
@@ -111,17 +126,20 @@ class AdaptivePlan:
         return int(self.stepper.control.stats[ACCEPTED])
 
 
-Plan = FixedPlan | AdaptivePlan
+Plan = FixedPlan | CentralPlan | AdaptivePlan
 
 
 def fixed_plan(model: TransientModel, options: RunOptions, integrator: Integrator, choice: StepChoice) -> FixedPlan:
     nsteps = steps_of(options, choice.step)
     per_chunk = max(1, -(-nsteps // max(options.chunks, 1)))
     per_chunk = max(options.decimate, (per_chunk // options.decimate) * options.decimate)
-    return FixedPlan(guards=guards_of(model, options, choice.step, nsteps),
-                     stepper=fixed_stepper(integrator.tableau.arrays(), 2 * model.size + 2),
-                     nsteps=nsteps, per_chunk=per_chunk, rows=nsteps // options.decimate + 2, turns=nsteps + 2,
-                     ring=int(model.kernel.contact.transit_time / choice.step) + 3)
+    size = 2 * model.size + 2
+    central = integrator.tableau.second_order
+    kind = CentralPlan if central else FixedPlan
+    return kind(guards=guards_of(model, options, choice.step, nsteps),
+                stepper=central_stepper(size) if central else fixed_stepper(integrator.tableau.arrays(), size),
+                nsteps=nsteps, per_chunk=per_chunk, rows=nsteps // options.decimate + 2, turns=nsteps + 2,
+                ring=int(model.kernel.contact.transit_time / choice.step) + 3)
 
 
 def tolerance_scale(model: TransientModel, atol: float, speed: float) -> np.ndarray:

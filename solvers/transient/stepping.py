@@ -202,7 +202,10 @@ def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check
     method the step is its ceiling: 'auto' is ADAPTIVE_SAFETY x the limit (and the exact blades' tip
     period), an ADAPTIVE_STEPS_PER_CONTACT_PERIOD-th of the contact period applying only while a tip
     touches the case; with exact blades the tip period and the pressed limit apply only while a tip
-    touches, and off the case ADAPTIVE_SAFETY x the free kernel's limit.
+    touches, and off the case ADAPTIVE_SAFETY x the free kernel's limit. The central-difference rule
+    (``rk.CentralDifference``) takes SAFETY x its own limit without the tips' period: it does not damp
+    their ringing, and at 5.9 steps a period it keeps the exact blade's transit-averaged load within the
+    load's numerical scatter (``benchmarks/implicit_probe.py``, docs/paper-notes.md, "Which rule, then").
 
     Args:
         basis: the eigenvalues and contact frequency (``step_basis``).
@@ -218,7 +221,7 @@ def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check
     contact_step = (2.0 * math.pi / (per_period * basis.contact_frequency)
                     if basis.contact_frequency > 0 else math.inf)  # 0: no blade row, nothing to touch the case
     top = float(np.abs(basis.eigenvalues).max())
-    if basis.tip_contact:
+    if basis.tip_contact and not integrator.tableau.second_order:
         contact_step = min(contact_step, 2.0 * math.pi / (STEPS_PER_TIP_PERIOD * top))
     if integrator.automatic and adaptive:  # the ceiling; contact_step only while a tip touches the case
         step = ADAPTIVE_SAFETY * limit
