@@ -103,6 +103,17 @@ def after_step(y, kernel, state, rec, guards, at, before, due):
     return Counters(t, at.steps, row, count, stop), radius
 
 
+@njit(cache=True, inline='always')
+def close_fixed_step(y, at, done, kernel, state, rec, guards, before):
+    """What follows a fixed step of ``guards.step`` from ``at.time`` to the state y, the run's ``done``-th: the
+    tips' diagnostics at the accepted state (its own rates), then ``after_step``, the sample when due
+    (every ``guards.decimate``-th step and the run's last). Returns ``after_step``'s Counters and radius."""
+    tip_state(y, kernel, state)
+    due = done % guards.decimate == 0 or done == guards.steps
+    return after_step(y, kernel, state, rec, guards, Counters(at.time + guards.step, done, at.rows, at.events,
+                                                              RUNNING), before, due)
+
+
 @njit(**HOT)
 def integrate(y, start, nsteps, stepper, kernel, state, rec, guards):
     """Advance ``nsteps`` steps of ``guards.step`` [s] with ``stepper`` (``FixedStepper``) from the state y at ``start``
@@ -118,11 +129,7 @@ def integrate(y, start, nsteps, stepper, kernel, state, rec, guards):
     for step in range(nsteps):
         drop_lost_blade(at.time, kernel, state)
         rk_step(at.time, y, h, tableau, kernel, state, stages, tmp)
-        tip_state(y, kernel, state)  # the tips' diagnostics at the accepted state
-        done = start.steps + step + 1
-        due = done % guards.decimate == 0 or done == guards.steps
-        at, before = after_step(y, kernel, state, rec, guards, Counters(at.time + h, done, at.rows, at.events,
-                                                                        RUNNING), before, due)
+        at, before = close_fixed_step(y, at, start.steps + step + 1, kernel, state, rec, guards, before)
         if at.status != RUNNING:
             return Counters(at.time, step + 1, at.rows, at.events, at.status)
     return Counters(at.time, nsteps, at.rows, at.events, RUNNING)
@@ -172,11 +179,7 @@ def integrate_central(y, start, nsteps, stepper, kernel, state, rec, guards):
             rhs(at.time, y, rate, kernel, state)
             stepper.started[0] = 1
         central_step(at.time, y, h, kernel, state, rate, half)
-        tip_state(y, kernel, state)  # the tips' diagnostics at the accepted state (its own rates)
-        done = start.steps + step + 1
-        due = done % guards.decimate == 0 or done == guards.steps
-        at, before = after_step(y, kernel, state, rec, guards, Counters(at.time + h, done, at.rows, at.events,
-                                                                        RUNNING), before, due)
+        at, before = close_fixed_step(y, at, start.steps + step + 1, kernel, state, rec, guards, before)
         if at.status != RUNNING:
             return Counters(at.time, step + 1, at.rows, at.events, at.status)
     return Counters(at.time, nsteps, at.rows, at.events, RUNNING)
