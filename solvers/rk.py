@@ -142,29 +142,28 @@ class CentralDifference(Tableau):
     with x the positions and v the rates: v_half = v_0 + h/2 a_0, x_1 = x_0 + h v_half, a_1 = a(x_1, v_0 + h a_0)
     (the rates the forces see predicted by a step of a_0), v_1 = v_half + h/2 a_1. One evaluation a step (a_1
     is the next step's a_0), second order, no numerical damping of an undamped mode: stable for h omega < 2
-    (Hughes, The Finite Element Method, 9.1). Its one "stage" (b = 1) counts the evaluation."""
+    (Hughes, The Finite Element Method, 9.1); damping shortens the limit (h c < 1 for a first-order mode
+    x'' = -c x', since the carried accelerations saw the predicted rates). Its one "stage" (b = 1) counts
+    the evaluation."""
 
     def amplification(self, z: np.ndarray) -> np.ndarray:
-        """The largest factor a step multiplies a mode by, for z = h lambda: a complex lambda taken as the
-        eigenvalue of a second-order mode x'' + c x' + omega^2 x = 0 (omega^2 = |lambda|^2, c = -2 Re lambda),
-        the spectral radius of the rule's 2 x 2 step matrix on (x, h v); a real one as a first-order mode
-        v' = lambda v, the rates' update 1 + z + z^2/2."""
+        """The largest factor a step multiplies a mode by, for z = h lambda: the spectral radius of the rule's
+        step on (x, h v, h^2 a), the acceleration carried from the step before (where the forces saw the
+        predicted rates), for a complex lambda taken as the eigenvalue of a second-order mode
+        x'' + c x' + omega^2 x = 0 (omega^2 = |lambda|^2, c = -2 Re lambda), a real one as a first-order mode
+        v' = lambda v (omega = 0, c = -lambda: the position then free, its factor 1 left out)."""
         z = np.asarray(z, dtype=complex)
-        w2, damping = np.abs(z) ** 2, -2.0 * z.real  # omega^2 h^2, c h
-
-        def step(x, w):  # one step of (x, w = h v): the accelerations scaled by h^2
-            a0 = -w2 * x - damping * w
-            x1 = x + w + 0.5 * a0
-            a1 = -w2 * x1 - damping * (w + a0)
-            return x1, w + 0.5 * (a0 + a1)
-
-        m11, m21 = step(1.0, 0.0)
-        m12, m22 = step(0.0, 1.0)
-        trace, det = m11 + m22, m11 * m22 - m12 * m21
-        root = np.sqrt(complex(1.0) * (0.25 * trace**2 - det))
-        second = np.maximum(np.abs(0.5 * trace + root), np.abs(0.5 * trace - root))
-        first = np.abs(1.0 + z + 0.5 * z**2)
-        return np.where(z.imag == 0.0, first, second)
+        second = z.imag != 0.0
+        w2 = np.where(second, np.abs(z) ** 2, 0.0)  # omega^2 h^2
+        damping = np.where(second, -2.0 * z.real, -z.real)  # c h
+        step = np.zeros(z.shape + (3, 3))
+        for column, (x, w, a) in enumerate(np.eye(3)):
+            x1 = x + w + 0.5 * a
+            a1 = -w2 * x1 - damping * (w + a)
+            step[..., 0, column], step[..., 1, column], step[..., 2, column] = x1, w + 0.5 * (a + a1), a1
+        full = np.abs(np.linalg.eigvals(step)).max(axis=-1)
+        rates = np.abs(np.linalg.eigvals(step[..., 1:, 1:])).max(axis=-1)
+        return np.where(second, full, rates)
 
 
 CD = CentralDifference("cd", 2, np.array([0.0]), np.zeros((1, 1)), np.array([1.0]), second_order=True)
@@ -206,9 +205,12 @@ class Integrator:
 
 def integrate(f: Callable[[float, np.ndarray], np.ndarray], y0: np.ndarray, step: float, steps: int,
               tableau: Tableau) -> tuple[np.ndarray, np.ndarray]:
-    """y' = f(t, y) from y(0) = ``y0`` by ``steps`` fixed steps of ``step`` [s] with ``tableau``.
+    """y' = f(t, y) from y(0) = ``y0`` by ``steps`` fixed steps of ``step`` [s] with ``tableau`` (for the
+    central difference, y = (x, x') with f = (x', x''): ``central_difference``).
 
     Returns (times (steps + 1,) [s], states (steps + 1, n))."""
+    if tableau.second_order:
+        return central_difference(f, y0, step, steps)
     y = np.array(y0, dtype=float)
     out = np.empty((steps + 1, y.size))
     out[0] = y
@@ -219,6 +221,25 @@ def integrate(f: Callable[[float, np.ndarray], np.ndarray], y0: np.ndarray, step
             k[s] = f(t + tableau.c[s] * step, y + step * (tableau.a[s, :s] @ k[:s]))
         y = y + step * (tableau.b @ k)
         t += step
+        out[i + 1] = y
+    return np.arange(steps + 1) * step, out
+
+
+def central_difference(f: Callable[[float, np.ndarray], np.ndarray], y0: np.ndarray, step: float,
+                       steps: int) -> tuple[np.ndarray, np.ndarray]:
+    """y = (x, v) with y' = f(t, y) = (v, a(t, x, v)) by ``steps`` central-difference steps of ``step`` [s]
+    (``CentralDifference``; Python, for small systems and tests). Returns (times [s], states)."""
+    y = np.array(y0, dtype=float)
+    n = y.size // 2
+    out = np.empty((steps + 1, y.size))
+    out[0] = y
+    accel = f(0.0, y)[n:]
+    for i in range(steps):
+        half = y[n:] + 0.5 * step * accel
+        y[:n] += step * half
+        y[n:] = half + 0.5 * step * accel
+        accel = f((i + 1) * step, y)[n:]
+        y[n:] = half + 0.5 * step * accel
         out[i + 1] = y
     return np.arange(steps + 1) * step, out
 

@@ -17,15 +17,43 @@ from tests.test_stepping import STIFF
 
 def test_an_undamped_mode_keeps_its_amplitude_up_to_h_omega_2():
     """|R| = 1 for an undamped mode (lambda = +-i omega) while h omega < 2 and above 1 beyond, so the
-    stability limit is 2 / omega (Hughes, 9.1); a damped mode decays; a first-order mode v' = lambda v
-    is stable while h |lambda| <= 2."""
+    stability limit is 2 / omega (Hughes, 9.1); a damped mode decays; a first-order mode v' = lambda v,
+    its acceleration carried from rates predicted a step ahead, is stable while h |lambda| <= 1: the
+    recursion of (h v, h^2 a) has the characteristic polynomial r^2 - (1 + 3z/2) r + z/2, whose root -1
+    comes at z = -1; checked by stepping v' = -1000 v with the rule itself at 0.95 and 1.05 ms."""
     z = 1j * np.array([0.5, 1.0, 1.9, 1.999])
     np.testing.assert_allclose(rk.CD.amplification(z), 1.0, atol=1e-12)
     assert np.all(rk.CD.amplification(1j * np.array([2.01, 2.5])) > 1.0)
     assert rk.CD.stable_step(np.array([3.0e4j, -3.0e4j]), 1.0, 1e-2) == pytest.approx(2.0 / 3.0e4, rel=1e-6)
     assert np.all(rk.CD.amplification(np.array([-0.02 + 1.0j, -0.1 + 1.5j])) < 1.0)
-    assert rk.CD.amplification(np.array([-2.0]))[0] == pytest.approx(1.0)
-    assert rk.CD.amplification(np.array([-2.2]))[0] > 1.0
+    assert rk.CD.amplification(np.array([-1.0]))[0] == pytest.approx(1.0)
+    assert rk.CD.amplification(np.array([-1.05]))[0] > 1.0
+
+    def decay(t, y):  # v' = -1000 v
+        return np.array([y[1], -1000.0 * y[1]])
+
+    for factor, grows in ((0.95, False), (1.05, True)):
+        _, ys = rk.integrate(decay, np.array([0.0, 1.0]), factor * 1e-3, 2000, rk.CD)
+        with np.errstate(over="ignore", invalid="ignore"):
+            assert (not np.isfinite(ys[-1, 1]) or abs(ys[-1, 1]) > 1.0) == grows
+
+
+def test_a_damped_mode_decays_below_the_limit_and_grows_above_it():
+    """A second method for the damped mode's spectral radius: x'' + 2 zeta w x' + w^2 x = 0 stepped by the
+    rule itself (``rk.integrate``) at 0.98 of ``stable_step`` decays, at 1.02 grows; the limit is below the
+    undamped 2 / w (damping shortens it)."""
+    w, zeta = 1000.0, 0.05
+    lam = w * np.array([-zeta + 1j * np.sqrt(1 - zeta**2), -zeta - 1j * np.sqrt(1 - zeta**2)])
+    limit = rk.CD.stable_step(lam, 1.0, 0.0)
+    assert 1.8 / w < limit < 2.0 / w
+
+    def f(t, y):
+        return np.array([y[1], -2 * zeta * w * y[1] - w**2 * y[0]])
+
+    with np.errstate(over="ignore", invalid="ignore"):
+        amp = {factor: np.abs(rk.integrate(f, np.array([1.0, 0.0]), factor * limit, 4000, rk.CD)[1][-200:, 0]).max()
+               for factor in (0.98, 1.02)}
+    assert amp[0.98] < 1.0 and not amp[1.02] <= 1.0, amp  # grown, or past the floats (nan)
 
 
 def test_the_limit_holds_in_the_kernel():
