@@ -168,7 +168,7 @@ SHIPPED = {
     "rub": ("air_gap", "filler_10", "filler_20", "filler_5", "full_360", "none"),
     "bearing": ("damped", "damped_paper", "overhung_fan", "rolling_element", "rolling_element_paper", "squeeze_film"),
     "speed": ("constant", "constant_deceleration", "exponential", "table", "torque_balance"),
-    "integrator": ("dp54", "rk4", "rk43", "rk6"),
+    "integrator": ("cd", "dp54", "rk4", "rk43", "rk6"),
     "experiment": ("clearance_study", "converged", "filler_study", "full_rub", "paper"),
 }
 
