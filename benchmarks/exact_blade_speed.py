@@ -1,8 +1,9 @@
 """The exact blade's cost against the modal blade's, side by side in one run (README, "Two blade
 models"; not a test): the 5 cm default case over its first 0.05 s (the first contact included; or the
 seconds given), each model twice, interleaved, the ceiling chosen for each (error-controlled: modal 61 us,
-exact 52 us off the case and 5.9 us while a tip touches it); the best wall time per simulated second of
-each, the set-up included, and their ratio.
+exact 52 us off the case and 5.9 us while a tip touches it), and the exact blade under the central-difference
+rule (``integrator=cd``: 6 us, 18 us off the case over 1.2 s); the best wall time per simulated second of
+each, the set-up included, and the exact blade's ratios to the modal one.
 
 Run:
     OPENBLAS_NUM_THREADS=1 python benchmarks/exact_blade_speed.py [seconds, default 0.05]"""
@@ -16,7 +17,8 @@ from convergence_table import config
 
 from pipeline.stages.transient import simulate
 
-MODELS = (("modal", []), ("exact", ["model.blade_model=exact"]))
+MODELS = (("modal", []), ("exact", ["model.blade_model=exact"]),
+          ("exact, cd", ["model.blade_model=exact", "integrator=cd"]))
 
 
 def main(duration: float = 0.05) -> None:
@@ -29,8 +31,10 @@ def main(duration: float = 0.05) -> None:
             sim = simulate(config([*over, f"transient.duration={duration}"]), progress=False)
             walls.setdefault(name, []).append((time.perf_counter() - t0) / duration)
             print(f"{name}: step {sim.result.step.step:.3g} s, {walls[name][-1]:.1f} s per simulated s", flush=True)
-    modal, exact = min(walls["modal"]), min(walls["exact"])
-    print(f"modal {modal:.1f} s/s, exact {exact:.1f} s/s: the exact blade costs {exact / modal:.1f}x")
+    modal = min(walls["modal"])
+    for name in ("exact", "exact, cd"):
+        best = min(walls[name])
+        print(f"modal {modal:.2f} s/s, {name} {best:.1f} s/s: the exact blade costs {best / modal:.1f}x")
 
 
 if __name__ == "__main__":

@@ -17,8 +17,13 @@ Each run prints the transit-averaged peak contact load (the total tip load avera
 axial transit 2L/c_b, trapezoid rule), its time, the raw peak, the evaluations and Jacobians, and the
 wall time.
 
+``--switch step_us stride end [quiet]`` runs the central-difference rule instead with a contact-predicting
+step (``switched_central_difference``): a long step of ``stride`` steps while no tip can reach the case
+within it (and none has touched it for ``quiet`` seconds), to ``end`` [s].
+
 Run:
-    OPENBLAS_NUM_THREADS=1 python benchmarks/implicit_probe.py [step_us ...]   (default 2.5 5 10 20 40)"""
+    OPENBLAS_NUM_THREADS=1 python benchmarks/implicit_probe.py [step_us ...]   (default 2.5 5 10 20 40)
+    OPENBLAS_NUM_THREADS=1 python benchmarks/implicit_probe.py --switch 6 3 1.2 0.005"""
 
 from __future__ import annotations
 
@@ -158,6 +163,64 @@ def central_difference(h: float, free_step: float | None = None, end: float = EN
     return np.array(times), np.array(loads), hs
 
 
+def far_from_case(hs: Harness, step: float) -> bool:
+    """Whether no tip touched the case at the last evaluation and none can reach it within ``step`` [s] at
+    its radial rate there (``Scratch.reach``, ``reach_rate``: each present tip's reach and its rate)."""
+    s, present = hs.kernel.scratch, hs.state.present
+    reach = s.reach[present] + np.maximum(s.reach_rate[present], 0.0) * step
+    return hs.load() == 0.0 and bool(np.all(reach < hs.kernel.contact.clearance))
+
+
+def switched_central_difference(h: float, stride: int, end: float = END, quiet: float = 0.0
+                                ) -> tuple[np.ndarray, np.ndarray, Harness]:
+    """The central-difference rule with a contact-predicting step: a long step of ``stride`` h [s] while
+    ``far_from_case`` before and after it and no tip has touched the case for ``quiet`` [s], else steps of
+    h; a long step that ends near the case is taken again from its start in a step of h (the state and
+    its acceleration restored). The steps stay on the
+    grid of h. Stops at ``end`` [s] or when the disk centre leaves 0.3 m (a blow-up; printed with the
+    long steps and retakes so far). ``Harness.peak_radius`` as ``central_difference``."""
+    hs = Harness(end)
+    y = np.ascontiguousarray(hs.setup.initial_state(), dtype=float)
+    n = (y.size - 2) // 2
+    pos, rate = np.r_[np.arange(n), 2 * n], np.r_[np.arange(n, 2 * n), 2 * n + 1]
+    accel = hs.f(0.0, y)[rate]
+    times, loads = [0.0], [hs.load()]
+    done, total, longs, retakes = 0, int(round(end / h)), 0, 0
+    touched = -np.inf  # the last step's time with a tip on the case [s]
+
+    def step(accel: np.ndarray, size: float, t: float) -> np.ndarray:
+        half = y[rate] + 0.5 * size * accel
+        y[pos] += size * half
+        y[rate] = half + 0.5 * size * accel
+        new = hs.f(t + size, y)[rate]
+        y[rate] = half + 0.5 * size * new
+        return new
+
+    while done < total:
+        t, long = done * h, stride * h
+        if stride > 1 and done + stride <= total and t - touched >= quiet and far_from_case(hs, long):
+            before, carried = y.copy(), accel.copy()
+            accel = step(accel, long, t)
+            if far_from_case(hs, long):
+                done, longs = done + stride, longs + 1
+            else:
+                y[:], retakes = before, retakes + 1
+                accel, done = step(carried, h, t), done + 1
+        else:
+            accel, done = step(accel, h, t), done + 1
+        times.append(done * h)
+        loads.append(hs.load())
+        if hs.load() > 0.0:
+            touched = done * h
+        radius = disk_radius(y, hs.kernel)
+        hs.peak_radius = max(hs.peak_radius, radius)
+        if not radius < 0.3:
+            print(f"blew up at {done * h:.6f} s after {longs} long steps and {retakes} retakes", flush=True)
+            break
+    hs.longs, hs.retakes = longs, retakes
+    return np.array(times), np.array(loads), hs
+
+
 def transit_peak(times: np.ndarray, loads: np.ndarray, window: float) -> tuple[float, float]:
     """The largest average of the load over [t - window, t] (trapezoid rule between the steps, the load
     zero before the start) and its time [s]."""
@@ -187,5 +250,20 @@ def main(steps_us: list[float]) -> None:
               f"{hs.jacobians} | {time.perf_counter() - t0:.0f} |", flush=True)
 
 
+def switched(step_us: float, stride: int, end: float, quiet: float) -> None:
+    """``switched_central_difference`` at h = ``step_us`` [us] and a long step of ``stride`` h, to ``end`` [s],
+    long steps ``quiet`` [s] after the last contact."""
+    t0 = time.perf_counter()
+    times, loads, hs = switched_central_difference(step_us * 1e-6, stride, end, quiet)
+    peak, at = transit_peak(times, loads, hs.kernel.contact.transit_time)
+    print(f"switched central difference, {step_us:g} / {stride * step_us:g} us, quiet {quiet:g} s, to "
+          f"{times[-1]:.4f} s: transit-averaged load {peak / 1e6:.3f} MN at {at:.4f} s, movement "
+          f"{hs.peak_radius * 100:.3f} cm, {hs.evaluations} evaluations, {hs.longs} long steps, {hs.retakes} "
+          f"retaken, {time.perf_counter() - t0:.0f} s")
+
+
 if __name__ == "__main__":
-    main([float(a) for a in sys.argv[1:]] or [2.5, 5.0, 10.0, 20.0, 40.0])
+    if sys.argv[1:2] == ["--switch"]:  # --switch step_us stride end [quiet]
+        switched(float(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4]), float((sys.argv[5:] or [0.0])[0]))
+    else:
+        main([float(a) for a in sys.argv[1:]] or [2.5, 5.0, 10.0, 20.0, 40.0])

@@ -1,7 +1,8 @@
 """The central-difference rule (``integrator=cd``, ``rk.CentralDifference``, ``loop.integrate_central``):
 its stability against the closed form h omega < 2 and in the kernel, its second order on the rotor
-against a fine RK4 run, and the exact blade's first impact against the error-controlled rk43 run, in
-fewer evaluations."""
+against a fine RK4 run, the exact blade's first impact against the error-controlled rk43 run, in
+fewer evaluations, and its long step off the case: the samples inside it, and steps that the samples do
+not set."""
 
 from __future__ import annotations
 
@@ -108,3 +109,49 @@ def test_the_exact_blades_first_impact_in_fewer_evaluations():
     assert a.disk_radial.value == pytest.approx(b.disk_radial.value, rel=5e-4)
     assert a.transit_contact_load.value == pytest.approx(b.transit_contact_load.value, rel=3e-2)
     assert ours.result.evaluations < theirs.result.evaluations / 3
+
+
+def _exact_run(over: list[str]):
+    res = simulate(compose_config(["stage=transient", "model.blade_model=exact", "integrator=cd", *over]),
+                   progress=False).result
+    assert res.status == "ok"
+    return res
+
+
+def test_the_long_steps_samples_inside_them_are_the_steps_interpolant():
+    """The exact blade's first 0.01 s at 5 cm, before any tip nears the case: every step is long (for this
+    run 2 steps of 8 us), every sample stored (decimate 1), those inside a long step by its cubic Hermite
+    interpolant. Against RK4 at 1 us the disk centre's error at a sample inside a step is that at the
+    step's ends, interpolated (the error is the rule's, smooth in time): within 2 % of the disk's
+    movement over the step (measured 0.01 %); a sample frozen at the step's start would be 50 % off."""
+    res = _exact_run(["transient.duration=0.01", "transient.decimate=1"])
+    stride = res.step.stride
+    assert stride > 1 and res.evaluations == res.steps // stride + 1
+    ref = simulate(compose_config(["stage=transient", "model.blade_model=exact", "integrator=rk4",
+                                   "integrator.step=1e-6", "transient.duration=0.01",
+                                   f"transient.decimate={round(res.step.step / 1e-6)}"]), progress=False).result
+    at = np.searchsorted(res.time, ref.time - 1e-12)
+    assert np.allclose(res.time[at], ref.time, rtol=0, atol=1e-12) and np.array_equal(at, np.arange(len(at)))
+    error, centre = res.disk_centre() - ref.disk_centre(), res.disk_centre()
+    ends = np.arange(0, len(at) - stride, stride)
+    worst, moved = 0.0, 0.0
+    for k in range(1, stride):
+        share = k / stride
+        between = (1 - share) * error[ends] + share * error[ends + stride]
+        worst = max(worst, np.abs(error[ends + k] - between).max())
+        moved = max(moved, np.abs(centre[ends + stride] - centre[ends]).max())
+    assert worst < 0.02 * moved, (worst, moved)
+
+
+def test_the_steps_do_not_depend_on_the_samples():
+    """The exact blade to 0.02 s (its first contacts from 0.013 s, long steps before and short ones on the
+    case): storing every step or every 7th changes neither the evaluations nor any extreme, and the
+    samples they share are the same."""
+    runs = [_exact_run(["transient.duration=0.02", f"transient.decimate={k}"]) for k in (1, 7)]
+    every, some = runs
+    assert every.evaluations == some.evaluations and every.steps == some.steps
+    assert every.peaks.transit_load[0] > 0.0, "a tip reaches the case"
+    for name in ("disk_radius", "contact_load", "transit_load", "first_contact", "tip_load"):
+        np.testing.assert_array_equal(getattr(every.peaks, name), getattr(some.peaks, name))
+    shared = np.searchsorted(every.time, some.time - 1e-12)
+    np.testing.assert_allclose(every.state[shared], some.state, rtol=1e-12, atol=1e-15)

@@ -626,13 +626,16 @@ def _exact_energy_balance(model, br, rod, res, case, unbalance, speed, grid=201,
     return energy - energy[0], integral(power), integral(friction)
 
 
-def test_exact_kernel_energy_balance_with_case_contact_and_friction(rotor, disc):
+@pytest.mark.parametrize("method", ["rk4", "cd"])
+def test_exact_kernel_energy_balance_with_case_contact_and_friction(rotor, disc, method):
     """A constant-speed run of the exact blades (4 blades, the shaft on damped bearings, internal and
     blade damping) after a blade loss into the case 4 mm from the tips (1e10 N/m, Coulomb friction mu
     0.1 / 0.01; the tips hit it at up to 1.7 MN): Jacobi's energy function of every blade point by brute
     force (trapezoid rule, exact rotation, complex-step velocities; not the kernel's quadrature) changes
     by the work of the drive, the unbalance, the damping and the friction within 1e-3 of the largest
-    change (measured 2.9e-4); the friction's work is 2.9 % of it. The residual is the kernel's first
+    change (measured 2.9e-4 by RK4 at 4 us; 4.7e-4 by the central-difference rule at 4 us, a quarter of
+    the evaluations, 1.1e-3 when its forces see the half-step rates); the friction's work is 2.9 % of
+    it. The residual is the kernel's first
     order in the disk tilt (here up to 0.012 rad): 3.5e-5 at a third of the amplitude, 1.6 % at 10 kg m
     into 1 cm (0.1 rad); it does not shrink with the step."""
     from solvers import transient
@@ -654,7 +657,7 @@ def test_exact_kernel_energy_balance_with_case_contact_and_friction(rotor, disc)
         y0[model.ns + j * rod.size: model.ns + (j + 1) * rod.size] = rest
     y0[-1] = SPEED
     res = transient.run(model, y0, transient.RunOptions(duration=0.014, decimate=1, bearing_failure=False),
-                        transient.Integrator(method="rk4", step=4e-6))
+                        transient.Integrator(method=method, step=4e-6))
     assert res.status == "ok" and res.tips.force.max() > 1e5
     change, work, friction = _exact_energy_balance(model, br, rod, res, case, unbalance, SPEED)
     np.testing.assert_allclose(change, work, atol=1e-3 * np.abs(change).max())

@@ -16,10 +16,11 @@ from numba import njit
 
 from ..embedded import error_norm, landing, next_step
 from .compiled import FAST, HOT
-from .events import RUNNING, UNSTABLE, disk_radius, record_row, sample_bearing_loads, track_loads
+from .events import RUNNING, UNSTABLE, disk_radius, track_loads
 from .linalg import copy_into
 from .loop import after_step, combine, drop_lost_blade
 from .rhs import rhs, tip_state
+from .samples import hermite, record_sample
 from .structures import Counters
 
 #: a step below this share of the ceiling ends the run as numerically unstable
@@ -93,17 +94,6 @@ def ceiling(state, control):
 
 
 @njit(cache=True, inline='always')
-def hermite(y0, f0, y1, f1, h, theta, out):
-    """The cubic Hermite interpolant of a step of h [s] from (y0, f0 = y0') to (y1, f1 = y1') at the
-    fraction ``theta`` of it into ``out`` (third order: the dense output of RK4 and its embedded pair)."""
-    t2, t3 = theta * theta, theta * theta * theta
-    a0, b0 = 2.0 * t3 - 3.0 * t2 + 1.0, h * (t3 - 2.0 * t2 + theta)
-    a1, b1 = 3.0 * t2 - 2.0 * t3, h * (t3 - t2)
-    for i in range(y0.shape[0]):
-        out[i] = a0 * y0[i] + b0 * f0[i] + a1 * y1[i] + b1 * f1[i]
-
-
-@njit(cache=True, inline='always')
 def touching(state):
     """Whether a tip touches the case at the end of the accepted step (its diagnostics) or touched at its
     start (the contact state of the step before)."""
@@ -127,16 +117,6 @@ def refine_loads(t, h, y, stages, kernel, state, peaks):
         tip_state(stages[s] if end else mid, kernel, state)
         if not end:
             track_loads(t + 0.5 * h, mid[mid.shape[0] - 1], state.tips, peaks)
-
-
-@njit(cache=True, inline='always')
-def record_sample(t, y, kernel, state, rec, row):
-    """Store the state y at t [s] with its tips' diagnostics (into ``state.tips``) and bearing loads at
-    ``row``; the next row."""
-    tip_state(y, kernel, state)
-    if row < rec.time.shape[0]:
-        sample_bearing_loads(y, kernel, state, rec.bearing_load[row])
-    return record_row(t, y, state.tips, rec, row)
 
 
 @njit(cache=True, inline='always')

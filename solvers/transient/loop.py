@@ -1,5 +1,6 @@
 """The integration loops: fixed explicit Runge-Kutta steps over a Butcher tableau (``solvers.rk``), fixed
-central-difference steps of the second-order equations (``rk.CentralDifference``), or error-controlled
+central-difference steps of the second-order equations (``rk.CentralDifference``; with exact blades a long
+step of several while no tip can reach the case), or error-controlled
 steps of an embedded pair (``adaptive``), each accepted step followed by the post-step events
 (``events``). They know the physics only through ``rhs``."""
 
@@ -25,6 +26,7 @@ from .events import (
 )
 from .linalg import copy_into
 from .rhs import rhs, tip_state
+from .samples import hermite, record_sample
 from .structures import Counters
 
 
@@ -104,14 +106,15 @@ def after_step(y, kernel, state, rec, guards, at, before, due):
 
 
 @njit(cache=True, inline='always')
-def close_fixed_step(y, at, done, kernel, state, rec, guards, before):
-    """What follows a fixed step of ``guards.step`` from ``at.time`` to the state y, the run's ``done``-th: the
-    tips' diagnostics at the accepted state (its own rates), then ``after_step``, the sample when due
-    (every ``guards.decimate``-th step and the run's last). Returns ``after_step``'s Counters and radius."""
+def close_fixed_step(y, at, done, kernel, state, rec, guards, before, h):
+    """What follows a step of h [s] (``guards.step``, or a central-difference long step, several of them)
+    from ``at.time`` to the state y, the run's ``done``-th step behind it: the tips' diagnostics at the
+    accepted state (its own rates), then ``after_step``, the sample when due (every
+    ``guards.decimate``-th step and the run's last). Returns ``after_step``'s Counters and radius."""
     tip_state(y, kernel, state)
     due = done % guards.decimate == 0 or done == guards.steps
-    return after_step(y, kernel, state, rec, guards, Counters(at.time + guards.step, done, at.rows, at.events,
-                                                              RUNNING), before, due)
+    return after_step(y, kernel, state, rec, guards, Counters(at.time + h, done, at.rows, at.events, RUNNING),
+                      before, due)
 
 
 @njit(**HOT)
@@ -129,24 +132,38 @@ def integrate(y, start, nsteps, stepper, kernel, state, rec, guards):
     for step in range(nsteps):
         drop_lost_blade(at.time, kernel, state)
         rk_step(at.time, y, h, tableau, kernel, state, stages, tmp)
-        at, before = close_fixed_step(y, at, start.steps + step + 1, kernel, state, rec, guards, before)
+        at, before = close_fixed_step(y, at, start.steps + step + 1, kernel, state, rec, guards, before, h)
         if at.status != RUNNING:
             return Counters(at.time, step + 1, at.rows, at.events, at.status)
     return Counters(at.time, nsteps, at.rows, at.events, RUNNING)
 
 
 class CentralStepper(NamedTuple):
-    """A central-difference run's work arrays: ``rate`` (2, len(y)), dy/dt at the current state (the next
-    step's accelerations; carried from one kernel call to the next) and the half-step rates, and
-    ``started`` (1,): whether ``rate`` holds the current state's yet."""
+    """A central-difference run's work arrays and its long step: ``rate`` (2, len(y)), dy/dt at the current
+    state (the next step's accelerations; carried from one kernel call to the next) and the half-step
+    rates; ``saved`` (5, len(y)): a long step's start (the state, its dy/dt; to take it again short) and
+    its interpolation's rates at both ends and a sample's state; ``started`` (1,): whether ``rate`` holds
+    the current state's yet; ``clock`` (2,): the last time a tip touched the case [s] (-inf: never) and
+    the evaluations so far. A long step is ``stride`` steps (1: none), taken while no tip can reach the
+    case within it and none has touched it for ``quiet`` [s] (``long_step_due``)."""
 
     rate: np.ndarray
+    saved: np.ndarray
     started: np.ndarray
+    clock: np.ndarray
+    stride: int
+    quiet: float
 
 
-def central_stepper(size: int) -> CentralStepper:
-    """The CentralStepper of a state of ``size`` components."""
-    return CentralStepper(np.zeros((2, size)), np.zeros(1, dtype=np.int64))
+#: ``CentralStepper.clock``: the last time a tip touched the case, the evaluations so far
+TOUCHED, EVALUATIONS = 0, 1
+
+
+def central_stepper(size: int, stride: int = 1, quiet: float = 0.0) -> CentralStepper:
+    """The CentralStepper of a state of ``size`` components, long steps of ``stride`` steps ``quiet`` [s]
+    after the last contact."""
+    return CentralStepper(np.zeros((2, size)), np.zeros((5, size)), np.zeros(1, dtype=np.int64),
+                          np.array([-np.inf, 0.0]), int(stride), float(quiet))
 
 
 @njit(cache=True, inline='always')
@@ -166,20 +183,98 @@ def central_step(t, y, h, kernel, state, rate, half):
         y[r] = half[r] + 0.5 * h * rate[r]
 
 
+@njit(cache=True, inline='always')
+def far_from_case(kernel, state, span):
+    """Whether no present tip touches the case or its lining (``state.tips``) and none reaches the case
+    within ``span`` [s] at its radial rate (``Scratch.reach``, ``reach_rate``, of the last evaluation)."""
+    s, clearance = kernel.scratch, kernel.contact.clearance
+    for j in range(state.present.shape[0]):
+        if state.present[j]:
+            if state.tips.force[j] > 0.0 or s.reach[j] + max(s.reach_rate[j], 0.0) * span >= clearance:
+                return False
+    return True
+
+
+@njit(cache=True, inline='always')
+def long_step_due(at, done, stepper, kernel, state, guards):
+    """Whether the step from ``at`` (the run's ``done``-th step behind it) is a long one: a stride of steps
+    that stays within the run, ``stepper.quiet`` [s] after the last contact, ``far_from_case``."""
+    stride = stepper.stride
+    return (stride > 1 and done + stride <= guards.steps and at.time - stepper.clock[TOUCHED] >= stepper.quiet
+            and far_from_case(kernel, state, stride * guards.step))
+
+
+@njit(cache=True, inline='always')
+def rates_of(y, rate, out):
+    """dy/dt of a central-difference state into ``out``: its own rates for the positions (q', Omega), the
+    accelerations of ``rate`` for the rates."""
+    n = (y.shape[0] - 2) // 2
+    for i in range(n + 1):
+        p, r = (i, n + i) if i < n else (2 * n, 2 * n + 1)
+        out[p], out[r] = y[r], rate[r]
+
+
+@njit(cache=True, inline='always')
+def record_inside(at, done, units, y, rate, stepper, kernel, state, rec, guards):
+    """Store the samples strictly inside the long step of ``units`` steps from ``at`` (the run's ``done``-th
+    step behind it; its start and dy/dt in ``stepper.saved``) to y (dy/dt ``rate``), interpolated
+    (``samples.hermite``): every ``guards.decimate``-th step of the run; the next row."""
+    saved, h = stepper.saved, guards.step
+    rates_of(saved[0], saved[1], saved[2])
+    rates_of(y, rate, saved[3])
+    row = at.rows
+    for k in range(1, units):
+        if (done + k) % guards.decimate == 0:
+            hermite(saved[0], saved[2], y, saved[3], units * h, k / units, saved[4])
+            row = record_sample(at.time + k * h, saved[4], kernel, state, rec, row)
+    return row
+
+
+@njit(cache=True, inline='always')
+def long_or_short_step(at, done, y, kernel, state, stepper, guards):
+    """A long step (``long_step_due``) if it ends ``far_from_case``, else one step of ``guards.step`` (a long
+    one that ends near the case is taken again short from its start); the steps it made."""
+    h, rate, half, saved = guards.step, stepper.rate[0], stepper.rate[1], stepper.saved
+    stepper.clock[EVALUATIONS] += 1.0
+    if long_step_due(at, done, stepper, kernel, state, guards):
+        copy_into(saved[0], y)
+        copy_into(saved[1], rate)
+        central_step(at.time, y, stepper.stride * h, kernel, state, rate, half)
+        if far_from_case(kernel, state, stepper.stride * h):
+            return stepper.stride
+        copy_into(y, saved[0])
+        copy_into(rate, saved[1])
+        stepper.clock[EVALUATIONS] += 1.0
+    central_step(at.time, y, h, kernel, state, rate, half)
+    return 1
+
+
 @njit(**HOT)
 def integrate_central(y, start, nsteps, stepper, kernel, state, rec, guards):
     """``integrate`` by central-difference steps (``CentralStepper``): the same events, extremes, samples and
-    stops after each step; one evaluation a step (and one at the run's start, or when a blade is lost)."""
-    h = guards.step
-    rate, half = stepper.rate[0], stepper.rate[1]
+    stops after each step; one evaluation a step (and one at the run's start, or when a blade is lost).
+    Off the case the steps may be long (``long_or_short_step``), the samples inside them interpolated
+    (``record_inside``): the steps do not depend on the samples. The call ends at its ``nsteps``-th step
+    or just beyond it (a long step over it). Returns the Counters where it ended (its steps: this
+    call's)."""
+    rate = stepper.rate[0]
     at = start
     before = disk_radius(y, kernel)
-    for step in range(nsteps):
+    taken = 0
+    while taken < nsteps:
         if drop_lost_blade(at.time, kernel, state) or stepper.started[0] == 0:
             rhs(at.time, y, rate, kernel, state)
+            stepper.clock[EVALUATIONS] += 1.0
             stepper.started[0] = 1
-        central_step(at.time, y, h, kernel, state, rate, half)
-        at, before = close_fixed_step(y, at, start.steps + step + 1, kernel, state, rec, guards, before)
+        done = start.steps + taken
+        units = long_or_short_step(at, done, y, kernel, state, stepper, guards)
+        if units > 1:
+            at = Counters(at.time, at.steps, record_inside(at, done, units, y, rate, stepper, kernel, state, rec,
+                                                           guards), at.events, RUNNING)
+        at, before = close_fixed_step(y, at, done + units, kernel, state, rec, guards, before, units * guards.step)
+        taken += units
+        if not far_from_case(kernel, state, 0.0):  # a tip on the case or its lining
+            stepper.clock[TOUCHED] = at.time
         if at.status != RUNNING:
-            return Counters(at.time, step + 1, at.rows, at.events, at.status)
-    return Counters(at.time, nsteps, at.rows, at.events, RUNNING)
+            return Counters(at.time, taken, at.rows, at.events, at.status)
+    return Counters(at.time, taken, at.rows, at.events, RUNNING)

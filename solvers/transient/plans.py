@@ -15,8 +15,16 @@ from ..rules import InputError
 from .adaptive import ACCEPTED, EVALUATIONS, REJECTED, Stepper, integrate_adaptive, new_control
 from .build import TransientModel
 from .inputs import RunOptions
-from .loop import CentralStepper, FixedStepper, central_stepper, fixed_stepper, integrate, integrate_central
-from .stepping import StepChoice, nice_floor, top_speed
+from .loop import EVALUATIONS as CENTRAL_EVALUATIONS
+from .loop import (
+    CentralStepper,
+    FixedStepper,
+    central_stepper,
+    fixed_stepper,
+    integrate,
+    integrate_central,
+)
+from .stepping import CENTRAL_QUIET, StepChoice, nice_floor, top_speed
 from .structures import Counters, Guards, Kernel, Recorder, RunState
 
 #: the most steps a run may take (a model that asks for more, e.g. a case stiffness of 1e15 N/m, is refused)
@@ -91,7 +99,7 @@ class CentralPlan(FixedPlan):
         return integrate_central(y, at, end - at.steps, self.stepper, kernel, state, rec, self.guards)
 
     def evaluations(self, steps: int) -> int:
-        return steps + 1  # one a step, and the start's
+        return int(self.stepper.clock[CENTRAL_EVALUATIONS])  # one a step, a long step taken again twice, the start's
 
 
 @dataclass
@@ -137,7 +145,8 @@ def fixed_plan(model: TransientModel, options: RunOptions, integrator: Integrato
     central = integrator.tableau.second_order
     kind = CentralPlan if central else FixedPlan
     return kind(guards=guards_of(model, options, choice.step, nsteps),
-                stepper=central_stepper(size) if central else fixed_stepper(integrator.tableau.arrays(), size),
+                stepper=(central_stepper(size, choice.stride, CENTRAL_QUIET) if central
+                         else fixed_stepper(integrator.tableau.arrays(), size)),
                 nsteps=nsteps, per_chunk=per_chunk, rows=nsteps // options.decimate + 2, turns=nsteps + 2,
                 ring=int(model.kernel.contact.transit_time / choice.step) + 3)
 

@@ -51,8 +51,15 @@ STEPS_PER_CONTACT_PERIOD = 50
 ADAPTIVE_STEPS_PER_CONTACT_PERIOD = 20
 #: steps per period of an exact blade's tip ringing on the case (the pressed kernel's fastest mode)
 STEPS_PER_TIP_PERIOD = 10
-#: the fraction of the linear stability limit the automatic step keeps
+#: the fraction of the linear stability limit the automatic step keeps (and the central-difference rule's
+#: long step off the case: at 0.73 and 0.88 of the free kernel's limit the exact blade's 5 cm run blew up in
+#: the free run-down after the rub, at 0.44 it holds; ``benchmarks/implicit_probe.py --switch``)
 SAFETY = 0.5
+#: how long [s] after the last contact the central-difference rule takes its long step again: switching
+#: between the two steps every few steps feeds the fastest modes (the variable-step rule is stable for each
+#: step alone, not for their alternation) and blew up the exact blade's 5 cm run at 0.26 s while its tips
+#: rub; 5 ms holds it through the rub (``benchmarks/implicit_probe.py --switch 6 3 1.2 0.005``)
+CENTRAL_QUIET = 5.0e-3
 #: the fraction of it an error-controlled method's ceiling keeps (its error control catches the contact's
 #: nonlinearity, which the fixed step's margin is for)
 ADAPTIVE_SAFETY = 0.9
@@ -78,12 +85,14 @@ class StepChoice:
     contact_step: float
     automatic: bool
     adaptive: bool = False
+    stride: int = 1
 
     def metadata(self) -> dict:
         """The choice as plain data (status.json)."""
         return {"step": self.step, "automatic": self.automatic, "adaptive": self.adaptive,
                 "stability_limit": self.limit, "top_eigenvalue": self.top_eigenvalue,
-                "contact_frequency": self.contact_frequency, "contact_step": self.contact_step}
+                "contact_frequency": self.contact_frequency, "contact_step": self.contact_step,
+                "long_step": self.stride * self.step}
 
 
 class StepTooLarge(InputError):
@@ -195,6 +204,16 @@ def step_basis(kernel: Kernel, state: RunState, speed: float, lumped_mass: float
     return StepBasis(lam, omega_c, tips, free)
 
 
+def central_stride(basis: StepBasis, integrator: Integrator, duration: float, step: float) -> int:
+    """The central-difference rule's long step off the case, in steps of ``step`` [s] (1: none): with exact
+    blades, whose tips ring on the case, the most steps within SAFETY x the rule's stability limit on the
+    free kernel (no tip touching; ``loop.long_step_due`` takes it only off the case)."""
+    if not integrator.tableau.second_order or basis.free_eigenvalues is None:
+        return 1
+    free = SAFETY * integrator.tableau.stable_step(basis.free_eigenvalues, duration, GROWTH)
+    return max(1, int(free / step * (1.0 + 1e-12)))
+
+
 def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check: bool = True) -> StepChoice:
     """The step of a run: a fixed step, refused beyond the method's stability limit, or 'auto': the round
     number below SAFETY x the limit and a STEPS_PER_CONTACT_PERIOD-th of the contact period (with exact
@@ -205,7 +224,8 @@ def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check
     touches, and off the case ADAPTIVE_SAFETY x the free kernel's limit. The central-difference rule
     (``rk.CentralDifference``) takes SAFETY x its own limit without the tips' period: it does not damp
     their ringing, and at 5.9 steps a period it keeps the exact blade's transit-averaged load within the
-    load's numerical scatter (``benchmarks/implicit_probe.py``, docs/paper-notes.md, "Which rule, then").
+    load's numerical scatter (``benchmarks/implicit_probe.py``, docs/paper-notes.md, "Which rule, then");
+    with exact blades its automatic step also has a long step off the case (``central_stride``).
 
     Args:
         basis: the eigenvalues and contact frequency (``step_basis``).
@@ -233,7 +253,8 @@ def choose_step(basis: StepBasis, integrator: Integrator, duration: float, check
         return StepChoice(step, limit, top, basis.contact_frequency, contact_step, True, True)
     if integrator.automatic:
         step = nice_floor(min(SAFETY * limit, contact_step))
-        return StepChoice(step, limit, top, basis.contact_frequency, contact_step, True)
+        return StepChoice(step, limit, top, basis.contact_frequency, contact_step, True,
+                          stride=central_stride(basis, integrator, duration, step))
     step = float(integrator.step)
     if check and step > limit:
         raise StepTooLarge(
