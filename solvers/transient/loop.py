@@ -20,13 +20,14 @@ from .events import (
     contact_events,
     disk_radius,
     record_row,
+    sample_bearing_loads,
     stop_code,
     track_peaks,
     update_wear,
 )
 from .linalg import copy_into
 from .rhs import rhs, tip_state
-from .samples import hermite, record_sample
+from .samples import hermite
 from .structures import Counters
 
 
@@ -215,63 +216,80 @@ def rates_of(y, rate, out):
 
 
 @njit(cache=True, inline='always')
-def record_inside(at, done, units, y, rate, stepper, kernel, state, rec, guards):
-    """Store the samples strictly inside the long step of ``units`` steps from ``at`` (the run's ``done``-th
-    step behind it; its start and dy/dt in ``stepper.saved``) to y (dy/dt ``rate``), interpolated
-    (``samples.hermite``): every ``guards.decimate``-th step of the run; the next row."""
+def close_central_step(y, at, done, units, rate, stepper, kernel, state, rec, guards, before):
+    """What follows a central-difference step of ``units`` steps from ``at`` (the run's ``done``-th step behind
+    it; a long step's start and its dy/dt in ``stepper.saved``) to y (dy/dt ``rate``): the samples strictly
+    inside it, every ``guards.decimate``-th step of the run, by the step's cubic Hermite interpolant
+    (``samples.hermite``), then the tips' diagnostics at y (one call site of the inlined ``tip_state``
+    for both) and ``after_step``, as ``close_fixed_step``. Returns ``after_step``'s Counters and radius."""
     saved, h = stepper.saved, guards.step
-    rates_of(saved[0], saved[1], saved[2])
-    rates_of(y, rate, saved[3])
+    if units > 1:
+        rates_of(saved[0], saved[1], saved[2])
+        rates_of(y, rate, saved[3])
     row = at.rows
-    for k in range(1, units):
-        if (done + k) % guards.decimate == 0:
+    for k in range(1, units + 1):
+        point = y
+        if k < units:
+            if (done + k) % guards.decimate != 0:
+                continue
             hermite(saved[0], saved[2], y, saved[3], units * h, k / units, saved[4])
-            row = record_sample(at.time + k * h, saved[4], kernel, state, rec, row)
-    return row
+            point = saved[4]
+        tip_state(point, kernel, state)
+        if k < units:
+            if row < rec.time.shape[0]:
+                sample_bearing_loads(point, kernel, state, rec.bearing_load[row])
+            row = record_row(at.time + k * h, point, state.tips, rec, row)
+    end = done + units
+    due = end % guards.decimate == 0 or end == guards.steps
+    return after_step(y, kernel, state, rec, guards, Counters(at.time + units * h, end, row, at.events, RUNNING),
+                      before, due)
 
 
 @njit(cache=True, inline='always')
-def long_or_short_step(at, done, y, kernel, state, stepper, guards):
-    """A long step (``long_step_due``) if it ends ``far_from_case``, else one step of ``guards.step`` (a long
-    one that ends near the case is taken again short from its start); the steps it made."""
+def take_central_step(at, units, y, kernel, state, stepper, guards):
+    """The step of ``units`` steps of ``guards.step`` from ``at`` (0: an evaluation at the state, the run's
+    start or a lost blade's), taken again as one step when a long one ends near the case
+    (``far_from_case``; its start restored from ``stepper.saved``); the steps it made. One call site of
+    the rule's step (and of the inlined right-hand side)."""
     h, rate, half, saved = guards.step, stepper.rate[0], stepper.rate[1], stepper.saved
-    stepper.clock[EVALUATIONS] += 1.0
-    if long_step_due(at, done, stepper, kernel, state, guards):
+    if units > 1:
         copy_into(saved[0], y)
         copy_into(saved[1], rate)
-        central_step(at.time, y, stepper.stride * h, kernel, state, rate, half)
-        if far_from_case(kernel, state, stepper.stride * h):
-            return stepper.stride
+    while True:
+        central_step(at.time, y, units * h, kernel, state, rate, half)
+        stepper.clock[EVALUATIONS] += 1.0
+        if units <= 1 or far_from_case(kernel, state, units * h):
+            return units
         copy_into(y, saved[0])
         copy_into(rate, saved[1])
-        stepper.clock[EVALUATIONS] += 1.0
-    central_step(at.time, y, h, kernel, state, rate, half)
-    return 1
+        units = 1
 
 
 @njit(**HOT)
 def integrate_central(y, start, nsteps, stepper, kernel, state, rec, guards):
     """``integrate`` by central-difference steps (``CentralStepper``): the same events, extremes, samples and
     stops after each step; one evaluation a step (and one at the run's start, or when a blade is lost).
-    Off the case the steps may be long (``long_or_short_step``), the samples inside them interpolated
-    (``record_inside``): the steps do not depend on the samples. The call ends at its ``nsteps``-th step
-    or just beyond it (a long step over it). Returns the Counters where it ended (its steps: this
-    call's)."""
-    rate = stepper.rate[0]
+    Off the case the steps may be long (``long_step_due``, ``take_central_step``), the samples inside
+    them interpolated (``close_central_step``): the steps do not depend on the samples. The call ends at
+    its ``nsteps``-th step or just beyond it (a long step over it). Returns the Counters where it ended
+    (its steps: this call's)."""
     at = start
     before = disk_radius(y, kernel)
     taken = 0
     while taken < nsteps:
-        if drop_lost_blade(at.time, kernel, state) or stepper.started[0] == 0:
-            rhs(at.time, y, rate, kernel, state)
-            stepper.clock[EVALUATIONS] += 1.0
-            stepper.started[0] = 1
         done = start.steps + taken
-        units = long_or_short_step(at, done, y, kernel, state, stepper, guards)
-        if units > 1:
-            at = Counters(at.time, at.steps, record_inside(at, done, units, y, rate, stepper, kernel, state, rec,
-                                                           guards), at.events, RUNNING)
-        at, before = close_fixed_step(y, at, done + units, kernel, state, rec, guards, before, units * guards.step)
+        if drop_lost_blade(at.time, kernel, state) or stepper.started[0] == 0:
+            units = 0  # dy/dt at the state first
+        elif long_step_due(at, done, stepper, kernel, state, guards):
+            units = stepper.stride
+        else:
+            units = 1
+        units = take_central_step(at, units, y, kernel, state, stepper, guards)
+        if units == 0:
+            stepper.started[0] = 1
+            continue
+        at, before = close_central_step(y, at, done, units, stepper.rate[0], stepper, kernel, state, rec, guards,
+                                        before)
         taken += units
         if not far_from_case(kernel, state, 0.0):  # a tip on the case or its lining
             stepper.clock[TOUCHED] = at.time
