@@ -107,15 +107,19 @@ def after_step(y, kernel, state, rec, guards, at, before, due):
 
 
 @njit(cache=True, inline='always')
-def close_fixed_step(y, at, done, kernel, state, rec, guards, before, h):
-    """What follows a step of h [s] (``guards.step``, or a central-difference long step, several of them)
-    from ``at.time`` to the state y, the run's ``done``-th step behind it: the tips' diagnostics at the
-    accepted state (its own rates), then ``after_step``, the sample when due (every
-    ``guards.decimate``-th step and the run's last). Returns ``after_step``'s Counters and radius."""
+def close_fixed_step(y, at, done, kernel, state, rec, guards, before):
+    """What follows a fixed step of ``guards.step`` from ``at.time`` to the state y, the run's ``done``-th: the
+    tips' diagnostics at the accepted state (its own rates), then ``after_step``, the sample when due
+    (every ``guards.decimate``-th step and the run's last). Returns ``after_step``'s Counters and radius."""
     tip_state(y, kernel, state)
-    due = done % guards.decimate == 0 or done == guards.steps
-    return after_step(y, kernel, state, rec, guards, Counters(at.time + h, done, at.rows, at.events, RUNNING),
-                      before, due)
+    return after_step(y, kernel, state, rec, guards, Counters(at.time + guards.step, done, at.rows, at.events,
+                                                              RUNNING), before, sample_due(done, guards))
+
+
+@njit(cache=True, inline='always')
+def sample_due(done, guards):
+    """Whether the run's ``done``-th step is stored: every ``guards.decimate``-th and the run's last."""
+    return done % guards.decimate == 0 or done == guards.steps
 
 
 @njit(**HOT)
@@ -133,7 +137,7 @@ def integrate(y, start, nsteps, stepper, kernel, state, rec, guards):
     for step in range(nsteps):
         drop_lost_blade(at.time, kernel, state)
         rk_step(at.time, y, h, tableau, kernel, state, stages, tmp)
-        at, before = close_fixed_step(y, at, start.steps + step + 1, kernel, state, rec, guards, before, h)
+        at, before = close_fixed_step(y, at, start.steps + step + 1, kernel, state, rec, guards, before)
         if at.status != RUNNING:
             return Counters(at.time, step + 1, at.rows, at.events, at.status)
     return Counters(at.time, nsteps, at.rows, at.events, RUNNING)
@@ -197,11 +201,11 @@ def far_from_case(kernel, state, span):
 
 
 @njit(cache=True, inline='always')
-def long_step_due(at, done, stepper, kernel, state, guards):
-    """Whether the step from ``at`` (the run's ``done``-th step behind it) is a long one: a stride of steps
-    that stays within the run, ``stepper.quiet`` [s] after the last contact, ``far_from_case``."""
+def long_step_due(at, stepper, kernel, state, guards):
+    """Whether the step from ``at`` (``at.steps`` of the run behind it) is a long one: a stride of steps that
+    stays within the run, ``stepper.quiet`` [s] after the last contact, ``far_from_case``."""
     stride = stepper.stride
-    return (stride > 1 and done + stride <= guards.steps and at.time - stepper.clock[TOUCHED] >= stepper.quiet
+    return (stride > 1 and at.steps + stride <= guards.steps and at.time - stepper.clock[TOUCHED] >= stepper.quiet
             and far_from_case(kernel, state, stride * guards.step))
 
 
@@ -216,21 +220,21 @@ def rates_of(y, rate, out):
 
 
 @njit(cache=True, inline='always')
-def close_central_step(y, at, done, units, rate, stepper, kernel, state, rec, guards, before):
-    """What follows a central-difference step of ``units`` steps from ``at`` (the run's ``done``-th step behind
-    it; a long step's start and its dy/dt in ``stepper.saved``) to y (dy/dt ``rate``): the samples strictly
-    inside it, every ``guards.decimate``-th step of the run, by the step's cubic Hermite interpolant
-    (``samples.hermite``), then the tips' diagnostics at y (one call site of the inlined ``tip_state``
-    for both) and ``after_step``, as ``close_fixed_step``. Returns ``after_step``'s Counters and radius."""
+def tips_through_step(y, at, units, stepper, kernel, state, rec, guards):
+    """The tips' diagnostics along a central-difference step of ``units`` steps from ``at`` (a long step's
+    start and its dy/dt in ``stepper.saved``) to y (dy/dt in ``stepper.rate[0]``): at each sample strictly
+    inside it (every ``guards.decimate``-th step of the run), stored with the state there, the step's cubic
+    Hermite interpolant (``samples.hermite``), and at y, where they stay (one call site of the inlined
+    ``tip_state`` for both). Returns the next row."""
     saved, h = stepper.saved, guards.step
     if units > 1:
         rates_of(saved[0], saved[1], saved[2])
-        rates_of(y, rate, saved[3])
+        rates_of(y, stepper.rate[0], saved[3])
     row = at.rows
     for k in range(1, units + 1):
         point = y
         if k < units:
-            if (done + k) % guards.decimate != 0:
+            if (at.steps + k) % guards.decimate != 0:
                 continue
             hermite(saved[0], saved[2], y, saved[3], units * h, k / units, saved[4])
             point = saved[4]
@@ -239,10 +243,7 @@ def close_central_step(y, at, done, units, rate, stepper, kernel, state, rec, gu
             if row < rec.time.shape[0]:
                 sample_bearing_loads(point, kernel, state, rec.bearing_load[row])
             row = record_row(at.time + k * h, point, state.tips, rec, row)
-    end = done + units
-    due = end % guards.decimate == 0 or end == guards.steps
-    return after_step(y, kernel, state, rec, guards, Counters(at.time + units * h, end, row, at.events, RUNNING),
-                      before, due)
+    return row
 
 
 @njit(cache=True, inline='always')
@@ -270,17 +271,16 @@ def integrate_central(y, start, nsteps, stepper, kernel, state, rec, guards):
     """``integrate`` by central-difference steps (``CentralStepper``): the same events, extremes, samples and
     stops after each step; one evaluation a step (and one at the run's start, or when a blade is lost).
     Off the case the steps may be long (``long_step_due``, ``take_central_step``), the samples inside
-    them interpolated (``close_central_step``): the steps do not depend on the samples. The call ends at
+    them interpolated (``tips_through_step``): the steps do not depend on the samples. The call ends at
     its ``nsteps``-th step or just beyond it (a long step over it). Returns the Counters where it ended
     (its steps: this call's)."""
     at = start
     before = disk_radius(y, kernel)
     taken = 0
     while taken < nsteps:
-        done = start.steps + taken
         if drop_lost_blade(at.time, kernel, state) or stepper.started[0] == 0:
             units = 0  # dy/dt at the state first
-        elif long_step_due(at, done, stepper, kernel, state, guards):
+        elif long_step_due(at, stepper, kernel, state, guards):
             units = stepper.stride
         else:
             units = 1
@@ -288,8 +288,11 @@ def integrate_central(y, start, nsteps, stepper, kernel, state, rec, guards):
         if units == 0:
             stepper.started[0] = 1
             continue
-        at, before = close_central_step(y, at, done, units, stepper.rate[0], stepper, kernel, state, rec, guards,
-                                        before)
+        rows = tips_through_step(y, at, units, stepper, kernel, state, rec, guards)
+        done = at.steps + units
+        at, before = after_step(y, kernel, state, rec, guards, Counters(at.time + units * guards.step, done, rows,
+                                                                        at.events, RUNNING), before,
+                                sample_due(done, guards))
         taken += units
         if not far_from_case(kernel, state, 0.0):  # a tip on the case or its lining
             stepper.clock[TOUCHED] = at.time
