@@ -340,10 +340,14 @@ def test_help_lists_the_stages_groups_experiments_and_launchers():
     for word in ("modal", "stability", "transient", "stiffness", "+experiment=", "--cfg job", "clearance [cm]",
                  "fork", "joblib", "submitit_local", "basic"):
         assert word in text, word
+    from pipeline.schema import SHIPPED
+
+    # every shipped option (not the folder's files: another test writes a rotor of its own there meanwhile)
+    shipped = {**SHIPPED, "hydra/launcher": [p.stem for p in (ROOT / "conf" / "hydra" / "launcher").glob("*.yaml")]}
     for group in ("rotor", "bearing", "rub", "speed", "integrator", "experiment", "hydra/launcher"):
-        folder = ROOT / "conf" / group
-        for option in sorted(folder.glob("*.yaml")):
-            assert option.stem in text, f"{group}={option.stem}"
+        assert shipped[group], group
+        for option in shipped[group]:
+            assert option in text, f"{group}={option}"
     assert len(text.splitlines()) < 60
 
 
